@@ -1,0 +1,67 @@
+# pipediff: renders one scene through several graphics pipelines and reports where they differ.
+cmake_minimum_required(VERSION 3.25)
+project(pipediff VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# Golden images compare bit for bit: keep the floating-point results the same on every build.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # Debian builds the stb implementations into libstb
+
+# core: scene model and loaders, camera, images, pipeline rules. No GL, no renderer.
+add_library(pipediff_core STATIC
+  src/camera.cpp
+  src/colour.cpp
+  src/image.cpp
+  src/mtl_loader.cpp
+  src/normals.cpp
+  src/obj_loader.cpp
+  src/pipeline_rules.cpp
+  src/ppm.cpp
+  src/scene_file.cpp
+  src/scene_info.cpp
+  src/warnings.cpp
+)
+target_include_directories(pipediff_core PUBLIC src)
+target_link_libraries(pipediff_core PRIVATE PkgConfig::STB)
+target_link_libraries(pipediff_core PUBLIC glm::glm nlohmann_json::nlohmann_json)
+target_compile_definitions(pipediff_core PUBLIC
+  GLM_FORCE_CTOR_INIT
+  PIPEDIFF_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+
+# reference: the CPU pipelines of the notes. Links core only; never sees GL.
+add_library(pipediff_reference STATIC
+  reference/raster/cpu_raster.cpp
+  reference/raster/line.cpp
+  reference/raster/projection.cpp
+  reference/shading/lighting.cpp
+  reference/shading/texture_sampling.cpp
+)
+target_include_directories(pipediff_reference PUBLIC reference)
+target_link_libraries(pipediff_reference PUBLIC pipediff_core Threads::Threads)
+
+# The command-line tool.
+add_executable(pipediff
+  src/app/main.cpp
+  src/app/info_command.cpp
+  src/app/pipelines.cpp
+  src/app/render_command.cpp
+  src/app/render_options.cpp
+)
+target_link_libraries(pipediff PRIVATE pipediff_reference CLI11::CLI11)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,248 @@
+// cpu-raster: from scene to Frame by the notes' rasteriser.
+#include "raster/cpu_raster.h"
+
+#include <array>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "camera.h"
+#include "normals.h"
+#include "raster/line.h"
+#include "raster/projection.h"
+#include "raster/rakes.h"
+#include "shading/lighting.h"
+#include "shading/texture_sampling.h"
+
+namespace pipediff {
+namespace {
+
+// What travels from the vertices to each pixel, interpolated as the interpolation rule says.
+struct Varyings {
+  float inverse_depth = 0.0f;  // notes 3.4.1
+  glm::vec3 world{0.0f};       // Phong: the point lit
+  glm::vec3 normal{0.0f};      // Phong: the normal lit
+  glm::vec2 uv{0.0f};
+  glm::vec3 base{1.0f};           // Kd times the vertex colour
+  glm::vec3 diffuse_light{0.0f};  // flat and Gouraud: lit at the vertices
+  glm::vec3 specular_light{0.0f};
+};
+
+// A vertex in pixel space with its attributes: what the rakes and lines interpolate.
+struct RasterVertex {
+  glm::vec2 pixel{0.0f};
+  Varyings v;
+};
+
+RasterVertex lerp(const RasterVertex& a, const RasterVertex& b, float t) {
+  RasterVertex r;
+  r.pixel = pipediff::lerp(a.pixel, b.pixel, t);
+  r.v.inverse_depth = pipediff::lerp(a.v.inverse_depth, b.v.inverse_depth, t);
+  r.v.world = pipediff::lerp(a.v.world, b.v.world, t);
+  r.v.normal = pipediff::lerp(a.v.normal, b.v.normal, t);
+  r.v.uv = pipediff::lerp(a.v.uv, b.v.uv, t);
+  r.v.base = pipediff::lerp(a.v.base, b.v.base, t);
+  r.v.diffuse_light = pipediff::lerp(a.v.diffuse_light, b.v.diffuse_light, t);
+  r.v.specular_light = pipediff::lerp(a.v.specular_light, b.v.specular_light, t);
+  return r;
+}
+
+// A mesh's attributes in world space for one instance.
+struct WorldMesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;       // the mesh's own `vn`, transformed
+  std::vector<glm::vec3> mean_normals;  // notes 5.5, per position, for corners without `vn`
+};
+
+WorldMesh to_world(const Mesh& mesh, const glm::mat4& model_to_world, bool need_normals) {
+  WorldMesh world;
+  world.positions.reserve(mesh.positions.size());
+  for (glm::vec3 p : mesh.positions) world.positions.push_back(glm::vec3(model_to_world * glm::vec4(p, 1.0f)));
+  if (!need_normals) return world;
+  // Normals transform by the inverse transpose, so non-uniform scales keep them perpendicular.
+  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model_to_world)));
+  for (glm::vec3 n : mesh.normals) world.normals.push_back(normal_matrix * n);
+  Mesh placed;
+  placed.positions = world.positions;
+  placed.triangles = mesh.triangles;
+  world.mean_normals = mean_vertex_normals(placed);
+  return world;
+}
+
+// Everything one render shares.
+struct RasterContext {
+  const Scene& scene;
+  const RenderRequest& request;
+  ImagePlane plane;
+  LightingModel lighting;
+  Frame& frame;
+};
+
+// The fragment stage: the colour of one pixel of a primitive with `material`.
+glm::vec3 shade_pixel(const RasterContext& context, const Material& material, const Varyings& v) {
+  glm::vec3 base = v.base;
+  if (material.diffuse_texture >= 0) {
+    base *= sample_nearest(context.scene.textures[material.diffuse_texture].image, v.uv);
+  }
+  if (context.request.shading == Shading::phong) {
+    // notes 5.6: light each pixel with the interpolated normal.
+    const LightTerms light = light_point(context.lighting, v.world, v.normal, material.shininess);
+    return surface_colour(light, base, material.specular);
+  }
+  return base * v.diffuse_light + material.specular * v.specular_light;
+}
+
+// The depth test of notes 3.4.1 (larger 1/|z| is nearer) and the write.
+void write_pixel(const RasterContext& context, int x, int y, std::uint32_t primitive,
+                 const Material& material, const Varyings& v) {
+  Frame& frame = context.frame;
+  const std::size_t i = frame.index(x, y);
+  if (!(v.inverse_depth > frame.depth[i])) return;
+  frame.depth[i] = v.inverse_depth;
+  frame.primitive[i] = primitive;
+  frame.colour[i] = to_rgba8_truncate(shade_pixel(context, material, v));
+}
+
+const Material& material_of(const Scene& scene, int index) {
+  return index >= 0 ? scene.materials[index] : default_material();
+}
+
+glm::vec3 vertex_colour(const Mesh& mesh, int position) {
+  return mesh.colours.empty() ? glm::vec3(1.0f) : mesh.colours[position];
+}
+
+// Projects a world-space point; false when it is behind the camera (notes 3.5).
+bool project(const RasterContext& context, glm::vec3 world, RasterVertex& out) {
+  const glm::vec3 camera_space = world_to_camera(context.scene.camera, world);
+  if (behind_camera(camera_space)) return false;
+  out.pixel = project_to_pixel(camera_space, context.plane);
+  out.v.inverse_depth = inverse_depth(camera_space);
+  out.v.world = world;
+  return std::isfinite(out.pixel.x) && std::isfinite(out.pixel.y);
+}
+
+void draw_triangle(const RasterContext& context, const Mesh& mesh, const WorldMesh& world,
+                   const Triangle& triangle, std::uint32_t primitive) {
+  const Material& material = material_of(context.scene, triangle.material);
+  std::array<RasterVertex, 3> corners;
+  std::array<glm::vec3, 3> positions;
+  for (int k = 0; k < 3; ++k) {
+    const Corner& corner = triangle.corners[k];
+    positions[k] = world.positions[corner.position];
+    if (!project(context, positions[k], corners[k])) return;  // notes 3.5: cull the triangle
+    Varyings& v = corners[k].v;
+    v.uv = corner.uv >= 0 ? mesh.uvs[corner.uv] : glm::vec2(0.0f);
+    v.base = material.diffuse * vertex_colour(mesh, corner.position);
+  }
+
+  // Counter-clockwise as the camera sees it is the front. Pixel y points down, so a front face
+  // has a negative signed area in pixel space.
+  const glm::vec2 e1 = corners[1].pixel - corners[0].pixel, e2 = corners[2].pixel - corners[0].pixel;
+  const float pixel_area = e1.x * e2.y - e1.y * e2.x;
+  if (context.request.rules.faces == Faces::cull_back && !(pixel_area < 0.0f)) return;
+
+  const glm::vec3 face = face_normal(positions[0], positions[1], positions[2]);
+  const Shading shading = context.request.shading;
+  if (shading == Shading::flat) {
+    // Flat: one lighting of the face, at its centroid, with the face normal.
+    const glm::vec3 centroid = (positions[0] + positions[1] + positions[2]) / 3.0f;
+    const LightTerms light = light_point(context.lighting, centroid, face, material.shininess);
+    for (RasterVertex& c : corners) {
+      c.v.diffuse_light = light.diffuse;
+      c.v.specular_light = light.specular;
+    }
+  } else {
+    for (int k = 0; k < 3; ++k) {
+      const Corner& corner = triangle.corners[k];
+      glm::vec3 n = corner.normal >= 0 ? world.normals[corner.normal] : world.mean_normals[corner.position];
+      if (glm::dot(n, n) == 0.0f) n = face;  // a position no face voted for a normal
+      corners[k].v.normal = n;
+      if (shading == Shading::gouraud) {
+        // notes 5.5: light the vertices; the rakes interpolate the light.
+        const LightTerms light = light_point(context.lighting, positions[k], n, material.shininess);
+        corners[k].v.diffuse_light = light.diffuse;
+        corners[k].v.specular_light = light.specular;
+      }
+    }
+  }
+
+  const int width = context.frame.width, height = context.frame.height;
+  auto plot = [&](int x, int y, const RasterVertex& r) {
+    write_pixel(context, x, y, primitive, material, r.v);
+  };
+  if (context.request.wireframe) {
+    for (int k = 0; k < 3; ++k) draw_line(corners[k], corners[(k + 1) % 3], width, height, plot);
+  } else {
+    fill_triangle_rakes(corners[0], corners[1], corners[2], width, height, plot);
+  }
+}
+
+// OBJ `l` and `p` elements: drawn in the material's colour, unlit (they have no normal).
+void draw_lines_and_points(const RasterContext& context, const Mesh& mesh, const WorldMesh& world,
+                           std::uint32_t& primitive) {
+  const Material& material = default_material();
+  const int width = context.frame.width, height = context.frame.height;
+  auto unlit = [&](glm::vec3 p, int position, RasterVertex& out) {
+    if (!project(context, p, out)) return false;
+    out.v.base = material.diffuse * vertex_colour(mesh, position);
+    out.v.diffuse_light = glm::vec3(1.0f);
+    return true;
+  };
+  RenderRequest flat_request = context.request;
+  flat_request.shading = Shading::flat;
+  const RasterContext flat{context.scene, flat_request, context.plane, context.lighting, context.frame};
+  for (const auto& segment : mesh.lines) {
+    RasterVertex a, b;
+    const std::uint32_t id = primitive++;
+    if (!unlit(world.positions[segment[0]], segment[0], a) || !unlit(world.positions[segment[1]], segment[1], b)) continue;
+    draw_line(a, b, width, height, [&](int x, int y, const RasterVertex& r) {
+      write_pixel(flat, x, y, id, material, r.v);
+    });
+  }
+  for (int position : mesh.points) {
+    RasterVertex p;
+    const std::uint32_t id = primitive++;
+    if (!unlit(world.positions[position], position, p)) continue;
+    const long long x = round_to_pixel(p.pixel.x), y = round_to_pixel(p.pixel.y);
+    if (x >= 0 && x < width && y >= 0 && y < height) write_pixel(flat, int(x), int(y), id, material, p.v);
+  }
+}
+
+}  // namespace
+
+bool cpu_raster_supports(std::size_t rule, int value) {
+  const auto& name = rule_table()[rule].name;
+  // Rules with both values implemented; the rest follow the notes only (for now).
+  if (name == "faces" || name == "ambient" || name == "specular") return true;
+  return value == rule_table()[rule].notes_value;
+}
+
+Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
+  const glm::vec3 bg = scene.settings.background;
+  Frame frame(request.width, request.height, to_rgba8_truncate(bg), 0.0f);
+  LightingModel lighting;
+  lighting.lights = &scene.lights;
+  lighting.eye = scene.camera.position;
+  lighting.ambient = scene.settings.ambient;
+  lighting.specular = request.rules.specular;
+  lighting.falloff = request.rules.falloff;
+  lighting.ambient_rule = request.rules.ambient;
+  const RasterContext context{scene, request, image_plane(scene.camera, request.width, request.height),
+                              lighting, frame};
+
+  // Primitive ids: triangles of every instance in order first, then lines and points.
+  std::uint32_t triangle_id = 0, other_id = 0;
+  for (const Instance& instance : scene.instances) other_id += scene.meshes[instance.mesh].triangles.size();
+
+  const bool need_normals = request.shading != Shading::flat;
+  for (const Instance& instance : scene.instances) {
+    const Mesh& mesh = scene.meshes[instance.mesh];
+    const WorldMesh world = to_world(mesh, instance.model_to_world, need_normals);
+    for (const Triangle& triangle : mesh.triangles) draw_triangle(context, mesh, world, triangle, triangle_id++);
+    draw_lines_and_points(context, mesh, world, other_id);
+  }
+  return frame;
+}
+
+}  // namespace pipediff

@@ -1,0 +1,62 @@
+// notes 5.1 to 5.4: proximity, angle of incidence, specular and ambient lighting.
+#include "shading/lighting.h"
+
+#include <cmath>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+namespace pipediff {
+namespace {
+
+constexpr float pi = 3.14159265358979f;
+
+// notes 5.1: inverse square, scaled by the light's strength over the sphere's area.
+float proximity(const Light& light, float distance) {
+  return light.strength / (4.0f * pi * distance * distance);
+}
+
+}  // namespace
+
+glm::vec3 reflect_ray(glm::vec3 incident, glm::vec3 normal) {
+  return incident - 2.0f * glm::dot(incident, normal) * normal;
+}
+
+LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
+                       float shininess) {
+  LightTerms terms;
+  const glm::vec3 n = glm::normalize(normal);
+  const glm::vec3 to_eye = glm::normalize(model.eye - position);
+  for (const Light& light : *model.lights) {
+    const glm::vec3 to_light = light.position - position;
+    const float distance = glm::length(to_light);
+    if (!(distance > 0.0f)) continue;  // a light inside the surface lights nothing
+    const glm::vec3 l = to_light / distance;
+    const float falloff = proximity(light, distance);
+    const float n_dot_l = glm::dot(n, l);
+
+    // notes 5.2: angle of incidence; none through the surface.
+    terms.diffuse += light.colour * (falloff * std::max(0.0f, n_dot_l));
+
+    float highlight = 0.0f;
+    if (model.specular == Specular::reflected_ray) {
+      // notes 5.3: the incident ray runs from the light to the surface.
+      const glm::vec3 r = reflect_ray(-l, n);
+      highlight = std::pow(std::max(0.0f, glm::dot(r, to_eye)), shininess);
+    } else if (n_dot_l > 0.0f) {
+      const glm::vec3 h = glm::normalize(l + to_eye);
+      highlight = std::pow(std::max(0.0f, glm::dot(n, h)), shininess);
+    }
+    terms.specular += light.colour * (falloff * highlight);
+  }
+
+  // notes 5.4: ambient light as a floor under the diffuse light, or added to it.
+  if (model.ambient_rule == Ambient::floor) {
+    terms.diffuse = glm::max(terms.diffuse, glm::vec3(model.ambient));
+  } else {
+    terms.diffuse += glm::vec3(model.ambient);
+  }
+  return terms;
+}
+
+}  // namespace pipediff

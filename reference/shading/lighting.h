@@ -1,0 +1,48 @@
+// The lighting equation of notes 5, written once for the CPU pipelines (its GLSL twin lives in
+// gl/shaders/lighting.glsl). For each point light, with L the unit vector to the light, d its
+// distance, N the unit normal and V the unit vector to the camera:
+//   proximity  P = S / (4 pi d^2)                       (5.1, falloff=inverse-square)
+//   incidence  D = max(0, N.L)                          (5.2)
+//   specular   R = I - 2 (I.N) N with I = -L,  max(0, R.V)^n   (5.3, specular=reflected)
+//          or  H = normalize(L + V),  max(0, N.H)^n, only where N.L > 0  (specular=half-vector)
+// summed over the lights into a diffuse light and a specular light, then ambient (5.4): the
+// diffuse light is raised to at least a (ambient=floor) or has a added (ambient=add).
+// The colour is base * diffuse light + Ks * specular light, with base = Kd (times a texel).
+#pragma once
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "pipeline_rules.h"
+#include "scene.h"
+
+namespace pipediff {
+
+struct LightingModel {
+  const std::vector<Light>* lights = nullptr;
+  glm::vec3 eye{0.0f};  // the camera position: V points from the surface to it
+  float ambient = 0.0f;
+  Specular specular = Specular::reflected_ray;
+  Falloff falloff = Falloff::inverse_square;
+  Ambient ambient_rule = Ambient::floor;
+};
+
+// The light arriving at a point, before it meets the material's colours.
+struct LightTerms {
+  glm::vec3 diffuse{0.0f};   // multiplies the base colour (Kd, texel, vertex colour)
+  glm::vec3 specular{0.0f};  // multiplies Ks
+};
+
+// `normal` need not be unit length; it is normalised here.
+LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
+                       float shininess);
+
+// notes 5.3: the reflection of the incident ray i about the unit normal n.
+glm::vec3 reflect_ray(glm::vec3 incident, glm::vec3 normal);
+
+inline glm::vec3 surface_colour(const LightTerms& light, glm::vec3 base, glm::vec3 specular) {
+  return base * light.diffuse + specular * light.specular;
+}
+
+}  // namespace pipediff

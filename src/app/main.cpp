@@ -1,0 +1,47 @@
+// pipediff: renders one scene through several graphics pipelines and reports where they differ.
+// Exit codes: 0 success, 1 images differ beyond the policy (compare, diff), 2 an error.
+#include <cstdio>
+#include <new>
+
+#include "commands.h"
+#include "error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"pipediff: render one scene through several graphics pipelines and measure, pixel "
+               "by pixel, where their images differ and why."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "pipediff 0.1");
+  const pipediff::Command commands[] = {
+      pipediff::add_render_command(app),
+      pipediff::add_info_command(app),
+  };
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "pipediff: %s (try --help)\n", e.what());
+    return 2;
+  }
+
+  try {
+    for (const pipediff::Command& command : commands) {
+      if (command.options->parsed()) return command.run();
+    }
+  } catch (const pipediff::InputError& e) {
+    std::fprintf(stderr, "pipediff: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "pipediff: out of memory: try a smaller --size or a smaller model\n");
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pipediff: internal error: %s\n", e.what());
+    return 2;
+  }
+  return 2;
+}

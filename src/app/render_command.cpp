@@ -1,0 +1,35 @@
+// pipediff render: one scene through one pipeline to a PNG.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "commands.h"
+#include "error.h"
+#include "pipelines.h"
+#include "render_options.h"
+#include "scene_file.h"
+
+namespace pipediff {
+
+Command add_render_command(CLI::App& app) {
+  CLI::App* command = app.add_subcommand("render", "Render a scene through one pipeline to a PNG");
+  auto options = std::make_shared<RenderOptions>();
+  add_render_options(*command, *options);
+  auto output = std::make_shared<std::string>();
+  command->add_option("-o,--output", *output, "PNG file to write")->required();
+
+  return {command, [options, output]() {
+            const auto started = std::chrono::steady_clock::now();
+            const PreparedRender prepared = prepare_render(*options);
+            const Frame frame = prepared.pipeline->render(prepared.scene, prepared.request);
+            const double ms = std::chrono::duration<double, std::milli>(
+                                  std::chrono::steady_clock::now() - started).count();
+            save_png(*output, frame.image());
+            std::printf("wrote %s: %s, %s, %s, %dx%d in %.0f ms\n", output->c_str(),
+                        options->scene.c_str(), prepared.pipeline->name.c_str(),
+                        shading_name(prepared.request.shading), frame.width, frame.height, ms);
+            return 0;
+          }};
+}
+
+}  // namespace pipediff

@@ -1,0 +1,112 @@
+// Shared rendering options: parsing, validation and the verbose summary.
+#include "render_options.h"
+
+#include <charconv>
+#include <cstdio>
+
+#include "error.h"
+#include "pipeline_rules.h"
+#include "scene_file.h"
+#include "scene_info.h"
+
+namespace pipediff {
+namespace {
+
+Shading parse_shading(const std::string& name) {
+  if (name == "flat") return Shading::flat;
+  if (name == "gouraud") return Shading::gouraud;
+  if (name == "phong") return Shading::phong;
+  throw InputError("--shading: unknown mode '" + name + "'; use flat, gouraud or phong");
+}
+
+void parse_size(const std::string& text, int& width, int& height) {
+  const auto x = text.find('x');
+  const char* end = text.data() + text.size();
+  long long w = 0, h = 0;
+  const bool ok = x != std::string::npos &&
+                  std::from_chars(text.data(), text.data() + x, w).ptr == text.data() + x &&
+                  std::from_chars(text.data() + x + 1, end, h).ptr == end;
+  if (!ok) throw InputError("--size: '" + text + "' is not WIDTHxHEIGHT, for example 640x480");
+  check_image_size(int(std::min(w, 1ll << 30)), int(std::min(h, 1ll << 30)), "--size");
+  width = int(w);
+  height = int(h);
+}
+
+std::string rules_help() {
+  std::string help = "notes, gl, or RULE=VALUE,... (after a preset: gl,faces=cull-back). Rules:";
+  for (const RuleInfo& rule : rule_table()) {
+    help += "\n  " + std::string(rule.name) + "=";
+    for (std::size_t v = 0; v < rule.values.size(); ++v) help += (v ? "|" : "") + std::string(rule.values[v]);
+  }
+  return help;
+}
+
+}  // namespace
+
+const char* shading_name(Shading shading) {
+  switch (shading) {
+    case Shading::flat: return "flat";
+    case Shading::gouraud: return "gouraud";
+    case Shading::phong: return "phong";
+  }
+  return "?";
+}
+
+void add_render_options(CLI::App& command, RenderOptions& options) {
+  command.add_option("--scene", options.scene,
+                     "built-in name (cornell, cornell-textured, sphere), scene .json or model .obj")
+      ->required();
+  command.add_option("--pipeline", options.pipeline, "cpu-raster")->capture_default_str();
+  command.add_option("--context", options.context, "GL context for GL pipelines: egl or osmesa")
+      ->capture_default_str();
+  command.add_option("--rules", options.rules, rules_help())->capture_default_str();
+  command.add_option("--shading", options.shading, "flat, gouraud or phong (default: the scene's)");
+  command.add_option("--size", options.size, "image size WxH (default: the scene's)");
+  command.add_flag("--wireframe", options.wireframe, "stroke triangle edges instead of filling");
+  command.add_flag("-v,--verbose", options.verbose, "print the scene, the rules and what was kept");
+}
+
+PreparedRender prepare_render(const RenderOptions& options) {
+  PreparedRender prepared;
+  prepared.pipeline = &find_pipeline(options.pipeline);
+  if (options.context != "egl" && options.context != "osmesa") {
+    throw InputError("--context: unknown context '" + options.context + "'; use egl or osmesa");
+  }
+  const RuleRequest rules = resolve_rules(options.rules, prepared.pipeline->supports,
+                                          prepared.pipeline->name);
+  prepared.scene = load_scene(options.scene);
+
+  RenderRequest& request = prepared.request;
+  request = request_from_scene(prepared.scene);
+  request.rules = rules.rules;
+  prepared.kept_rules = rules.kept;
+  if (!options.shading.empty()) request.shading = parse_shading(options.shading);
+  if (!options.size.empty()) parse_size(options.size, request.width, request.height);
+  request.wireframe = request.wireframe || options.wireframe;
+  if (!prepared.pipeline->can_shade(request.shading)) {
+    throw InputError(prepared.pipeline->name + " cannot do " + shading_name(request.shading) +
+                     " shading");
+  }
+
+  const SceneStats stats = scene_stats(prepared.scene);
+  if (stats.triangles + stats.lines + stats.points == 0) {
+    throw InputError(options.scene, 0, "has no faces, lines or points: nothing to render");
+  }
+  for (const std::string& kept : rules.kept) {
+    std::fprintf(stderr, "pipediff: note: rule %s\n", kept.c_str());
+  }
+  if (options.verbose) {
+    std::fprintf(stderr,
+                 "scene %s: %zu vertices, %zu triangles, %zu lines, %zu points, %zu materials, "
+                 "%zu textures, %zu lights\n",
+                 options.scene.c_str(), stats.vertices, stats.triangles, stats.lines, stats.points,
+                 stats.materials, stats.textures, prepared.scene.lights.size());
+    std::fprintf(stderr, "pipeline %s, %s shading%s, %dx%d\nrules %s\n",
+                 prepared.pipeline->name.c_str(), shading_name(request.shading),
+                 request.wireframe ? ", wireframe" : "", request.width, request.height,
+                 describe_rules(request.rules).c_str());
+  }
+  return prepared;
+}
+
+}  // namespace pipediff

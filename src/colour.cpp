@@ -1,0 +1,20 @@
+// Float and 8-bit colour conversions (notes 1.2).
+#include "colour.h"
+
+namespace pipediff {
+
+namespace {
+
+// Clamp to [0, 1]; NaN becomes 0 rather than undefined behaviour in the conversion.
+float saturate(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
+}  // namespace
+
+Rgba8 to_rgba8_truncate(glm::vec3 colour) {
+  return {std::uint8_t(saturate(colour.r) * 255.0f), std::uint8_t(saturate(colour.g) * 255.0f),
+          std::uint8_t(saturate(colour.b) * 255.0f), 255};
+}
+
+glm::vec3 to_float(Rgba8 c) { return glm::vec3(c.r, c.g, c.b) / 255.0f; }
+
+}  // namespace pipediff

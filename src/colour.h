@@ -1,0 +1,33 @@
+// Colour representations of notes 1.2: float RGB in [0, 1] as in .mtl files, 8-bit RGBA, and
+// the 32-bit ARGB packing of 1.2.1.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+
+namespace pipediff {
+
+struct Rgba8 {
+  std::uint8_t r = 0, g = 0, b = 0, a = 255;
+  friend bool operator==(const Rgba8&, const Rgba8&) = default;
+};
+
+// notes 1.2.1: c = (a << 24) + (r << 16) + (g << 8) + b
+constexpr std::uint32_t pack_argb(Rgba8 c) {
+  return (std::uint32_t(c.a) << 24) + (std::uint32_t(c.r) << 16) + (std::uint32_t(c.g) << 8) +
+         std::uint32_t(c.b);
+}
+
+constexpr Rgba8 unpack_argb(std::uint32_t c) {
+  return {std::uint8_t(c >> 16), std::uint8_t(c >> 8), std::uint8_t(c), std::uint8_t(c >> 24)};
+}
+
+// Float colour to 8 bits the way the notes' course code does it: clamp to [0, 1], scale by
+// 255 and truncate towards zero (an int conversion). The `gl` rule rounds instead.
+Rgba8 to_rgba8_truncate(glm::vec3 colour);
+
+// 8 bits to float in [0, 1]: c / 255.
+glm::vec3 to_float(Rgba8 c);
+
+}  // namespace pipediff

@@ -1,0 +1,27 @@
+# Unit tests (GoogleTest, one binary, each test registered with ctest) and command-line tests.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(pipediff_unit_tests
+  # core
+  unit/camera_test.cpp
+  unit/colour_test.cpp
+  unit/pipeline_rules_test.cpp
+  unit/scene_file_test.cpp
+  # loaders (images, PPM, OBJ, MTL)
+  unit/image_test.cpp
+  unit/obj_loader_test.cpp
+  # reference
+  unit/interpolation_test.cpp
+  unit/line_test.cpp
+  unit/projection_test.cpp
+  unit/rakes_test.cpp
+  unit/lighting_test.cpp
+  unit/cpu_raster_test.cpp
+  unit/golden_test.cpp
+)
+target_link_libraries(pipediff_unit_tests PRIVATE pipediff_reference GTest::gtest GTest::gtest_main)
+target_compile_definitions(pipediff_unit_tests PRIVATE
+  PIPEDIFF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  PIPEDIFF_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images")
+gtest_discover_tests(pipediff_unit_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,108 @@
+// notes 5.1 to 5.4: the lighting equation on hand-computed cases.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "shading/lighting.h"
+
+using namespace pipediff;
+
+namespace {
+
+constexpr float pi = 3.14159265358979f;
+
+// One white light of strength S = 4 pi d^2 (so the notes' S / (4 pi d^2) is 1 at distance d).
+struct OneLight {
+  std::vector<Light> lights;
+  LightingModel model;
+  OneLight(glm::vec3 position, float distance_for_unit, glm::vec3 eye) {
+    lights.push_back({position, glm::vec3(1.0f), 4.0f * pi * distance_for_unit * distance_for_unit});
+    model.lights = &lights;
+    model.eye = eye;
+    model.ambient = 0.1f;
+  }
+};
+
+}  // namespace
+
+TEST(Lighting, ReflectionVectorByHandAndAgainstGlm) {
+  // notes 5.3: r = i - 2 (i.n) n. i = (1, -1, 0) onto the floor n = (0, 1, 0) gives (1, 1, 0).
+  const glm::vec3 r = reflect_ray({1, -1, 0}, {0, 1, 0});
+  EXPECT_FLOAT_EQ(r.x, 1.0f);
+  EXPECT_FLOAT_EQ(r.y, 1.0f);
+  EXPECT_FLOAT_EQ(r.z, 0.0f);
+  const glm::vec3 i = glm::normalize(glm::vec3(0.3f, -0.8f, 0.2f)), n = glm::normalize(glm::vec3(0.1f, 1, -0.2f));
+  const glm::vec3 expected = glm::reflect(i, n);
+  const glm::vec3 got = reflect_ray(i, n);
+  EXPECT_NEAR(got.x, expected.x, 1e-6f);
+  EXPECT_NEAR(got.y, expected.y, 1e-6f);
+  EXPECT_NEAR(got.z, expected.z, 1e-6f);
+}
+
+TEST(Lighting, ProximityFallsWithTheSquareOfDistance) {
+  // notes 5.1: at twice the distance, a quarter of the light. Light straight above: N.L = 1.
+  OneLight near({0, 2, 0}, 2.0f, {0, 5, 0});
+  near.model.ambient = 0.0f;
+  EXPECT_NEAR(light_point(near.model, {0, 0, 0}, {0, 1, 0}, 10).diffuse.x, 1.0f, 1e-5f);
+  near.lights[0].position = {0, 4, 0};
+  EXPECT_NEAR(light_point(near.model, {0, 0, 0}, {0, 1, 0}, 10).diffuse.x, 0.25f, 1e-5f);
+}
+
+TEST(Lighting, AngleOfIncidenceIsTheCosine) {
+  // notes 5.2: light 60 degrees from the normal at unit distance: cos 60 = 0.5.
+  OneLight one({std::sin(pi / 3), std::cos(pi / 3), 0}, 1.0f, {0, 5, 0});
+  one.model.ambient = 0.0f;
+  EXPECT_NEAR(light_point(one.model, {0, 0, 0}, {0, 1, 0}, 10).diffuse.x, 0.5f, 1e-5f);
+  // Through the surface: nothing.
+  one.lights[0].position = {0, -1, 0};
+  EXPECT_FLOAT_EQ(light_point(one.model, {0, 0, 0}, {0, 1, 0}, 10).diffuse.x, 0.0f);
+}
+
+TEST(Lighting, AmbientIsAFloorOrAnAddition) {
+  // notes 5.4, light at 60 degrees: diffuse 0.5. Floor 0.1: max(0.5, 0.1) = 0.5; add: 0.6.
+  // Through the surface, diffuse 0: floor gives 0.1, add gives 0.1.
+  OneLight one({std::sin(pi / 3), std::cos(pi / 3), 0}, 1.0f, {0, 5, 0});
+  EXPECT_NEAR(light_point(one.model, {0, 0, 0}, {0, 1, 0}, 10).diffuse.x, 0.5f, 1e-5f);
+  one.model.ambient_rule = Ambient::add;
+  EXPECT_NEAR(light_point(one.model, {0, 0, 0}, {0, 1, 0}, 10).diffuse.x, 0.6f, 1e-5f);
+  one.lights[0].position = {0, -1, 0};
+  EXPECT_NEAR(light_point(one.model, {0, 0, 0}, {0, 1, 0}, 10).diffuse.x, 0.1f, 1e-6f);
+  one.model.ambient_rule = Ambient::floor;
+  EXPECT_NEAR(light_point(one.model, {0, 0, 0}, {0, 1, 0}, 10).diffuse.x, 0.1f, 1e-6f);
+}
+
+TEST(Lighting, ReflectedRaySpecularByHand) {
+  // Light at 45 degrees on one side, eye at 45 degrees on the other: R points at the eye,
+  // (R.V)^n = 1, times proximity 1. Eye moved to straight above: R.V = cos 45, to the power 2
+  // is 0.5.
+  const float s = std::sqrt(0.5f);
+  OneLight one({-s, s, 0}, 1.0f, {3 * s, 3 * s, 0});
+  EXPECT_NEAR(light_point(one.model, {0, 0, 0}, {0, 1, 0}, 2).specular.x, 1.0f, 1e-5f);
+  one.model.eye = {0, 3, 0};
+  EXPECT_NEAR(light_point(one.model, {0, 0, 0}, {0, 1, 0}, 2).specular.x, 0.5f, 1e-5f);
+}
+
+TEST(Lighting, HalfVectorSpecularIsGatedByTheLightsSide) {
+  // Light below the surface and the eye where its reflection goes: the notes' reflected ray
+  // still gives a highlight; the half-vector model gives none because N.L < 0.
+  const glm::vec3 l = glm::normalize(glm::vec3(0.6f, -0.8f, 0));
+  OneLight one(l, 1.0f, glm::vec3(-0.6f, -0.8f, 0) * 4.0f);
+  EXPECT_NEAR(light_point(one.model, {0, 0, 0}, {0, 1, 0}, 5).specular.x, 1.0f, 1e-5f);
+  one.model.specular = Specular::half_vector;
+  EXPECT_FLOAT_EQ(light_point(one.model, {0, 0, 0}, {0, 1, 0}, 5).specular.x, 0.0f);
+  // Above the surface, with the eye on the mirror direction: H = N, (N.H)^n = 1.
+  const float s = std::sqrt(0.5f);
+  OneLight above({-s, s, 0}, 1.0f, {3 * s, 3 * s, 0});
+  above.model.specular = Specular::half_vector;
+  EXPECT_NEAR(light_point(above.model, {0, 0, 0}, {0, 1, 0}, 5).specular.x, 1.0f, 1e-5f);
+}
+
+TEST(Lighting, SurfaceColourCombinesBaseAndSpecular) {
+  const LightTerms light{{0.5f, 0.5f, 0.5f}, {0.2f, 0.2f, 0.2f}};
+  const glm::vec3 c = surface_colour(light, {1.0f, 0.5f, 0.0f}, {1.0f, 1.0f, 1.0f});
+  EXPECT_FLOAT_EQ(c.r, 0.7f);
+  EXPECT_FLOAT_EQ(c.g, 0.45f);
+  EXPECT_FLOAT_EQ(c.b, 0.2f);
+}
