@@ -55,14 +55,16 @@ Image decode_with_stb(const std::string& bytes, const std::string& path) {
   int width = 0, height = 0, channels = 0;
   // Read the header first so an absurd size is refused before anything is allocated.
   if (!stbi_info_from_memory(data, size, &width, &height, &channels)) {
-    throw InputError(path, 0, "cannot read the image header (" + stb_reason() +
-                                  "); the file is damaged or truncated");
+    throw InputError(
+        path, 0,
+        "cannot read the image header (" + stb_reason() + "); the file is damaged or truncated");
   }
   check_size(path, width, height);
   stbi_uc* pixels = stbi_load_from_memory(data, size, &width, &height, &channels, 4);
   if (!pixels) {
-    throw InputError(path, 0, "cannot decode the image (" + stb_reason() +
-                                  "); the file is damaged or truncated");
+    throw InputError(
+        path, 0,
+        "cannot decode the image (" + stb_reason() + "); the file is damaged or truncated");
   }
   Image image(width, height);
   std::memcpy(image.pixels.data(), pixels, image.pixels.size() * sizeof(Rgba8));
@@ -71,9 +73,9 @@ Image decode_with_stb(const std::string& bytes, const std::string& path) {
 }
 
 [[noreturn]] void fail_write(const std::string& path, const std::string& what, int error) {
-  throw InputError(path, 0,
-                   what + " (" + std::strerror(error) +
-                       "); check that the folder exists and can be written");
+  throw InputError(
+      path, 0,
+      what + " (" + std::strerror(error) + "); check that the folder exists and can be written");
 }
 
 // Writes `bytes` next to `path` under a fresh temporary name, then renames it over `path`, so a
@@ -130,7 +132,8 @@ Image load_image(const std::string& path) {
   if (starts_with_bytes(bytes, "\x89PNG") || starts_with_bytes(bytes, "\xFF\xD8")) {
     return decode_with_stb(bytes, path);
   }
-  throw InputError(path, 0, "not a PNG, JPEG or PPM image (unrecognised first bytes); convert it to PNG");
+  throw InputError(path, 0,
+                   "not a PNG, JPEG or PPM image (unrecognised first bytes); convert it to PNG");
 }
 
 void save_png(const std::string& path, const Image& image) {

@@ -2,6 +2,7 @@
 // helpers shared with the OBJ loader. Numbers go through std::from_chars so no locale applies.
 #include "mtl_loader.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <charconv>
 #include <cmath>
@@ -41,8 +42,10 @@ void append_utf8(std::string& out, char32_t c) {
 // A token quoted in a message, cut short so a garbage line does not flood the terminal.
 std::string quote(std::string_view token) {
   constexpr std::size_t limit = 40;
-  if (token.size() <= limit) return "'" + std::string(token) + "'";
-  return "'" + std::string(token.substr(0, limit)) + "...'";
+  std::string quoted = "'";
+  for (char c : token.substr(0, limit)) quoted += (c >= ' ' && c <= '~') ? c : '?';
+  quoted += token.size() > limit ? "...'" : "'";
+  return quoted;
 }
 
 }  // namespace
@@ -131,17 +134,25 @@ std::string_view next_token(std::string_view& rest) {
   return token;
 }
 
-float parse_float(std::string_view token, const std::string& file, int line, std::string_view what) {
+float parse_float(std::string_view token, const std::string& file, int line,
+                  std::string_view what, bool* warned_trailing) {
   std::string_view digits = token;
   // from_chars refuses a leading '+', which exporters do write.
   if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-') digits.remove_prefix(1);
   double value = 0.0;
   const char* end = digits.data() + digits.size();
   const auto [ptr, ec] = std::from_chars(digits.data(), end, value);
-  if (ec == std::errc::invalid_argument || ptr != end || digits.empty()) {
+  if (ec == std::errc::invalid_argument || digits.empty() || (ptr != end && !warned_trailing)) {
     throw InputError(file, line,
                      quote(token) + " is not a number (" + std::string(what) +
                          "); write a decimal number such as 1.5 or -2e-3");
+  }
+  if (ptr != end && !*warned_trailing) {
+    // Real exporters write things like `3.1+e2`; other readers take the leading number too.
+    *warned_trailing = true;
+    warn(file + ":" + std::to_string(line) + ": " + quote(token) + " read as " +
+         std::string(digits.data(), ptr) + ", ignoring " + quote(std::string_view(ptr, end - ptr)) +
+         " (later such numbers in this file too, without a further warning)");
   }
   if (ec == std::errc::result_out_of_range || std::abs(value) > double(FLT_MAX)) {
     throw InputError(file, line,
@@ -154,6 +165,15 @@ float parse_float(std::string_view token, const std::string& file, int line, std
                          "); every value must be a finite number");
   }
   return float(value);
+}
+
+void reject_binary(std::string_view text, const std::string& file, std::string_view kind) {
+  const std::size_t nul = text.find('\0');
+  if (nul == std::string_view::npos) return;
+  const int line = 1 + int(std::count(text.begin(), text.begin() + nul, '\n'));
+  throw InputError(file, line,
+                   "holds binary data (a NUL byte at offset " + std::to_string(nul) + "); " +
+                       std::string(kind) + " is text: is this the right file?");
 }
 
 std::string resolve_path(std::string_view file_name, const std::string& base_dir) {
@@ -211,7 +231,9 @@ class MtlParser {
 
   void parse(std::string_view text) {
     std::string decoded;
-    wavefront::StatementReader reader(wavefront::decode_text(text, decoded));
+    const std::string_view decoded_text = wavefront::decode_text(text, decoded);
+    wavefront::reject_binary(decoded_text, name_, "an MTL file");
+    wavefront::StatementReader reader(decoded_text);
     while (reader.next()) {
       line_ = reader.line();
       std::string_view rest = reader.statement();
@@ -236,6 +258,11 @@ class MtlParser {
   }
 
  private:
+  // A number of this file's current line; see wavefront::parse_float.
+  float number(std::string_view token, std::string_view what) {
+    return wavefront::parse_float(token, name_, line_, what, &warned_trailing_text_);
+  }
+
   std::string where() const { return name_ + ":" + std::to_string(line_); }
 
   void begin_material(std::string_view material_name) {
@@ -279,11 +306,11 @@ class MtlParser {
                            " 0.8 0.8 0.8`");
     }
     const std::string what = std::string(keyword) + " colour";
-    const float r = parse_float(values[0], name_, line_, what);
+    const float r = number(values[0], what);
     // One number means grey: the MTL format lets g and b default to r.
     colour = count == 1 ? glm::vec3(r)
-                        : glm::vec3(r, parse_float(values[1], name_, line_, what),
-                                    parse_float(values[2], name_, line_, what));
+                        : glm::vec3(r, number(values[1], what),
+                                    number(values[2], what));
   }
 
   void read_shininess(std::string_view rest) {
@@ -292,7 +319,7 @@ class MtlParser {
     if (token.empty() || (!extra.empty() && extra[0] != '#')) {
       throw InputError(name_, line_, "Ns needs one number (the specular exponent), e.g. `Ns 32`");
     }
-    scene_.materials[current_].shininess = parse_float(token, name_, line_, "Ns exponent");
+    scene_.materials[current_].shininess = number(token, "Ns exponent");
   }
 
   void read_diffuse_texture(std::string_view rest) {
@@ -307,8 +334,8 @@ class MtlParser {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
       // Exporters often write absolute paths from another machine: try the MTL's own folder.
-      const std::string beside = wavefront::resolve_path(
-          std::filesystem::path(path).filename().string(), base_dir_);
+      const std::string beside =
+          wavefront::resolve_path(std::filesystem::path(path).filename().string(), base_dir_);
       if (beside != path && std::filesystem::is_regular_file(beside, ec)) {
         warn(where() + ": texture '" + path + "' does not exist; using '" + beside +
              "' from the MTL's folder instead");
@@ -331,6 +358,7 @@ class MtlParser {
     }
   }
 
+  bool warned_trailing_text_ = false;
   const std::string& name_;
   const std::string& base_dir_;
   Scene& scene_;

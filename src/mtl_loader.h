@@ -57,7 +57,13 @@ std::string_view next_token(std::string_view& rest);
 
 // A decimal float as written in C (std::from_chars: no locale), a leading '+' allowed.
 // Throws InputError(file, line, ...) naming `what` when it is malformed, NaN or infinite.
-float parse_float(std::string_view token, const std::string& file, int line, std::string_view what);
+// A token as a finite float. With warned_trailing, a number followed by other characters
+// (`3.1+e2`) is read up to them, with one warning per file; without it, that is an error.
+float parse_float(std::string_view token, const std::string& file, int line, std::string_view what,
+                  bool* warned_trailing = nullptr);
+
+// OBJ and MTL files are text: a NUL byte means the wrong file (an error naming its line).
+void reject_binary(std::string_view text, const std::string& file, std::string_view kind);
 
 // A file name from an OBJ or MTL statement: backslashes become '/', a relative name is taken
 // relative to base_dir, and the result is lexically normalised.

@@ -45,7 +45,9 @@ class ObjParser {
 
   void parse(std::string_view text) {
     std::string decoded;
-    wavefront::StatementReader reader(wavefront::decode_text(text, decoded));
+    const std::string_view decoded_text = wavefront::decode_text(text, decoded);
+    wavefront::reject_binary(decoded_text, name_, "an OBJ file");
+    wavefront::StatementReader reader(decoded_text);
     while (reader.next()) {
       line_ = reader.line();
       std::string_view rest = reader.statement();
@@ -83,8 +85,8 @@ class ObjParser {
       if (found != materials_by_name_.end()) {
         material_of_slot[s] = found->second;
       } else if (!slots_[s].name.empty()) {  // a bare `usemtl` without a material: default
-        warn(name_ + ":" + std::to_string(slots_[s].first_line) + ": material '" +
-             slots_[s].name + "' is not defined in any mtllib; its faces use the default material");
+        warn(name_ + ":" + std::to_string(slots_[s].first_line) + ": material '" + slots_[s].name +
+             "' is not defined in any mtllib; its faces use the default material");
       }
     }
     for (Triangle& triangle : mesh_.triangles) {
@@ -95,6 +97,11 @@ class ObjParser {
   }
 
  private:
+  // A number of this file's current line; see wavefront::parse_float.
+  float number(std::string_view token, std::string_view what) {
+    return wavefront::parse_float(token, name_, line_, what, &warned_trailing_text_);
+  }
+
   [[noreturn]] void fail(const std::string& message) const {
     throw InputError(name_, line_, message);
   }
@@ -111,15 +118,15 @@ class ObjParser {
       fail("v needs 3 coordinates (x y z), optionally followed by a colour (r g b); found " +
            std::to_string(count) + " numbers");
     }
-    mesh_.positions.emplace_back(parse_float(tokens[0], name_, line_, "vertex x"),
-                                 parse_float(tokens[1], name_, line_, "vertex y"),
-                                 parse_float(tokens[2], name_, line_, "vertex z"));
-    if (count == 4) parse_float(tokens[3], name_, line_, "vertex w");
+    mesh_.positions.emplace_back(number(tokens[0], "vertex x"),
+                                 number(tokens[1], "vertex y"),
+                                 number(tokens[2], "vertex z"));
+    if (count == 4) number(tokens[3], "vertex w");
     glm::vec3 colour(1.0f);  // white for a vertex without a colour among ones with
     if (count == 6) {
-      colour = {parse_float(tokens[3], name_, line_, "vertex red"),
-                parse_float(tokens[4], name_, line_, "vertex green"),
-                parse_float(tokens[5], name_, line_, "vertex blue")};
+      colour = {number(tokens[3], "vertex red"),
+                number(tokens[4], "vertex green"),
+                number(tokens[5], "vertex blue")};
       any_colour_ = true;
     }
     colours_.push_back(colour);
@@ -134,9 +141,9 @@ class ObjParser {
     if (count < 1 || count > 3) {
       fail("vt needs 1 to 3 numbers (u [v [w]]); found " + std::to_string(count));
     }
-    const float u = parse_float(tokens[0], name_, line_, "texture u");
-    const float v = count >= 2 ? parse_float(tokens[1], name_, line_, "texture v") : 0.0f;
-    if (count == 3) parse_float(tokens[2], name_, line_, "texture w");
+    const float u = number(tokens[0], "texture u");
+    const float v = count >= 2 ? number(tokens[1], "texture v") : 0.0f;
+    if (count == 3) number(tokens[2], "texture w");
     mesh_.uvs.emplace_back(u, v);
   }
 
@@ -147,9 +154,9 @@ class ObjParser {
       if (count < 3) tokens[count] = token;
     }
     if (count != 3) fail("vn needs 3 numbers (x y z); found " + std::to_string(count));
-    const glm::dvec3 n(parse_float(tokens[0], name_, line_, "normal x"),
-                       parse_float(tokens[1], name_, line_, "normal y"),
-                       parse_float(tokens[2], name_, line_, "normal z"));
+    const glm::dvec3 n(number(tokens[0], "normal x"),
+                       number(tokens[1], "normal y"),
+                       number(tokens[2], "normal z"));
     // In double so that large components do not overflow while squaring.
     const double length = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
     if (!(length > 0.0) || !std::isfinite(length)) {
@@ -184,7 +191,8 @@ class ObjParser {
            " index 0 is not valid: OBJ indices start at 1 (negative ones count back from the "
            "last); fix the exporter or the file");
     }
-    const long long resolved = ec != std::errc() ? -1 : index > 0 ? index - 1 : (long long)count + index;
+    long long resolved = -1;  // an index too large for long long is out of range like any other
+    if (ec == std::errc()) resolved = index > 0 ? index - 1 : (long long)count + index;
     if (resolved < 0 || resolved >= (long long)count) {
       fail(std::string(kind.singular) + " index " + std::string(token) + " is out of range (" +
            kind.plural + " defined above this line: " + std::to_string(count) +
@@ -310,8 +318,16 @@ class ObjParser {
   }
 
   void warn_unknown(std::string_view keyword) {
-    if (!warned_keywords_.emplace(keyword).second) return;
-    warn(where() + ": '" + std::string(keyword) +
+    // Once per keyword, and only a few keywords: a file of junk should not flood the terminal.
+    constexpr std::size_t most_reported = 5;
+    if (warned_keywords_.size() > most_reported || !warned_keywords_.emplace(keyword).second) return;
+    if (warned_keywords_.size() > most_reported) {
+      warn(where() + ": more unsupported statements; no further ones are reported");
+      return;
+    }
+    std::string shown;
+    for (char c : keyword.substr(0, 24)) shown += (c >= ' ' && c <= '~') ? c : '?';
+    warn(where() + ": '" + shown +
          "' statements are not supported and are ignored (warned once per file)");
   }
 
@@ -320,6 +336,7 @@ class ObjParser {
     int first_line = 0;
   };
 
+  bool warned_trailing_text_ = false;
   const std::string& name_;
   const std::string& base_dir_;
   Scene& scene_;

@@ -176,8 +176,8 @@ std::string describe_rules(const PipelineRules& rules) {
   std::string out;
   const auto& table = rule_table();
   for (std::size_t i = 0; i < table.size(); ++i) {
-    out += (i ? "," : "") + std::string(table[i].name) + "=" +
-           std::string(table[i].values[rule_value(rules, i)]);
+    if (i) out += ',';
+    out.append(table[i].name).append("=").append(table[i].values[rule_value(rules, i)]);
   }
   return out;
 }

@@ -23,13 +23,14 @@ std::string read_file_bytes(const std::string& path, std::string_view kind) {
     throw InputError(path, 0, "no such file; check the path and its spelling");
   }
   if (std::filesystem::is_directory(status)) {
-    throw InputError(path, 0, "is a directory, not " + std::string(kind) + "; give the path of a file");
+    throw InputError(path, 0,
+                     "is a directory, not " + std::string(kind) + "; give the path of a file");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw InputError(path, 0,
-                     "cannot be opened (" + std::string(std::strerror(errno)) +
-                         "); check its permissions");
+    throw InputError(
+        path, 0,
+        "cannot be opened (" + std::string(std::strerror(errno)) + "); check its permissions");
   }
   std::string bytes;
   in.seekg(0, std::ios::end);
@@ -64,7 +65,9 @@ class PpmScanner {
   char peek() const { return bytes_[pos_]; }
   void advance() { ++pos_; }
 
-  [[noreturn]] void fail(const std::string& message) const { throw InputError(name_, line_, message); }
+  [[noreturn]] void fail(const std::string& message) const {
+    throw InputError(name_, line_, message);
+  }
 
   // Whitespace and `#` comments, which netpbm allows between any two header tokens.
   void skip_space_and_comments() {
@@ -84,8 +87,10 @@ class PpmScanner {
   // A non-negative decimal number; values beyond 2^32 saturate (every caller rejects them).
   std::uint64_t read_number(const char* what) {
     skip_space_and_comments();
-    if (at_end()) fail(std::string("the file ends where the ") + what + " should be; it is truncated");
-    if (peek() == '-') fail(std::string("the ") + what + " is negative; it must be a positive number");
+    if (at_end())
+      fail(std::string("the file ends where the ") + what + " should be; it is truncated");
+    if (peek() == '-')
+      fail(std::string("the ") + what + " is negative; it must be a positive number");
     if (peek() < '0' || peek() > '9') {
       fail(std::string("expected the ") + what + " (a whole number), found '" + peek() +
            "'; the file is not a valid PPM");
@@ -114,8 +119,8 @@ std::uint8_t scale_to_8_bits(std::uint32_t v, std::uint32_t maxval) {
 
 Image read_ppm_from_memory(std::string_view bytes, const std::string& name) {
   if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '3' && bytes[1] != '6')) {
-    const bool other_netpbm = bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] >= '1' &&
-                              bytes[1] <= '7';
+    const bool other_netpbm =
+        bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] >= '1' && bytes[1] <= '7';
     throw InputError(name, 1,
                      other_netpbm ? "a netpbm format other than P3 or P6 (colour PPM); "
                                     "convert it to PNG or P6"
@@ -125,7 +130,8 @@ Image read_ppm_from_memory(std::string_view bytes, const std::string& name) {
   PpmScanner scan(bytes, name);
   scan.advance();
   scan.advance();
-  if (!scan.at_end() && scan.peek() != '#' && !std::isspace(static_cast<unsigned char>(scan.peek()))) {
+  if (!scan.at_end() && scan.peek() != '#' &&
+      !std::isspace(static_cast<unsigned char>(scan.peek()))) {
     scan.fail("not a PPM file (the magic number P3 or P6 must be followed by whitespace)");
   }
 
@@ -192,16 +198,14 @@ Image read_ppm_from_memory(std::string_view bytes, const std::string& name) {
     const auto* data = reinterpret_cast<const unsigned char*>(bytes.data() + scan.pos());
     samples.resize(sample_count);
     for (std::size_t i = 0; i < sample_count; ++i) {
-      const std::uint32_t v = bytes_per_sample == 2
-                                  ? (std::uint32_t(data[2 * i]) << 8) | data[2 * i + 1]
-                                  : data[i];
+      const std::uint32_t v =
+          bytes_per_sample == 2 ? (std::uint32_t(data[2 * i]) << 8) | data[2 * i + 1] : data[i];
       if (v > maxval) {
         const std::size_t pixel = i / 3;
         throw InputError(name, 0,
                          "sample value " + std::to_string(v) + " at pixel (" +
-                             std::to_string(pixel % width) + ", " +
-                             std::to_string(pixel / width) + ") is larger than maxval " +
-                             std::to_string(maxval));
+                             std::to_string(pixel % width) + ", " + std::to_string(pixel / width) +
+                             ") is larger than maxval " + std::to_string(maxval));
       }
       samples[i] = scale_to_8_bits(v, std::uint32_t(maxval));
     }

@@ -43,6 +43,12 @@ class Reader {
     return v;
   }
 
+  int integer(const json& j, const std::string& key) const {
+    if (!j.is_number_integer()) fail("'" + key + "' must be a whole number");
+    const long long v = j.get<long long>();
+    return int(std::clamp<long long>(v, -(1ll << 30), 1ll << 30));
+  }
+
   glm::vec3 vec3(const json& j, const std::string& key) const {
     if (!j.is_array() || j.size() != 3) fail("'" + key + "' must be an array of three numbers");
     return {number(j[0], key), number(j[1], key), number(j[2], key)};
@@ -175,8 +181,8 @@ Scene load_scene_file(const std::string& path) {
   if (j.contains("shading")) settings.shading = parse_shading(read.string(j["shading"], "shading"), read);
   if (j.contains("ambient")) settings.ambient = read.number(j["ambient"], "ambient");
   if (j.contains("background")) settings.background = read.vec3(j["background"], "background");
-  if (j.contains("width")) settings.width = int(read.number(j["width"], "width"));
-  if (j.contains("height")) settings.height = int(read.number(j["height"], "height"));
+  if (j.contains("width")) settings.width = read.integer(j["width"], "width");
+  if (j.contains("height")) settings.height = read.integer(j["height"], "height");
   check_image_size(settings.width, settings.height, path);
 
   if (j.contains("camera")) {

@@ -25,3 +25,9 @@ target_compile_definitions(pipediff_unit_tests PRIVATE
   PIPEDIFF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   PIPEDIFF_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images")
 gtest_discover_tests(pipediff_unit_tests DISCOVERY_TIMEOUT 60)
+
+# Command-line tests: real models from Debian's assimp-testmodels and our own hostile inputs.
+foreach(group help builtin models invalid hostile)
+  add_test(NAME cli.${group}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:pipediff> ${group})
+endforeach()

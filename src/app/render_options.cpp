@@ -88,9 +88,23 @@ PreparedRender prepare_render(const RenderOptions& options) {
                      " shading");
   }
 
-  const SceneStats stats = scene_stats(prepared.scene);
+  SceneStats stats = scene_stats(prepared.scene);
   if (stats.triangles + stats.lines + stats.points == 0) {
-    throw InputError(options.scene, 0, "has no faces, lines or points: nothing to render");
+    if (stats.vertices == 0) {
+      throw InputError(options.scene, 0, "has no vertices, faces, lines or points: nothing to render");
+    }
+    // A point cloud: its vertices are all there is to draw.
+    for (Mesh& mesh : prepared.scene.meshes) {
+      for (int i = 0; i < int(mesh.positions.size()); ++i) mesh.points.push_back(i);
+    }
+    warn(options.scene + ": no faces, lines or points; drawing its " +
+         std::to_string(stats.vertices) + " vertices as points");
+    stats = scene_stats(prepared.scene);
+  }
+  if (stats.triangles > 0 && stats.degenerate_triangles == stats.triangles &&
+      stats.lines + stats.points == 0) {
+    warn(options.scene + ": every one of its " + std::to_string(stats.triangles) +
+         " triangles has zero area; the picture will show none of them");
   }
   for (const std::string& kept : rules.kept) {
     std::fprintf(stderr, "pipediff: note: rule %s\n", kept.c_str());

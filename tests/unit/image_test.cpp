@@ -173,16 +173,16 @@ TEST(PpmTest, P6SampleAboveMaxvalThrows) {
 
 TEST(PpmTest, MalformedHeadersThrowNamingTheFile) {
   const char* cases[] = {
-      "P5\n1 1\n255\n\x01",          // PGM, not PPM
-      "XX\n1 1\n255\n",              // bad magic
-      "P3",                          // no size at all
-      "P3\n0 1\n255\n",              // zero width
-      "P3\n1 -2\n255\n",             // negative height
-      "P3\n1 1\n0\n1 1 1\n",         // maxval 0
-      "P3\n1 1\n70000\n1 1 1\n",     // maxval > 65535
-      "P3\n20000 2\n255\n",          // absurd width
-      "P6\n2 99999999999\n255\n",    // absurd height
-      "P36 1 1 255\n",               // magic run into a number
+      "P5\n1 1\n255\n\x01",        // PGM, not PPM
+      "XX\n1 1\n255\n",            // bad magic
+      "P3",                        // no size at all
+      "P3\n0 1\n255\n",            // zero width
+      "P3\n1 -2\n255\n",           // negative height
+      "P3\n1 1\n0\n1 1 1\n",       // maxval 0
+      "P3\n1 1\n70000\n1 1 1\n",   // maxval > 65535
+      "P3\n20000 2\n255\n",        // absurd width
+      "P6\n2 99999999999\n255\n",  // absurd height
+      "P36 1 1 255\n",             // magic run into a number
   };
   for (const char* text : cases) {
     SCOPED_TRACE(text);

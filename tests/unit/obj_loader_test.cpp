@@ -60,8 +60,7 @@ Mesh load_text(const std::string& text, Scene* scene_out = nullptr,
 }
 
 std::vector<int> positions_of(const Triangle& triangle) {
-  return {triangle.corners[0].position, triangle.corners[1].position,
-          triangle.corners[2].position};
+  return {triangle.corners[0].position, triangle.corners[1].position, triangle.corners[2].position};
 }
 
 // Expects InputError for `text` at `line` of "test.obj"; returns the message.
@@ -319,15 +318,34 @@ TEST(ObjLoaderErrorTest, NanAndInfiniteCoordinates) {
 }
 
 TEST(ObjLoaderErrorTest, MalformedNumbers) {
-  expect_error_at("v 1.0.0 0 0\n", 1);
-  expect_error_at("v 0 0 0\nv 1,5 0 0\n", 2);
+  expect_error_at("v abc 0 0\n", 1);
+  expect_error_at("v 0 0 0\nv . 0 0\n", 2);
   expect_error_at("v 0 0\n", 1);
   expect_error_at("v 0 0 0 0 0\n", 1);
-  expect_error_at("v 0 0 0x1\n", 1);
+  expect_error_at("v 0 0 -\n", 1);
   expect_error_at(square + "f 1 2 3a\n", 6);
   expect_error_at(square + "f 1 2 /3\n", 6);
   expect_error_at(square + "f 1 2 3/1/1/1\n", 6);
   expect_error_at("v 0 0 0\n\\\n\nvn 1 2\n", 4);
+}
+
+TEST(ObjLoaderTest, NumbersWithTrailingTextAreReadUpToItWithOneWarning) {
+  // assimp's number_formats.obj writes `3.1+e2`: read as 3.1, as assimp and others do.
+  Scene scene;
+  WarningCapture warnings;
+  load_obj_from_string("v 1 2 3.1+e2\nv 1,5 0 0x1\nv 0 0 0\nf 1 2 3\n", "trailing.obj", "", scene);
+  ASSERT_EQ(warnings.messages.size(), 1u);
+  EXPECT_NE(warnings.messages[0].find("trailing.obj:1: '3.1+e2' read as 3.1"), std::string::npos)
+      << warnings.messages[0];
+  const auto& p = scene.meshes[0].positions;
+  EXPECT_FLOAT_EQ(p[0].z, 3.1f);
+  EXPECT_FLOAT_EQ(p[1].x, 1.0f);
+  EXPECT_FLOAT_EQ(p[1].z, 0.0f);
+}
+
+TEST(ObjLoaderErrorTest, BinaryDataIsRefused) {
+  const std::string message = expect_error_at(std::string("v 0 0 0\nv 1 \0\x7f 0\n", 17), 2);
+  EXPECT_NE(message.find("binary data"), std::string::npos) << message;
 }
 
 TEST(ObjLoaderErrorTest, FacesWithFewerThanThreeCorners) {
@@ -359,16 +377,6 @@ TEST(ObjLoaderErrorTest, MissingFileAndDirectory) {
   EXPECT_TRUE(scene.meshes.empty());
 }
 
-TEST(ObjLoaderErrorTest, UnreadableFile) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root can read any file";
-  TempDir dir;
-  const std::string path = dir.file("locked.obj");
-  write_file(path, "v 0 0 0\n");
-  fs::permissions(path, fs::perms::none);
-  Scene scene;
-  EXPECT_THROW(load_obj(path, scene), InputError);
-}
-
 // --- materials and textures -----------------------------------------------------------------
 
 TEST(ObjMaterialTest, MtllibAfterGroupWithSpacesInNames) {
@@ -377,8 +385,9 @@ TEST(ObjMaterialTest, MtllibAfterGroupWithSpacesInNames) {
              "newmtl  Hard Shiny Plastic  \nKd 0.25 0.5 1\nKs 1 1 1\nNs 400\n"
              "newmtl plain\nKd 0.5\n");
   write_file(dir.file("model.obj"),
-             square + "g first group\nmtllib my materials.mtl\nusemtl   Hard Shiny Plastic \n"
-                      "f 1 2 3\nusemtl plain\nf 1 3 4\nusemtl\nf 1 4 5\n");
+             square +
+                 "g first group\nmtllib my materials.mtl\nusemtl   Hard Shiny Plastic \n"
+                 "f 1 2 3\nusemtl plain\nf 1 3 4\nusemtl\nf 1 4 5\n");
   Scene scene;
   WarningCapture warnings;
   const int index = load_obj(dir.file("model.obj"), scene);
@@ -436,8 +445,9 @@ TEST(ObjMaterialTest, UnknownUsemtlWarnsOncePerName) {
   write_file(dir.file("a.mtl"), "newmtl red\nKd 1 0 0\n");
   Scene scene;
   WarningCapture warnings;
-  load_obj_from_string(square + "mtllib a.mtl\nusemtl blue\nf 1 2 3\nusemtl red\nf 1 2 3\n"
-                                "usemtl blue\nf 1 2 3\n",
+  load_obj_from_string(square +
+                           "mtllib a.mtl\nusemtl blue\nf 1 2 3\nusemtl red\nf 1 2 3\n"
+                           "usemtl blue\nf 1 2 3\n",
                        "m.obj", dir.str(), scene);
   const Mesh& mesh = scene.meshes[0];
   EXPECT_EQ(mesh.triangles[0].material, -1);

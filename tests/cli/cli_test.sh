@@ -1,0 +1,174 @@
+#!/usr/bin/env bash
+# Command-line tests of pipediff: usage: cli_test.sh PIPEDIFF GROUP
+# Groups: help, builtin, models (every OBJ of Debian's assimp-testmodels), invalid (its invalid
+# folder), hostile (our own bad inputs). Each check prints one line; the script fails if any does.
+# Outputs are checked with independent tools (ImageMagick's identify, python3's json).
+set -uo pipefail
+pipediff=$1
+group=$2
+here=$(cd "$(dirname "$0")" && pwd)
+data="$here/../data/hostile"
+assimp=/usr/share/assimp/models
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+checks=0
+
+pass() { checks=$((checks + 1)); echo "ok: $1"; }
+fail() { checks=$((checks + 1)); failures=$((failures + 1)); echo "FAIL: $1"; }
+
+# run ARGS...: runs pipediff, leaving its exit code in $rc, stdout in $work/out, stderr in $work/err.
+run() {
+  timeout 120 "$pipediff" "$@" >"$work/out" 2>"$work/err"
+  rc=$?
+}
+
+errors() { grep -v ': warning: ' "$work/err" | grep -v ': note: ' ; }
+
+# expect_error NAME NEEDLE ARGS...: exit 2, exactly one line of error naming NEEDLE, no output file.
+expect_error() {
+  local name=$1 needle=$2
+  shift 2
+  rm -f "$work/x.png"
+  run "$@"
+  local lines
+  lines=$(errors | wc -l)
+  if [ "$rc" -ne 2 ]; then
+    fail "$name: exit $rc, expected 2 ($(head -c 200 "$work/err"))"
+  elif [ "$lines" -ne 1 ]; then
+    fail "$name: $lines error lines, expected one: $(head -c 300 "$work/err")"
+  elif ! grep -qF -- "$needle" "$work/err"; then
+    fail "$name: the error does not name '$needle': $(cat "$work/err")"
+  elif ls "$work"/x.png* >/dev/null 2>&1; then
+    fail "$name: an output file was left behind"
+  else
+    pass "$name: $(errors)"
+  fi
+}
+
+# expect_picture NAME PNG: a PNG of the expected size with more than one colour in it.
+expect_picture() {
+  local name=$1 png=$2 size=${3:-512x512}
+  if [ "$rc" -ne 0 ]; then
+    fail "$name: exit $rc: $(head -c 300 "$work/err")"
+    return
+  fi
+  local info
+  info=$(identify -format '%wx%h %k' "$png" 2>&1)
+  local got_size=${info%% *} colours=${info##* }
+  if [ "$got_size" != "$size" ]; then
+    fail "$name: $png is '$info', expected $size"
+  elif [ "${colours:-0}" -lt 2 ]; then
+    fail "$name: $png has a single colour: nothing was drawn"
+  else
+    pass "$name: $size, $colours colours"
+  fi
+}
+
+case "$group" in
+  help)
+    for command in "" render info; do
+      run $command --help
+      if [ "$rc" -eq 0 ] && grep -q -- "--help" "$work/out"; then pass "help ${command:-main}"; else fail "help ${command:-main}: exit $rc"; fi
+    done
+    run render --help
+    grep -q -- "--scene" "$work/out" && grep -q "lines=dda|gl" "$work/out" && pass "render --help lists options and rules" || fail "render --help lacks options or rules"
+    expect_error "no subcommand" "subcommand"
+    expect_error "unknown option" "--frobnicate" render --scene cornell -o "$work/x.png" --frobnicate
+    ;;
+  builtin)
+    for scene in cornell cornell-textured sphere; do
+      for shading in flat gouraud phong; do
+        run render --scene "$scene" --shading "$shading" -o "$work/$scene-$shading.png"
+        expect_picture "render $scene $shading" "$work/$scene-$shading.png"
+      done
+    done
+    run render --scene cornell --wireframe --size 320x200 -o "$work/wire.png"
+    expect_picture "render cornell wireframe 320x200" "$work/wire.png" 320x200
+    run render --scene cornell --rules gl -o "$work/gl.png"
+    if [ "$rc" -eq 0 ] && grep -q "note: rule coverage=rakes" "$work/err"; then pass "--rules gl names the rules cpu-raster kept"; else fail "--rules gl: exit $rc: $(cat "$work/err")"; fi
+    run render --scene cornell --verbose -o "$work/v.png"
+    grep -q "38 triangles" "$work/err" && grep -q "rules coverage=rakes" "$work/err" && pass "render --verbose" || fail "render --verbose: $(cat "$work/err")"
+    run info "$here/../../scenes/cornell.obj" --json
+    if [ "$rc" -eq 0 ] && python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["triangles"] == 38 and d["vertices"] == 76 and d["materials"] == 4 and d["textures"] == 0, d
+assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 1e-3, d
+' "$work/out"; then pass "info --json on cornell.obj"; else fail "info --json: $(cat "$work/out" "$work/err")"; fi
+    run info "$assimp/OBJ/spider.obj"
+    [ "$rc" -eq 0 ] && grep -q "textures" "$work/out" && pass "info spider.obj" || fail "info spider.obj: exit $rc"
+    ;;
+  models)
+    for obj in "$assimp"/OBJ/*.obj; do
+      name=$(basename "$obj" .obj)
+      run render --scene "$obj" --size 256x256 -o "$work/$name.png"
+      if [ "$rc" -eq 0 ] && grep -q "zero area" "$work/err"; then
+        # number_formats.obj's one face is a line (its corners are collinear): nothing to see.
+        pass "render $name.obj: warns that every triangle has zero area"
+        continue
+      fi
+      expect_picture "render $name.obj" "$work/$name.png" 256x256
+    done
+    ;;
+  invalid)
+    for obj in "$assimp"/invalid/*.obj; do
+      expect_error "invalid/$(basename "$obj")" "$(basename "$obj")" render --scene "$obj" -o "$work/x.png"
+    done
+    ;;
+  hostile)
+    expect_error "index out of range" "out_of_range.obj:4" render --scene "$data/out_of_range.obj" -o "$work/x.png"
+    expect_error "negative index out of range" "negative_out_of_range.obj:4" render --scene "$data/negative_out_of_range.obj" -o "$work/x.png"
+    expect_error "index zero" "index_zero.obj:4" render --scene "$data/index_zero.obj" -o "$work/x.png"
+    expect_error "NaN coordinate" "nan_coordinate.obj:2" render --scene "$data/nan_coordinate.obj" -o "$work/x.png"
+    expect_error "overflowing coordinate" "overflow_coordinate.obj:2" render --scene "$data/overflow_coordinate.obj" -o "$work/x.png"
+    expect_error "corner with four fields" "bad_corner.obj:4" render --scene "$data/bad_corner.obj" -o "$work/x.png"
+    expect_error "binary garbage" "garbage.obj" render --scene "$data/garbage.obj" -o "$work/x.png"
+    expect_error "missing model" "no_such_model.obj" render --scene "$data/no_such_model.obj" -o "$work/x.png"
+    expect_error "directory as the model" "mesh_is_a_directory.obj" render --scene "$data/mesh_is_a_directory.obj" -o "$work/x.png"
+    expect_error "directory as the scene file's model" "mesh_is_a_directory.obj" render --scene "$data/model_is_directory.json" -o "$work/x.png"
+    expect_error "directory as the output" "$work" render --scene "$data/ok_triangle.obj" -o "$work"
+    expect_error "output in a missing folder" "no/such/dir" render --scene "$data/ok_triangle.obj" -o "$work/no/such/dir/x.png"
+    expect_error "huge --size" "--size" render --scene "$data/ok_triangle.obj" --size 100000x100000 -o "$work/x.png"
+    expect_error "malformed --size" "--size" render --scene "$data/ok_triangle.obj" --size 12by4 -o "$work/x.png"
+    expect_error "huge size in a scene file" "huge_size.json" render --scene "$data/huge_size.json" -o "$work/x.png"
+    expect_error "wrong JSON type" "wrong_type.json" render --scene "$data/wrong_type.json" -o "$work/x.png"
+    expect_error "camera at its target" "camera_at_target.json" render --scene "$data/camera_at_target.json" -o "$work/x.png"
+    expect_error "unknown scene" "nonsense-scene" render --scene nonsense-scene -o "$work/x.png"
+    expect_error "unknown pipeline" "gl-banana" render --scene cornell --pipeline gl-banana -o "$work/x.png"
+    expect_error "unknown shading" "toon" render --scene cornell --shading toon -o "$work/x.png"
+    expect_error "unknown rule" "wobble" render --scene cornell --rules wobble=yes -o "$work/x.png"
+    expect_error "rule cpu-raster cannot follow" "coverage=pixel-centre" render --scene cornell --rules coverage=pixel-centre -o "$work/x.png"
+    expect_error "unknown context" "vulkan" render --scene cornell --context vulkan -o "$work/x.png"
+    # Unreadable: root reads anything, so run as nobody (setpriv, from util-linux) when root.
+    chmod 755 "$work"
+    printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > "$work/locked.obj"
+    chmod 000 "$work/locked.obj"
+    as_user=()
+    [ "$(id -u)" -eq 0 ] && as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups)
+    rm -f "$work/x.png"
+    "${as_user[@]}" "$pipediff" render --scene "$work/locked.obj" -o "$work/x.png" >"$work/out" 2>"$work/err"
+    rc=$?
+    if [ "$rc" -eq 2 ] && grep -q "locked.obj" "$work/err" && [ "$(wc -l <"$work/err")" -eq 1 ]; then
+      pass "unreadable model: $(cat "$work/err")"
+    else
+      fail "unreadable model: exit $rc: $(cat "$work/err")"
+    fi
+    # Rendering is the right answer here: the texture is missing or broken, the faces are not.
+    for obj in missing_texture truncated_texture huge_texture; do
+      run render --scene "$data/$obj.obj" -o "$work/$obj.png"
+      if grep -q "warning" "$work/err"; then
+        expect_picture "$obj renders with a warning" "$work/$obj.png"
+      else
+        fail "$obj: no warning: exit $rc: $(cat "$work/err")"
+      fi
+    done
+    ;;
+  *)
+    echo "unknown group $group"
+    exit 2
+    ;;
+esac
+
+echo "$((checks - failures)) passed, $failures failed"
+[ "$failures" -eq 0 ]
