@@ -31,6 +31,7 @@ add_library(pipediff_core STATIC
   src/ppm.cpp
   src/scene_file.cpp
   src/scene_info.cpp
+  src/triangulate.cpp
   src/warnings.cpp
 )
 target_include_directories(pipediff_core PUBLIC src)

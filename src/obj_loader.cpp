@@ -11,6 +11,7 @@
 
 #include "error.h"
 #include "mtl_loader.h"
+#include "triangulate.h"
 #include "ppm.h"
 
 namespace pipediff {
@@ -238,10 +239,11 @@ class ObjParser {
       fail("a face needs at least 3 corners, this one has " + std::to_string(corners_.size()) +
            "; use `l` for a line or `p` for a point");
     }
-    // A fan around the first corner: exact for convex polygons, as exporters expect.
-    for (std::size_t i = 1; i + 1 < corners_.size(); ++i) {
+    polygon_.clear();
+    for (const Corner& corner : corners_) polygon_.push_back(mesh_.positions[corner.position]);
+    for (const auto& [a, b, c] : triangulate_polygon(polygon_)) {
       Triangle triangle;
-      triangle.corners = {corners_[0], corners_[i], corners_[i + 1]};
+      triangle.corners = {corners_[a], corners_[b], corners_[c]};
       triangle.material = current_slot_;
       mesh_.triangles.push_back(triangle);
     }
@@ -337,6 +339,7 @@ class ObjParser {
   };
 
   bool warned_trailing_text_ = false;
+  std::vector<glm::vec3> polygon_;  // the current face's corner positions, reused
   const std::string& name_;
   const std::string& base_dir_;
   Scene& scene_;

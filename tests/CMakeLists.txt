@@ -1,5 +1,6 @@
 # Unit tests (GoogleTest, one binary, each test registered with ctest) and command-line tests.
 find_package(GTest REQUIRED)
+find_package(tinyobjloader REQUIRED)  # an independent OBJ reader to check ours against
 include(GoogleTest)
 
 add_executable(pipediff_unit_tests
@@ -11,6 +12,8 @@ add_executable(pipediff_unit_tests
   # loaders (images, PPM, OBJ, MTL)
   unit/image_test.cpp
   unit/obj_loader_test.cpp
+  unit/obj_against_tinyobj_test.cpp
+  unit/triangulate_test.cpp
   # reference
   unit/interpolation_test.cpp
   unit/line_test.cpp
@@ -20,7 +23,8 @@ add_executable(pipediff_unit_tests
   unit/cpu_raster_test.cpp
   unit/golden_test.cpp
 )
-target_link_libraries(pipediff_unit_tests PRIVATE pipediff_reference GTest::gtest GTest::gtest_main)
+target_link_libraries(pipediff_unit_tests PRIVATE pipediff_reference GTest::gtest GTest::gtest_main
+  tinyobjloader::tinyobjloader)
 target_compile_definitions(pipediff_unit_tests PRIVATE
   PIPEDIFF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   PIPEDIFF_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images")

@@ -1,0 +1,16 @@
+// Polygons to triangles. Convex polygons become a fan around their first corner (what exporters
+// expect, and exact); concave ones are cut by ear clipping in the polygon's own plane, so that
+// no triangle covers a notch. Either way an n-gon gives n - 2 triangles.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace pipediff {
+
+// Index triples into `polygon`, counter-clockwise about the polygon's own (Newell) normal.
+std::vector<std::array<int, 3>> triangulate_polygon(const std::vector<glm::vec3>& polygon);
+
+}  // namespace pipediff
