@@ -104,15 +104,16 @@ TEST(ObjLoaderTest, Triangle) {
   EXPECT_TRUE(mesh.colours.empty());
 }
 
-TEST(ObjLoaderTest, QuadAndPentagonAreFans) {
-  const Mesh mesh = load_text(square + "f 1 2 3 4\nf 1 2 3 4 5\n");
-  // A quad gives 2 triangles, a pentagon 3: (0 1 2) (0 2 3) and (0 1 2) (0 2 3) (0 3 4).
+TEST(ObjLoaderTest, ConvexQuadAndPentagonAreFans) {
+  // The convex pentagon goes round (0,0) (1,0) (1,1) (0.5,1.5) (0,1): corners 1 2 3 5 4.
+  const Mesh mesh = load_text(square + "f 1 2 3 4\nf 1 2 3 5 4\n");
+  // A quad gives 2 triangles, a pentagon 3: (0 1 2) (0 2 3) and (0 1 2) (0 2 4) (0 4 3).
   ASSERT_EQ(mesh.triangles.size(), 5u);
   EXPECT_EQ(positions_of(mesh.triangles[0]), (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(positions_of(mesh.triangles[1]), (std::vector<int>{0, 2, 3}));
   EXPECT_EQ(positions_of(mesh.triangles[2]), (std::vector<int>{0, 1, 2}));
-  EXPECT_EQ(positions_of(mesh.triangles[3]), (std::vector<int>{0, 2, 3}));
-  EXPECT_EQ(positions_of(mesh.triangles[4]), (std::vector<int>{0, 3, 4}));
+  EXPECT_EQ(positions_of(mesh.triangles[3]), (std::vector<int>{0, 2, 4}));
+  EXPECT_EQ(positions_of(mesh.triangles[4]), (std::vector<int>{0, 4, 3}));
 }
 
 TEST(ObjLoaderTest, NegativeIndicesCountBackFromTheLastDefined) {
@@ -652,8 +653,8 @@ TEST(ObjModelsTest, CubeMtllibAfterG) {
 }
 
 TEST(ObjModelsTest, SpaceInMaterialName) {
-  // space_in_material_name.obj: 64 `v`, 1 `vn`, one `f` with 66 corners (awk NF-1) -> a fan of
-  // 64 triangles; `usemtl  Hard Shiny Plastic White ` names the .mtl's first material
+  // space_in_material_name.obj: 64 `v`, 1 `vn`, one concave `f` with 66 corners (awk NF-1)
+  // -> 64 triangles; `usemtl  Hard Shiny Plastic White ` names the .mtl's first material
   // (Kd 0.141176 0.184314 0.411765, Ns 400), its only one (`grep -c newmtl` = 1).
   WarningCapture warnings;
   const Scene scene = load_model(assimp_obj + "space_in_material_name.obj");
@@ -667,8 +668,6 @@ TEST(ObjModelsTest, SpaceInMaterialName) {
   EXPECT_EQ(material.name, "Hard Shiny Plastic White");
   EXPECT_NEAR(material.diffuse.b, 0.411765f, 1e-6f);
   EXPECT_EQ(material.shininess, 400.0f);
-  // The fan's first triangle is the face's first three corners: 27 23 19.
-  EXPECT_EQ(positions_of(mesh.triangles[0]), (std::vector<int>{26, 22, 18}));
 }
 
 TEST(ObjModelsTest, CubeWithVertexColours) {
