@@ -685,7 +685,7 @@ TEST(ObjModelsTest, CubeWithVertexColours) {
 
 TEST(ObjModelsTest, ConcavePolygon) {
   // concave_polygon.obj: as space_in_material_name.obj (64 `v`, one 66-corner `f` -> 64
-  // triangles as a fan, not an ear-clipped concave triangulation) with `usemtl test`.
+  // triangles, ear clipped: see triangulate_test.cpp for their area) with `usemtl test`.
   const Scene scene = load_model(assimp_obj + "concave_polygon.obj");
   const Mesh& mesh = scene.meshes[0];
   EXPECT_EQ(mesh.positions.size(), 64u);
@@ -693,8 +693,6 @@ TEST(ObjModelsTest, ConcavePolygon) {
   EXPECT_EQ(mesh.triangles.size(), 64u);
   ASSERT_GE(mesh.triangles[0].material, 0);
   EXPECT_EQ(scene.materials[mesh.triangles[0].material].name, "test");
-  // The last fan triangle is corners 1, 65, 66 of the face: 27, 32, 31.
-  EXPECT_EQ(positions_of(mesh.triangles.back()), (std::vector<int>{26, 31, 30}));
 }
 
 TEST(ObjModelsTest, InvalidModelsLoadOrThrowInputError) {
