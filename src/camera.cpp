@@ -65,6 +65,8 @@ glm::mat4 world_to_camera_matrix(const Camera& camera) {
   return m;
 }
 
-float pixels_per_unit(const Camera& camera, int height) { return float(height) / camera.plane_height; }
+float pixels_per_unit(const Camera& camera, int height) {
+  return float(height) / camera.plane_height;
+}
 
 }  // namespace pipediff

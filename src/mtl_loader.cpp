@@ -134,8 +134,8 @@ std::string_view next_token(std::string_view& rest) {
   return token;
 }
 
-float parse_float(std::string_view token, const std::string& file, int line,
-                  std::string_view what, bool* warned_trailing) {
+float parse_float(std::string_view token, const std::string& file, int line, std::string_view what,
+                  bool* warned_trailing) {
   std::string_view digits = token;
   // from_chars refuses a leading '+', which exporters do write.
   if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-') digits.remove_prefix(1);
@@ -308,9 +308,8 @@ class MtlParser {
     const std::string what = std::string(keyword) + " colour";
     const float r = number(values[0], what);
     // One number means grey: the MTL format lets g and b default to r.
-    colour = count == 1 ? glm::vec3(r)
-                        : glm::vec3(r, number(values[1], what),
-                                    number(values[2], what));
+    colour =
+        count == 1 ? glm::vec3(r) : glm::vec3(r, number(values[1], what), number(values[2], what));
   }
 
   void read_shininess(std::string_view rest) {

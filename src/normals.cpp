@@ -11,11 +11,12 @@ glm::vec3 face_normal(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
   return length > 0.0f ? n / length : glm::vec3(0.0f);
 }
 
-std::vector<glm::vec3> mean_vertex_normals(const Mesh& mesh) {
-  std::vector<glm::vec3> sum(mesh.positions.size(), glm::vec3(0.0f));
-  for (const Triangle& t : mesh.triangles) {
+std::vector<glm::vec3> mean_vertex_normals(const std::vector<glm::vec3>& positions,
+                                           const std::vector<Triangle>& triangles) {
+  std::vector<glm::vec3> sum(positions.size(), glm::vec3(0.0f));
+  for (const Triangle& t : triangles) {
     const int i0 = t.corners[0].position, i1 = t.corners[1].position, i2 = t.corners[2].position;
-    const glm::vec3 n = face_normal(mesh.positions[i0], mesh.positions[i1], mesh.positions[i2]);
+    const glm::vec3 n = face_normal(positions[i0], positions[i1], positions[i2]);
     sum[i0] += n;
     sum[i1] += n;
     sum[i2] += n;

@@ -13,8 +13,9 @@ namespace pipediff {
 // Unit normal of the triangle a, b, c: (b - a) x (c - a), zero for a degenerate triangle.
 glm::vec3 face_normal(glm::vec3 a, glm::vec3 b, glm::vec3 c);
 
-// notes 5.5: one normal per mesh position, the normalised mean of the unit normals of the faces
-// that use it (degenerate faces do not vote). Positions used by no face get (0, 0, 0).
-std::vector<glm::vec3> mean_vertex_normals(const Mesh& mesh);
+// notes 5.5: one normal per position, the normalised mean of the unit normals of the faces that
+// use it (degenerate faces do not vote). Positions used by no face get (0, 0, 0).
+std::vector<glm::vec3> mean_vertex_normals(const std::vector<glm::vec3>& positions,
+                                           const std::vector<Triangle>& triangles);
 
 }  // namespace pipediff

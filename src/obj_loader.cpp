@@ -11,8 +11,8 @@
 
 #include "error.h"
 #include "mtl_loader.h"
-#include "triangulate.h"
 #include "ppm.h"
+#include "triangulate.h"
 
 namespace pipediff {
 
@@ -119,14 +119,12 @@ class ObjParser {
       fail("v needs 3 coordinates (x y z), optionally followed by a colour (r g b); found " +
            std::to_string(count) + " numbers");
     }
-    mesh_.positions.emplace_back(number(tokens[0], "vertex x"),
-                                 number(tokens[1], "vertex y"),
+    mesh_.positions.emplace_back(number(tokens[0], "vertex x"), number(tokens[1], "vertex y"),
                                  number(tokens[2], "vertex z"));
     if (count == 4) number(tokens[3], "vertex w");
     glm::vec3 colour(1.0f);  // white for a vertex without a colour among ones with
     if (count == 6) {
-      colour = {number(tokens[3], "vertex red"),
-                number(tokens[4], "vertex green"),
+      colour = {number(tokens[3], "vertex red"), number(tokens[4], "vertex green"),
                 number(tokens[5], "vertex blue")};
       any_colour_ = true;
     }
@@ -155,8 +153,7 @@ class ObjParser {
       if (count < 3) tokens[count] = token;
     }
     if (count != 3) fail("vn needs 3 numbers (x y z); found " + std::to_string(count));
-    const glm::dvec3 n(number(tokens[0], "normal x"),
-                       number(tokens[1], "normal y"),
+    const glm::dvec3 n(number(tokens[0], "normal x"), number(tokens[1], "normal y"),
                        number(tokens[2], "normal z"));
     // In double so that large components do not overflow while squaring.
     const double length = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
@@ -322,7 +319,8 @@ class ObjParser {
   void warn_unknown(std::string_view keyword) {
     // Once per keyword, and only a few keywords: a file of junk should not flood the terminal.
     constexpr std::size_t most_reported = 5;
-    if (warned_keywords_.size() > most_reported || !warned_keywords_.emplace(keyword).second) return;
+    if (warned_keywords_.size() > most_reported || !warned_keywords_.emplace(keyword).second)
+      return;
     if (warned_keywords_.size() > most_reported) {
       warn(where() + ": more unsupported statements; no further ones are reported");
       return;

@@ -55,27 +55,60 @@ std::vector<std::string_view> split(std::string_view text, char separator) {
 
 const std::vector<RuleInfo>& rule_table() {
   static const std::vector<RuleInfo> table = {
-      {"coverage", {"rakes", "pixel-centre"}, 0, 1,
+      {"coverage",
+       {"rakes", "pixel-centre"},
+       0,
+       1,
        "which pixels a triangle fills: the notes' rakes (3.3) or GL's pixel-centre sampling"},
-      {"interpolation", {"affine", "perspective"}, 0, 1,
+      {"interpolation",
+       {"affine", "perspective"},
+       0,
+       1,
        "attributes across a triangle: affine in screen space (3.3.1) or perspective-correct"},
-      {"near", {"cull", "clip"}, 0, 1,
+      {"near",
+       {"cull", "clip"},
+       0,
+       1,
        "a triangle with a vertex behind the camera: culled (3.5) or clipped"},
-      {"depth", {"inverse-z", "window-z24"}, 0, 1,
+      {"depth",
+       {"inverse-z", "window-z24"},
+       0,
+       1,
        "the depth test: 1/|z| as float, larger wins (3.4.1), or 24-bit window z"},
-      {"faces", {"all", "cull-back"}, 0, 0,
+      {"faces",
+       {"all", "cull-back"},
+       0,
+       0,
        "back-face culling: off or on, the same choice on every side"},
-      {"specular", {"reflected", "half-vector"}, 0, 1,
+      {"specular",
+       {"reflected", "half-vector"},
+       0,
+       1,
        "specular term: reflected ray (R.V)^n (5.3) or half vector (N.H)^n gated by N.L > 0"},
-      {"falloff", {"inverse-square", "gl"}, 0, 1,
+      {"falloff",
+       {"inverse-square", "gl"},
+       0,
+       1,
        "light falloff: S / (4 pi d^2) (5.1) or 1 / (kc + kl d + kq d^2)"},
-      {"ambient", {"floor", "add"}, 0, 1,
+      {"ambient",
+       {"floor", "add"},
+       0,
+       1,
        "ambient light (5.4): a floor max(I, a) or an added term"},
-      {"colour", {"clamp-truncate", "round-even"}, 0, 1,
+      {"colour",
+       {"clamp-truncate", "round-even"},
+       0,
+       1,
        "float to 8 bits: clamp per pixel and truncate, or clamp per vertex and round to even"},
-      {"texture", {"nearest", "gl-nearest", "gl-bilinear"}, 0, 1,
+      {"texture",
+       {"nearest", "gl-nearest", "gl-bilinear"},
+       0,
+       1,
        "texture lookup: nearest by floor(uv * size), or GL texel centres (nearest, bilinear)"},
-      {"lines", {"dda", "gl"}, 0, 1,
+      {"lines",
+       {"dda", "gl"},
+       0,
+       1,
        "wireframe lines: the DDA of 3.2 with max(2, |dx|, |dy|) steps, or GL's rasterisation"},
   };
   return table;
@@ -83,13 +116,15 @@ const std::vector<RuleInfo>& rule_table() {
 
 PipelineRules notes_rules() {
   PipelineRules rules;
-  for (std::size_t i = 0; i < rule_table().size(); ++i) set_rule_value(rules, i, rule_table()[i].notes_value);
+  for (std::size_t i = 0; i < rule_table().size(); ++i)
+    set_rule_value(rules, i, rule_table()[i].notes_value);
   return rules;
 }
 
 PipelineRules gl_rules() {
   PipelineRules rules;
-  for (std::size_t i = 0; i < rule_table().size(); ++i) set_rule_value(rules, i, rule_table()[i].gl_value);
+  for (std::size_t i = 0; i < rule_table().size(); ++i)
+    set_rule_value(rules, i, rule_table()[i].gl_value);
   return rules;
 }
 
@@ -135,7 +170,8 @@ RuleRequest resolve_rules(std::string_view spec, const RuleSupport& support,
     if (rule == table.size()) {
       std::vector<std::string_view> names;
       for (const auto& info : table) names.push_back(info.name);
-      throw InputError("--rules: unknown rule '" + std::string(name) + "'; rules are " + join(names));
+      throw InputError("--rules: unknown rule '" + std::string(name) + "'; rules are " +
+                       join(names));
     }
     const auto& values = table[rule].values;
     int index = 0;
@@ -164,10 +200,9 @@ RuleRequest resolve_rules(std::string_view spec, const RuleSupport& support,
     int fallback = 0;
     while (fallback < int(table[i].values.size()) && !support(i, fallback)) ++fallback;
     set_rule_value(request.rules, i, fallback);
-    request.kept.push_back(std::string(table[i].name) + "=" +
-                           std::string(table[i].values[fallback]) + " (" +
-                           std::string(renderer_name) + " cannot do " +
-                           std::string(table[i].values[wanted]) + ")");
+    request.kept.push_back(
+        std::string(table[i].name) + "=" + std::string(table[i].values[fallback]) + " (" +
+        std::string(renderer_name) + " cannot do " + std::string(table[i].values[wanted]) + ")");
   }
   return request;
 }

@@ -61,8 +61,8 @@ void set_rule_value(PipelineRules& rules, std::size_t rule, int value);
 using RuleSupport = std::function<bool(std::size_t rule, int value)>;
 
 struct RuleRequest {
-  PipelineRules rules;              // what the renderer will actually do
-  std::vector<std::string> kept;    // "coverage=rakes (cpu-raster cannot do pixel-centre)"
+  PipelineRules rules;            // what the renderer will actually do
+  std::vector<std::string> kept;  // "coverage=rakes (cpu-raster cannot do pixel-centre)"
 };
 
 // Parses `notes`, `gl`, or `RULE=VALUE,...` (optionally after a preset: `gl,faces=cull-back`).

@@ -31,9 +31,9 @@ struct Triangle {
 struct Mesh {
   std::string name;  // the file it came from, or a generated name
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> colours;  // per position when the OBJ gave `v x y z r g b`, else empty
-  std::vector<glm::vec2> uvs;      // OBJ `vt`: v points up, (0, 0) is the image's bottom left
-  std::vector<glm::vec3> normals;  // OBJ `vn`, as given (normalised when loaded)
+  std::vector<glm::vec3> colours;   // per position when the OBJ gave `v x y z r g b`, else empty
+  std::vector<glm::vec2> uvs;       // OBJ `vt`: v points up, (0, 0) is the image's bottom left
+  std::vector<glm::vec3> normals;   // OBJ `vn`, as given (normalised when loaded)
   std::vector<Triangle> triangles;  // polygons are triangulated as fans when loaded
   std::vector<std::array<int, 2>> lines;  // OBJ `l` polylines, split into segments
   std::vector<int> points;                // OBJ `p`
@@ -42,9 +42,9 @@ struct Mesh {
 // The subset of an MTL material that the notes' lighting uses (notes 5).
 struct Material {
   std::string name;
-  glm::vec3 diffuse{0.8f};  // Kd
+  glm::vec3 diffuse{0.8f};   // Kd
   glm::vec3 specular{0.0f};  // Ks
-  float shininess = 32.0f;  // Ns: the specular exponent of notes 5.3
+  float shininess = 32.0f;   // Ns: the specular exponent of notes 5.3
   int diffuse_texture = -1;  // map_Kd: index into Scene::textures
 };
 
@@ -82,7 +82,7 @@ struct RenderSettings {
   int width = 512;
   int height = 512;
   bool wireframe = false;  // stroke triangle edges (notes 3.2) instead of filling them
-  float ambient = 0.1f;  // notes 5.4: the ambient level, applied as the ambient rule says
+  float ambient = 0.1f;    // notes 5.4: the ambient level, applied as the ambient rule says
   glm::vec3 background{0.0f};
 };
 

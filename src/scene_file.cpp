@@ -93,7 +93,8 @@ glm::mat4 model_transform(const json& model, const Reader& read) {
 }
 
 void read_camera(const json& j, Scene& scene, const Reader& read) {
-  read.expect_keys(j, "camera", {"position", "look_at", "orientation", "focal_length", "plane_height"});
+  read.expect_keys(j, "camera",
+                   {"position", "look_at", "orientation", "focal_length", "plane_height"});
   Camera& camera = scene.camera;
   if (j.contains("position")) camera.position = read.vec3(j["position"], "camera.position");
   if (j.contains("look_at") && j.contains("orientation")) {
@@ -101,17 +102,21 @@ void read_camera(const json& j, Scene& scene, const Reader& read) {
   }
   if (j.contains("look_at")) {
     const glm::vec3 target = read.vec3(j["look_at"], "camera.look_at");
-    if (glm::length(target - camera.position) < 1e-6f) read.fail("camera.look_at equals camera.position");
+    if (glm::length(target - camera.position) < 1e-6f)
+      read.fail("camera.look_at equals camera.position");
     look_at(camera, target);
   } else if (j.contains("orientation")) {
     const json& o = j["orientation"];
-    if (!o.is_array() || o.size() != 3) read.fail("camera.orientation must be [r, u, f], three vectors");
-    camera.orientation = glm::mat3(read.vec3(o[0], "camera.orientation"),
-                                   read.vec3(o[1], "camera.orientation"),
-                                   read.vec3(o[2], "camera.orientation"));
+    if (!o.is_array() || o.size() != 3)
+      read.fail("camera.orientation must be [r, u, f], three vectors");
+    camera.orientation =
+        glm::mat3(read.vec3(o[0], "camera.orientation"), read.vec3(o[1], "camera.orientation"),
+                  read.vec3(o[2], "camera.orientation"));
   }
-  if (j.contains("focal_length")) camera.focal_length = read.number(j["focal_length"], "focal_length");
-  if (j.contains("plane_height")) camera.plane_height = read.number(j["plane_height"], "plane_height");
+  if (j.contains("focal_length"))
+    camera.focal_length = read.number(j["focal_length"], "focal_length");
+  if (j.contains("plane_height"))
+    camera.plane_height = read.number(j["plane_height"], "plane_height");
   if (!(camera.focal_length > 0)) read.fail("camera.focal_length must be positive");
   if (!(camera.plane_height > 0)) read.fail("camera.plane_height must be positive");
 }
@@ -159,10 +164,13 @@ Scene load_scene_file(const std::string& path) {
     const int line = 1 + int(std::count(text.begin(), text.begin() + end, '\n'));
     const std::string what = e.what();
     const auto reason = what.find(": ");
-    throw InputError(path, line, "not valid JSON: " + (reason == std::string::npos ? what : what.substr(reason + 2)));
+    throw InputError(
+        path, line,
+        "not valid JSON: " + (reason == std::string::npos ? what : what.substr(reason + 2)));
   }
-  read.expect_keys(j, "the scene", {"models", "camera", "lights", "shading", "ambient", "width",
-                                    "height", "background", "description"});
+  read.expect_keys(j, "the scene",
+                   {"models", "camera", "lights", "shading", "ambient", "width", "height",
+                    "background", "description"});
 
   Scene scene;
   const fs::path base = fs::path(path).parent_path();
@@ -178,7 +186,8 @@ Scene load_scene_file(const std::string& path) {
   }
 
   RenderSettings& settings = scene.settings;
-  if (j.contains("shading")) settings.shading = parse_shading(read.string(j["shading"], "shading"), read);
+  if (j.contains("shading"))
+    settings.shading = parse_shading(read.string(j["shading"], "shading"), read);
   if (j.contains("ambient")) settings.ambient = read.number(j["ambient"], "ambient");
   if (j.contains("background")) settings.background = read.vec3(j["background"], "background");
   if (j.contains("width")) settings.width = read.integer(j["width"], "width");
@@ -239,14 +248,16 @@ Scene load_scene(const std::string& spec) {
   }
   std::string names;
   for (const auto& name : builtin_scene_names()) names += (names.empty() ? "" : ", ") + name;
-  throw InputError(spec, 0, "not a scene: give a built-in name (" + names +
-                                "), a .json scene file or an .obj model");
+  throw InputError(
+      spec, 0,
+      "not a scene: give a built-in name (" + names + "), a .json scene file or an .obj model");
 }
 
 void fit_camera_to_bounds(Scene& scene) {
   const Bounds bounds = scene_stats(scene).bounds;
   const glm::vec3 centre = bounds.empty ? glm::vec3(0.0f) : bounds.centre();
-  const float radius = std::max(bounds.empty ? 1.0f : glm::length(bounds.max - bounds.min) * 0.5f, 1e-4f);
+  const float radius =
+      std::max(bounds.empty ? 1.0f : glm::length(bounds.max - bounds.min) * 0.5f, 1e-4f);
 
   // notes 3.4 puts the centre of projection f behind the camera's position; place that centre
   // where the bounding sphere just fits the vertical field of view, with 5% to spare.

@@ -18,8 +18,8 @@ struct Bounds {
 };
 
 struct SceneStats {
-  std::size_t vertices = 0;   // positions over all instanced meshes
-  std::size_t triangles = 0;  // after triangulation
+  std::size_t vertices = 0;              // positions over all instanced meshes
+  std::size_t triangles = 0;             // after triangulation
   std::size_t degenerate_triangles = 0;  // of zero area: no rasteriser draws them
   std::size_t lines = 0;
   std::size_t points = 0;

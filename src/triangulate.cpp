@@ -17,7 +17,8 @@ std::vector<glm::vec2> flatten(const std::vector<glm::vec3>& polygon) {
   glm::vec3 normal(0.0f);  // Newell's method: robust for non-planar and concave polygons
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     const glm::vec3 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
-    normal += glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+    normal +=
+        glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
   }
   const glm::vec3 size = glm::abs(normal);
   const int drop = size.x >= size.y && size.x >= size.z ? 0 : (size.y >= size.z ? 1 : 2);
@@ -37,7 +38,8 @@ bool is_convex(const std::vector<glm::vec2>& flat) {
 }
 
 bool inside_triangle(glm::vec2 p, glm::vec2 a, glm::vec2 b, glm::vec2 c) {
-  return cross2(b - a, p - a) >= 0.0f && cross2(c - b, p - b) >= 0.0f && cross2(a - c, p - c) >= 0.0f;
+  return cross2(b - a, p - a) >= 0.0f && cross2(c - b, p - b) >= 0.0f &&
+         cross2(a - c, p - c) >= 0.0f;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@ add_executable(pipediff_unit_tests
   # core
   unit/camera_test.cpp
   unit/colour_test.cpp
+  unit/normals_test.cpp
   unit/pipeline_rules_test.cpp
   unit/scene_file_test.cpp
   # loaders (images, PPM, OBJ, MTL)

@@ -58,15 +58,13 @@ struct WorldMesh {
 WorldMesh to_world(const Mesh& mesh, const glm::mat4& model_to_world, bool need_normals) {
   WorldMesh world;
   world.positions.reserve(mesh.positions.size());
-  for (glm::vec3 p : mesh.positions) world.positions.push_back(glm::vec3(model_to_world * glm::vec4(p, 1.0f)));
+  for (glm::vec3 p : mesh.positions)
+    world.positions.push_back(glm::vec3(model_to_world * glm::vec4(p, 1.0f)));
   if (!need_normals) return world;
   // Normals transform by the inverse transpose, so non-uniform scales keep them perpendicular.
   const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model_to_world)));
   for (glm::vec3 n : mesh.normals) world.normals.push_back(normal_matrix * n);
-  Mesh placed;
-  placed.positions = world.positions;
-  placed.triangles = mesh.triangles;
-  world.mean_normals = mean_vertex_normals(placed);
+  world.mean_normals = mean_vertex_normals(world.positions, mesh.triangles);
   return world;
 }
 
@@ -79,29 +77,36 @@ struct RasterContext {
   Frame& frame;
 };
 
-// The fragment stage: the colour of one pixel of a primitive with `material`.
-glm::vec3 shade_pixel(const RasterContext& context, const Material& material, const Varyings& v) {
+// How the pixels of one primitive get their colour.
+struct Surface {
+  const Material& material;
+  bool lit_per_pixel;  // Phong; otherwise the light was worked out at the vertices (or is 1)
+};
+
+// The fragment stage: the colour of one pixel of a surface.
+glm::vec3 shade_pixel(const RasterContext& context, const Surface& surface, const Varyings& v) {
+  const Material& material = surface.material;
   glm::vec3 base = v.base;
   if (material.diffuse_texture >= 0) {
     base *= sample_nearest(context.scene.textures[material.diffuse_texture].image, v.uv);
   }
-  if (context.request.shading == Shading::phong) {
+  if (surface.lit_per_pixel) {
     // notes 5.6: light each pixel with the interpolated normal.
     const LightTerms light = light_point(context.lighting, v.world, v.normal, material.shininess);
     return surface_colour(light, base, material.specular);
   }
-  return base * v.diffuse_light + material.specular * v.specular_light;
+  return surface_colour({v.diffuse_light, v.specular_light}, base, material.specular);
 }
 
 // The depth test of notes 3.4.1 (larger 1/|z| is nearer) and the write.
 void write_pixel(const RasterContext& context, int x, int y, std::uint32_t primitive,
-                 const Material& material, const Varyings& v) {
+                 const Surface& surface, const Varyings& v) {
   Frame& frame = context.frame;
   const std::size_t i = frame.index(x, y);
   if (!(v.inverse_depth > frame.depth[i])) return;
   frame.depth[i] = v.inverse_depth;
   frame.primitive[i] = primitive;
-  frame.colour[i] = to_rgba8_truncate(shade_pixel(context, material, v));
+  frame.colour[i] = to_rgba8_truncate(shade_pixel(context, surface, v));
 }
 
 const Material& material_of(const Scene& scene, int index) {
@@ -138,7 +143,8 @@ void draw_triangle(const RasterContext& context, const Mesh& mesh, const WorldMe
 
   // Counter-clockwise as the camera sees it is the front. Pixel y points down, so a front face
   // has a negative signed area in pixel space.
-  const glm::vec2 e1 = corners[1].pixel - corners[0].pixel, e2 = corners[2].pixel - corners[0].pixel;
+  const glm::vec2 e1 = corners[1].pixel - corners[0].pixel,
+                  e2 = corners[2].pixel - corners[0].pixel;
   const float pixel_area = e1.x * e2.y - e1.y * e2.x;
   if (context.request.rules.faces == Faces::cull_back && !(pixel_area < 0.0f)) return;
 
@@ -155,7 +161,8 @@ void draw_triangle(const RasterContext& context, const Mesh& mesh, const WorldMe
   } else {
     for (int k = 0; k < 3; ++k) {
       const Corner& corner = triangle.corners[k];
-      glm::vec3 n = corner.normal >= 0 ? world.normals[corner.normal] : world.mean_normals[corner.position];
+      glm::vec3 n =
+          corner.normal >= 0 ? world.normals[corner.normal] : world.mean_normals[corner.position];
       if (glm::dot(n, n) == 0.0f) n = face;  // a position no face voted for a normal
       corners[k].v.normal = n;
       if (shading == Shading::gouraud) {
@@ -168,8 +175,9 @@ void draw_triangle(const RasterContext& context, const Mesh& mesh, const WorldMe
   }
 
   const int width = context.frame.width, height = context.frame.height;
+  const Surface surface{material, shading == Shading::phong};
   auto plot = [&](int x, int y, const RasterVertex& r) {
-    write_pixel(context, x, y, primitive, material, r.v);
+    write_pixel(context, x, y, primitive, surface, r.v);
   };
   if (context.request.wireframe) {
     for (int k = 0; k < 3; ++k) draw_line(corners[k], corners[(k + 1) % 3], width, height, plot);
@@ -189,15 +197,15 @@ void draw_lines_and_points(const RasterContext& context, const Mesh& mesh, const
     out.v.diffuse_light = glm::vec3(1.0f);
     return true;
   };
-  RenderRequest flat_request = context.request;
-  flat_request.shading = Shading::flat;
-  const RasterContext flat{context.scene, flat_request, context.plane, context.lighting, context.frame};
+  const Surface unlit_surface{material, false};
   for (const auto& segment : mesh.lines) {
     RasterVertex a, b;
     const std::uint32_t id = primitive++;
-    if (!unlit(world.positions[segment[0]], segment[0], a) || !unlit(world.positions[segment[1]], segment[1], b)) continue;
+    if (!unlit(world.positions[segment[0]], segment[0], a) ||
+        !unlit(world.positions[segment[1]], segment[1], b))
+      continue;
     draw_line(a, b, width, height, [&](int x, int y, const RasterVertex& r) {
-      write_pixel(flat, x, y, id, material, r.v);
+      write_pixel(context, x, y, id, unlit_surface, r.v);
     });
   }
   for (int position : mesh.points) {
@@ -205,7 +213,8 @@ void draw_lines_and_points(const RasterContext& context, const Mesh& mesh, const
     const std::uint32_t id = primitive++;
     if (!unlit(world.positions[position], position, p)) continue;
     const long long x = round_to_pixel(p.pixel.x), y = round_to_pixel(p.pixel.y);
-    if (x >= 0 && x < width && y >= 0 && y < height) write_pixel(flat, int(x), int(y), id, material, p.v);
+    if (x >= 0 && x < width && y >= 0 && y < height)
+      write_pixel(context, int(x), int(y), id, unlit_surface, p.v);
   }
 }
 
@@ -228,18 +237,20 @@ Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
   lighting.specular = request.rules.specular;
   lighting.falloff = request.rules.falloff;
   lighting.ambient_rule = request.rules.ambient;
-  const RasterContext context{scene, request, image_plane(scene.camera, request.width, request.height),
-                              lighting, frame};
+  const RasterContext context{
+      scene, request, image_plane(scene.camera, request.width, request.height), lighting, frame};
 
   // Primitive ids: triangles of every instance in order first, then lines and points.
   std::uint32_t triangle_id = 0, other_id = 0;
-  for (const Instance& instance : scene.instances) other_id += scene.meshes[instance.mesh].triangles.size();
+  for (const Instance& instance : scene.instances)
+    other_id += scene.meshes[instance.mesh].triangles.size();
 
   const bool need_normals = request.shading != Shading::flat;
   for (const Instance& instance : scene.instances) {
     const Mesh& mesh = scene.meshes[instance.mesh];
     const WorldMesh world = to_world(mesh, instance.model_to_world, need_normals);
-    for (const Triangle& triangle : mesh.triangles) draw_triangle(context, mesh, world, triangle, triangle_id++);
+    for (const Triangle& triangle : mesh.triangles)
+      draw_triangle(context, mesh, world, triangle, triangle_id++);
     draw_lines_and_points(context, mesh, world, other_id);
   }
   return frame;

@@ -11,8 +11,9 @@
 namespace pipediff {
 
 Command add_info_command(CLI::App& app) {
-  CLI::App* command = app.add_subcommand("info", "Count the vertices, triangles, materials and "
-                                                 "textures of a model or scene, with its bounds");
+  CLI::App* command = app.add_subcommand("info",
+                                         "Count the vertices, triangles, materials and "
+                                         "textures of a model or scene, with its bounds");
   auto path = std::make_shared<std::string>();
   auto as_json = std::make_shared<bool>(false);
   command->add_option("model", *path, "model .obj, scene .json or built-in scene name")->required();
@@ -35,11 +36,12 @@ Command add_info_command(CLI::App& app) {
               };
               std::printf("%s\n", out.dump(2).c_str());
             } else {
-              std::printf("%s\n  vertices   %zu\n  triangles  %zu\n  lines      %zu\n"
-                          "  points     %zu\n  materials  %zu\n  textures   %zu\n"
-                          "  bounds     (%g, %g, %g) to (%g, %g, %g)\n",
-                          path->c_str(), s.vertices, s.triangles, s.lines, s.points, s.materials,
-                          s.textures, lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
+              std::printf(
+                  "%s\n  vertices   %zu\n  triangles  %zu\n  lines      %zu\n"
+                  "  points     %zu\n  materials  %zu\n  textures   %zu\n"
+                  "  bounds     (%g, %g, %g) to (%g, %g, %g)\n",
+                  path->c_str(), s.vertices, s.triangles, s.lines, s.points, s.materials,
+                  s.textures, lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
             }
             return 0;
           }};

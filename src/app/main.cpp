@@ -7,8 +7,9 @@
 #include "error.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"pipediff: render one scene through several graphics pipelines and measure, pixel "
-               "by pixel, where their images differ and why."};
+  CLI::App app{
+      "pipediff: render one scene through several graphics pipelines and measure, pixel "
+      "by pixel, where their images differ and why."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "pipediff 0.1");
   const pipediff::Command commands[] = {

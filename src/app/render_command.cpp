@@ -23,7 +23,8 @@ Command add_render_command(CLI::App& app) {
             const PreparedRender prepared = prepare_render(*options);
             const Frame frame = prepared.pipeline->render(prepared.scene, prepared.request);
             const double ms = std::chrono::duration<double, std::milli>(
-                                  std::chrono::steady_clock::now() - started).count();
+                                  std::chrono::steady_clock::now() - started)
+                                  .count();
             save_png(*output, frame.image());
             std::printf("wrote %s: %s, %s, %s, %dx%d in %.0f ms\n", output->c_str(),
                         options->scene.c_str(), prepared.pipeline->name.c_str(),

@@ -36,7 +36,8 @@ std::string rules_help() {
   std::string help = "notes, gl, or RULE=VALUE,... (after a preset: gl,faces=cull-back). Rules:";
   for (const RuleInfo& rule : rule_table()) {
     help += "\n  " + std::string(rule.name) + "=";
-    for (std::size_t v = 0; v < rule.values.size(); ++v) help += (v ? "|" : "") + std::string(rule.values[v]);
+    for (std::size_t v = 0; v < rule.values.size(); ++v)
+      help += (v ? "|" : "") + std::string(rule.values[v]);
   }
   return help;
 }
@@ -53,8 +54,9 @@ const char* shading_name(Shading shading) {
 }
 
 void add_render_options(CLI::App& command, RenderOptions& options) {
-  command.add_option("--scene", options.scene,
-                     "built-in name (cornell, cornell-textured, sphere), scene .json or model .obj")
+  command
+      .add_option("--scene", options.scene,
+                  "built-in name (cornell, cornell-textured, sphere), scene .json or model .obj")
       ->required();
   command.add_option("--pipeline", options.pipeline, "cpu-raster")->capture_default_str();
   command.add_option("--context", options.context, "GL context for GL pipelines: egl or osmesa")
@@ -72,8 +74,8 @@ PreparedRender prepare_render(const RenderOptions& options) {
   if (options.context != "egl" && options.context != "osmesa") {
     throw InputError("--context: unknown context '" + options.context + "'; use egl or osmesa");
   }
-  const RuleRequest rules = resolve_rules(options.rules, prepared.pipeline->supports,
-                                          prepared.pipeline->name);
+  const RuleRequest rules =
+      resolve_rules(options.rules, prepared.pipeline->supports, prepared.pipeline->name);
   prepared.scene = load_scene(options.scene);
 
   RenderRequest& request = prepared.request;
@@ -91,7 +93,8 @@ PreparedRender prepare_render(const RenderOptions& options) {
   SceneStats stats = scene_stats(prepared.scene);
   if (stats.triangles + stats.lines + stats.points == 0) {
     if (stats.vertices == 0) {
-      throw InputError(options.scene, 0, "has no vertices, faces, lines or points: nothing to render");
+      throw InputError(options.scene, 0,
+                       "has no vertices, faces, lines or points: nothing to render");
     }
     // A point cloud: its vertices are all there is to draw.
     for (Mesh& mesh : prepared.scene.meshes) {

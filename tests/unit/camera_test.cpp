@@ -12,7 +12,8 @@ namespace {
 
 void expect_near(const glm::mat3& a, const glm::mat3& b, float tolerance = 1e-5f) {
   for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) EXPECT_NEAR(a[c][r], b[c][r], tolerance) << "column " << c << " row " << r;
+    for (int r = 0; r < 3; ++r)
+      EXPECT_NEAR(a[c][r], b[c][r], tolerance) << "column " << c << " row " << r;
 }
 
 void expect_near(glm::vec3 a, glm::vec3 b, float tolerance = 1e-5f) {

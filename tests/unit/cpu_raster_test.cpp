@@ -83,8 +83,8 @@ TEST(CpuRaster, BackFaceCullingIsAChoice) {
   Scene scene = empty_scene();
   add_square(scene, -2.0f, 0.5f, {1, 1, 1});
   // Turned around (rotated 180 degrees about y, then pushed back to z = -2): now clockwise.
-  scene.instances[0].model_to_world =
-      glm::translate(glm::mat4(1.0f), {0, 0, -4}) * glm::rotate(glm::mat4(1.0f), glm::radians(180.0f), {0, 1, 0});
+  scene.instances[0].model_to_world = glm::translate(glm::mat4(1.0f), {0, 0, -4}) *
+                                      glm::rotate(glm::mat4(1.0f), glm::radians(180.0f), {0, 1, 0});
   RenderRequest r = request();
   EXPECT_NE(render_cpu_raster(scene, r).primitive[32 * 64 + 32], Frame::no_primitive);
   r.rules.faces = Faces::cull_back;

@@ -20,11 +20,13 @@ void expect_matches_golden(Shading shading, const std::string& name) {
   ASSERT_EQ(rendered.width, golden.width);
   ASSERT_EQ(rendered.height, golden.height);
   std::size_t differing = 0;
-  for (std::size_t i = 0; i < golden.pixels.size(); ++i) differing += !(golden.pixels[i] == rendered.pixels[i]);
+  for (std::size_t i = 0; i < golden.pixels.size(); ++i)
+    differing += !(golden.pixels[i] == rendered.pixels[i]);
   if (differing) {
     const std::string actual = ::testing::TempDir() + "actual-" + name;
     save_png(actual, rendered);
-    ADD_FAILURE() << differing << " pixels differ from images/" << name << "; the render is in " << actual;
+    ADD_FAILURE() << differing << " pixels differ from images/" << name << "; the render is in "
+                  << actual;
   }
 }
 

@@ -18,7 +18,8 @@ struct OneLight {
   std::vector<Light> lights;
   LightingModel model;
   OneLight(glm::vec3 position, float distance_for_unit, glm::vec3 eye) {
-    lights.push_back({position, glm::vec3(1.0f), 4.0f * pi * distance_for_unit * distance_for_unit});
+    lights.push_back(
+        {position, glm::vec3(1.0f), 4.0f * pi * distance_for_unit * distance_for_unit});
     model.lights = &lights;
     model.eye = eye;
     model.ambient = 0.1f;
@@ -33,7 +34,8 @@ TEST(Lighting, ReflectionVectorByHandAndAgainstGlm) {
   EXPECT_FLOAT_EQ(r.x, 1.0f);
   EXPECT_FLOAT_EQ(r.y, 1.0f);
   EXPECT_FLOAT_EQ(r.z, 0.0f);
-  const glm::vec3 i = glm::normalize(glm::vec3(0.3f, -0.8f, 0.2f)), n = glm::normalize(glm::vec3(0.1f, 1, -0.2f));
+  const glm::vec3 i = glm::normalize(glm::vec3(0.3f, -0.8f, 0.2f)),
+                  n = glm::normalize(glm::vec3(0.1f, 1, -0.2f));
   const glm::vec3 expected = glm::reflect(i, n);
   const glm::vec3 got = reflect_ray(i, n);
   EXPECT_NEAR(got.x, expected.x, 1e-6f);

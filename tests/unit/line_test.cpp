@@ -13,11 +13,16 @@ namespace {
 struct Point {
   glm::vec2 pixel;
 };
-Point lerp(const Point& a, const Point& b, float t) { return {pipediff::lerp(a.pixel, b.pixel, t)}; }
+Point lerp(const Point& a, const Point& b, float t) {
+  return {pipediff::lerp(a.pixel, b.pixel, t)};
+}
 
-std::vector<std::pair<int, int>> plotted(glm::vec2 a, glm::vec2 b, int width = 100, int height = 100) {
+std::vector<std::pair<int, int>> plotted(glm::vec2 a, glm::vec2 b, int width = 100,
+                                         int height = 100) {
   std::vector<std::pair<int, int>> pixels;
-  draw_line(Point{a}, Point{b}, width, height, [&](int x, int y, const Point&) { pixels.push_back({x, y}); });
+  draw_line(Point{a}, Point{b}, width, height, [&](int x, int y, const Point&) {
+    pixels.push_back({x, y});
+  });
   return pixels;
 }
 
@@ -66,7 +71,8 @@ TEST(Line, ClippedStepsMatchWalkingEveryStep) {
   std::vector<std::pair<int, int>> expected;
   for (long long i = 1; i <= s; ++i) {
     const float t = float(i - 1) / float(s - 1);
-    const long long x = std::llround(a.x + t * (b.x - a.x)), y = std::llround(a.y + t * (b.y - a.y));
+    const long long x = std::llround(a.x + t * (b.x - a.x)),
+                    y = std::llround(a.y + t * (b.y - a.y));
     if (x >= 0 && x < 100 && y >= 0 && y < 100) expected.push_back({int(x), int(y)});
   }
   EXPECT_EQ(plotted(a, b), expected);

@@ -5,10 +5,10 @@
 // concave faces, and it cuts box_longline.obj's face of 936 corners short).
 #include <gtest/gtest.h>
 
+#include <tiny_obj_loader.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <tiny_obj_loader.h>
 
 #include "error.h"
 #include "obj_loader.h"

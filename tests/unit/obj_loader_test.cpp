@@ -14,6 +14,7 @@
 
 #include "error.h"
 #include "obj_loader.h"
+#include "temp_dir.h"
 #include "warnings.h"
 
 namespace pipediff {
@@ -23,26 +24,6 @@ namespace fs = std::filesystem;
 
 const std::string assimp_obj = "/usr/share/assimp/models/OBJ/";
 const std::string test_data = PIPEDIFF_TEST_DATA;
-
-class TempDir {
- public:
-  TempDir() {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("pipediff_obj_test_" + std::to_string(::getpid()) + "_" + test->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  std::string str() const { return path_.string(); }
-
- private:
-  fs::path path_;
-};
 
 void write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);

@@ -25,8 +25,9 @@ Point lerp(const Point& a, const Point& b, float t) {
 using Coverage = std::map<std::pair<int, int>, int>;  // (x, y) -> times filled
 
 void fill(Coverage& coverage, glm::vec2 a, glm::vec2 b, glm::vec2 c, int size = 64) {
-  fill_triangle_rakes(Point{a}, Point{b}, Point{c}, size, size,
-                      [&](int x, int y, const Point&) { ++coverage[{x, y}]; });
+  fill_triangle_rakes(Point{a}, Point{b}, Point{c}, size, size, [&](int x, int y, const Point&) {
+    ++coverage[{x, y}];
+  });
 }
 
 }  // namespace
@@ -84,8 +85,8 @@ TEST(Rakes, CoveredPixelsFollowTheArea) {
   std::mt19937 random(7);
   std::uniform_real_distribution<float> coordinate(2.0f, 60.0f);
   for (int trial = 0; trial < 200; ++trial) {
-    const glm::vec2 a{coordinate(random), coordinate(random)}, b{coordinate(random), coordinate(random)},
-        c{coordinate(random), coordinate(random)};
+    const glm::vec2 a{coordinate(random), coordinate(random)},
+        b{coordinate(random), coordinate(random)}, c{coordinate(random), coordinate(random)};
     Coverage coverage;
     fill(coverage, a, b, c);
     const float area = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)) / 2.0f;

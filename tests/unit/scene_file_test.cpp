@@ -98,22 +98,27 @@ TEST(SceneFile, TransformsScaleRotateThenTranslate) {
 
 TEST(SceneFile, BadScenesNameTheFileAndTheProblem) {
   EXPECT_NE(error_of("no-such-scene").find("not a scene"), std::string::npos);
-  const std::string broken = write_temp("broken.json", "{\n  \"models\": [\n    {\"file\": }\n]}\n");
+  const std::string broken =
+      write_temp("broken.json", "{\n  \"models\": [\n    {\"file\": }\n]}\n");
   const std::string message = error_of(broken);
   EXPECT_NE(message.find("broken.json"), std::string::npos) << message;
   EXPECT_NE(message.find("broken.json:3:"), std::string::npos) << message;
-  const std::string missing = write_temp("missing_model.json", R"({"models": [{"file": "nowhere.obj"}]})");
+  const std::string missing =
+      write_temp("missing_model.json", R"({"models": [{"file": "nowhere.obj"}]})");
   EXPECT_NE(error_of(missing).find("nowhere.obj"), std::string::npos) << error_of(missing);
-  const std::string huge = write_temp("huge.json", R"({"models": [{"file": "point.obj"}], "width": 100000})");
+  const std::string huge =
+      write_temp("huge.json", R"({"models": [{"file": "point.obj"}], "width": 100000})");
   EXPECT_NE(error_of(huge).find("out of range"), std::string::npos) << error_of(huge);
-  const std::string shading = write_temp("shading.json", R"({"models": [{"file": "point.obj"}], "shading": "toon"})");
+  const std::string shading =
+      write_temp("shading.json", R"({"models": [{"file": "point.obj"}], "shading": "toon"})");
   EXPECT_NE(error_of(shading).find("unknown shading 'toon'"), std::string::npos);
   EXPECT_NE(error_of(::testing::TempDir() + "/").find("not a scene"), std::string::npos);
 }
 
 TEST(SceneFile, UnknownKeysAreReported) {
   write_temp("point.obj", "v 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n");
-  const std::string json = write_temp("typo.json", R"({"models": [{"file": "point.obj"}], "lihgts": []})");
+  const std::string json =
+      write_temp("typo.json", R"({"models": [{"file": "point.obj"}], "lihgts": []})");
   WarningCapture warnings;
   load_scene(json);
   ASSERT_EQ(warnings.messages.size(), 1u);

@@ -42,7 +42,8 @@ TEST(Triangulate, AQuadIsAFanAroundItsFirstCorner) {
 
 TEST(Triangulate, AnLShapeIsCutWithoutCoveringItsNotch) {
   // An L of area 3 (a 2 x 2 square less a unit square), in the y-z plane, wound either way.
-  std::vector<glm::vec3> l_shape = {{0, 0, 0}, {0, 2, 0}, {0, 2, 1}, {0, 1, 1}, {0, 1, 2}, {0, 0, 2}};
+  std::vector<glm::vec3> l_shape = {{0, 0, 0}, {0, 2, 0}, {0, 2, 1},
+                                    {0, 1, 1}, {0, 1, 2}, {0, 0, 2}};
   for (int pass = 0; pass < 2; ++pass) {
     const auto t = triangulate_polygon(l_shape);
     EXPECT_EQ(t.size(), 4u);
@@ -61,7 +62,8 @@ TEST(Triangulate, TheConcavePolygonOfAssimpTestModels) {
   ASSERT_EQ(mesh.triangles.size(), 64u);
   float area = 0.0f;
   for (const Triangle& t : mesh.triangles) {
-    const glm::vec3 a = mesh.positions[t.corners[0].position], b = mesh.positions[t.corners[1].position],
+    const glm::vec3 a = mesh.positions[t.corners[0].position],
+                    b = mesh.positions[t.corners[1].position],
                     c = mesh.positions[t.corners[2].position];
     area += glm::length(glm::cross(b - a, c - a)) / 2.0f;
   }
