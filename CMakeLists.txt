@@ -52,6 +52,41 @@ add_library(pipediff_reference STATIC
 target_include_directories(pipediff_reference PUBLIC reference)
 target_link_libraries(pipediff_reference PUBLIC pipediff_core Threads::Threads)
 
+# gl: the OpenGL pipelines. Links core only; never sees reference. GL entry points come from
+# each context's getProcAddress, so neither libGL nor libOSMesa is linked (libOSMesa is opened
+# at run time); libEGL exports no gl* names.
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+set(PIPEDIFF_SHADERS
+  ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/lighting.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/lighting_probe.vert
+  ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/raster.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/raster.vert
+)
+string(REPLACE ";" "|" PIPEDIFF_SHADER_LIST "${PIPEDIFF_SHADERS}")  # one shell word
+set(PIPEDIFF_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/generated/shader_sources.cpp)
+add_custom_command(
+  OUTPUT ${PIPEDIFF_EMBEDDED_SHADERS}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PIPEDIFF_EMBEDDED_SHADERS} -DINPUTS=${PIPEDIFF_SHADER_LIST}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/gl/embed_shaders.cmake
+  DEPENDS ${PIPEDIFF_SHADERS} ${CMAKE_CURRENT_SOURCE_DIR}/gl/embed_shaders.cmake
+  COMMENT "Embedding GLSL sources"
+  VERBATIM)
+add_library(pipediff_gl STATIC
+  gl/platform/egl_context.cpp
+  gl/platform/framebuffer.cpp
+  gl/platform/gl_context.cpp
+  gl/platform/gl_functions.cpp
+  gl/platform/osmesa_context.cpp
+  gl/scene_geometry.cpp
+  gl/shader/gl_shader.cpp
+  gl/shader/program.cpp
+  ${PIPEDIFF_EMBEDDED_SHADERS}
+)
+target_include_directories(pipediff_gl PUBLIC gl)
+# Prototypes for decltype in gl_functions.h, whichever header includes GL/gl.h first.
+target_compile_definitions(pipediff_gl PUBLIC GL_GLEXT_PROTOTYPES)
+target_link_libraries(pipediff_gl PUBLIC pipediff_core PRIVATE PkgConfig::EGL ${CMAKE_DL_LIBS})
+
 # The command-line tool.
 add_executable(pipediff
   src/app/main.cpp
@@ -60,7 +95,7 @@ add_executable(pipediff
   src/app/render_command.cpp
   src/app/render_options.cpp
 )
-target_link_libraries(pipediff PRIVATE pipediff_reference CLI11::CLI11)
+target_link_libraries(pipediff PRIVATE pipediff_reference pipediff_gl CLI11::CLI11)
 
 include(CTest)
 if(BUILD_TESTING)

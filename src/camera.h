@@ -34,6 +34,11 @@ glm::vec3 world_to_camera(const Camera& camera, glm::vec3 world);
 glm::mat4 camera_to_world_matrix(const Camera& camera);
 glm::mat4 world_to_camera_matrix(const Camera& camera);
 
+// notes 3.5: a point at or behind the camera (z >= 0; the camera looks down -z) has no
+// sensible projection. Under the notes' rule a triangle with such a vertex is dropped; every
+// pipeline makes that decision with this one test.
+inline bool behind_camera(glm::vec3 camera_space) { return camera_space.z >= 0.0f; }
+
 // notes 3.4: the image plane's scale in pixels per world unit for an image `height` pixels tall.
 float pixels_per_unit(const Camera& camera, int height);
 

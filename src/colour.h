@@ -12,6 +12,7 @@ struct Rgba8 {
   std::uint8_t r = 0, g = 0, b = 0, a = 255;
   friend bool operator==(const Rgba8&, const Rgba8&) = default;
 };
+static_assert(sizeof(Rgba8) == 4, "pixels are read and written as packed RGBA bytes");
 
 // notes 1.2.1: c = (a << 24) + (r << 16) + (g << 8) + b
 constexpr std::uint32_t pack_argb(Rgba8 c) {

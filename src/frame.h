@@ -5,12 +5,20 @@
 
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "colour.h"
 #include "image.h"
 
 namespace pipediff {
+
+// What drew a frame: for GL pipelines the platform and the GL strings; for CPU ones the
+// renderer's name only.
+struct DeviceInfo {
+  std::string platform;  // "cpu", "egl surfaceless", "egl device", "osmesa"
+  std::string vendor, renderer, version;
+};
 
 struct Frame {
   static constexpr std::uint32_t no_primitive = std::numeric_limits<std::uint32_t>::max();
@@ -20,6 +28,7 @@ struct Frame {
   std::vector<Rgba8> colour;
   std::vector<float> depth;
   std::vector<std::uint32_t> primitive;
+  DeviceInfo device;
 
   Frame() = default;
   Frame(int w, int h, Rgba8 background, float far_depth)

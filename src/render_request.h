@@ -2,6 +2,8 @@
 // settings are the defaults; the command line overrides them.
 #pragma once
 
+#include <string>
+
 #include "pipeline_rules.h"
 #include "scene.h"
 
@@ -13,6 +15,7 @@ struct RenderRequest {
   int height = 512;
   bool wireframe = false;
   PipelineRules rules;
+  std::string context = "egl";  // GL pipelines: egl or osmesa
 };
 
 inline RenderRequest request_from_scene(const Scene& scene) {

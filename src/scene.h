@@ -59,12 +59,21 @@ struct Instance {
   glm::mat4 model_to_world{1.0f};
 };
 
-// A point light; its intensity falls off with distance (notes 5.1).
+// A point light; its intensity falls off with distance: S / (4 pi d^2) under the notes (5.1),
+// 1 / (kc + kl d + kq d^2) under GL's rule. Scene files that give no attenuation get
+// gl_attenuation_for(strength): the same inverse square far away, but finite at the light.
 struct Light {
   glm::vec3 position{0.0f};
   glm::vec3 colour{1.0f};
   float strength = 1.0f;
+  glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // kc, kl, kq
 };
+
+// kc = 1, kl = 0, kq = 4 pi / S.
+inline glm::vec3 gl_attenuation_for(float strength) {
+  constexpr float four_pi = 4.0f * 3.14159265358979f;
+  return {1.0f, 0.0f, strength > 0.0f ? four_pi / strength : 0.0f};
+}
 
 // notes 2.2: position and orientation C = [r u f] (columns: right, up, forward where forward
 // points from the scene into the camera). notes 3.4: the image plane; see camera.h.

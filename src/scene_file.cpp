@@ -124,13 +124,21 @@ void read_camera(const json& j, Scene& scene, const Reader& read) {
 void read_lights(const json& j, Scene& scene, const Reader& read) {
   if (!j.is_array()) read.fail("'lights' must be an array");
   for (const json& l : j) {
-    read.expect_keys(l, "lights[]", {"position", "colour", "strength"});
+    read.expect_keys(l, "lights[]", {"position", "colour", "strength", "attenuation"});
     Light light;
     if (!l.contains("position")) read.fail("every light needs a 'position'");
     light.position = read.vec3(l["position"], "light.position");
     if (l.contains("colour")) light.colour = read.vec3(l["colour"], "light.colour");
     if (l.contains("strength")) light.strength = read.number(l["strength"], "light.strength");
     if (light.strength < 0) read.fail("light.strength must not be negative");
+    light.attenuation = gl_attenuation_for(light.strength);
+    if (l.contains("attenuation")) {
+      light.attenuation = read.vec3(l["attenuation"], "light.attenuation");
+      const glm::vec3 k = light.attenuation;
+      if (k.x < 0 || k.y < 0 || k.z < 0 || k.x + k.y + k.z <= 0) {
+        read.fail("light.attenuation [kc, kl, kq] must be non-negative and not all zero");
+      }
+    }
     scene.lights.push_back(light);
   }
 }
@@ -280,6 +288,7 @@ void add_default_light(Scene& scene) {
   light.position = camera.position + up * (0.5f * distance);
   const float d = glm::length(light.position - centre);
   light.strength = 4.0f * pi * d * d;  // notes 5.1: S / (4 pi d^2) = 1 at the centre
+  light.attenuation = gl_attenuation_for(light.strength);
   scene.lights.push_back(light);
 }
 

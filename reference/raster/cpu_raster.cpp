@@ -223,7 +223,7 @@ void draw_lines_and_points(const RasterContext& context, const Mesh& mesh, const
 bool cpu_raster_supports(std::size_t rule, int value) {
   const auto& name = rule_table()[rule].name;
   // Rules with both values implemented; the rest follow the notes only (for now).
-  if (name == "faces" || name == "ambient" || name == "specular") return true;
+  if (name == "faces" || name == "ambient" || name == "specular" || name == "falloff") return true;
   return value == rule_table()[rule].notes_value;
 }
 

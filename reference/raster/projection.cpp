@@ -21,6 +21,4 @@ glm::vec2 project_to_pixel(glm::vec3 p, const ImagePlane& plane) {
 
 float inverse_depth(glm::vec3 p) { return 1.0f / std::abs(p.z); }
 
-bool behind_camera(glm::vec3 p) { return p.z >= 0.0f; }
-
 }  // namespace pipediff

@@ -6,6 +6,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "camera.h"
 #include "scene.h"
 
 namespace pipediff {
@@ -25,8 +26,5 @@ glm::vec2 project_to_pixel(glm::vec3 camera_space, const ImagePlane& plane);
 // notes 3.4.1: depth is 1 / |z|; larger is nearer, 0 is infinitely far.
 float inverse_depth(glm::vec3 camera_space);
 
-// notes 3.5: a point at or behind the camera (z >= 0; the camera looks down -z) has no
-// sensible projection. The notes' culling drops any triangle with such a vertex.
-bool behind_camera(glm::vec3 camera_space);
 
 }  // namespace pipediff

@@ -11,8 +11,13 @@ namespace {
 
 constexpr float pi = 3.14159265358979f;
 
-// notes 5.1: inverse square, scaled by the light's strength over the sphere's area.
-float proximity(const Light& light, float distance) {
+// notes 5.1: inverse square, scaled by the light's strength over the sphere's area; or GL's
+// 1 / (kc + kl d + kq d^2).
+float proximity(const Light& light, float distance, Falloff falloff) {
+  if (falloff == Falloff::gl_attenuation) {
+    const glm::vec3 k = light.attenuation;
+    return 1.0f / (k.x + k.y * distance + k.z * distance * distance);
+  }
   return light.strength / (4.0f * pi * distance * distance);
 }
 
@@ -32,7 +37,7 @@ LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3
     const float distance = glm::length(to_light);
     if (!(distance > 0.0f)) continue;  // a light inside the surface lights nothing
     const glm::vec3 l = to_light / distance;
-    const float falloff = proximity(light, distance);
+    const float falloff = proximity(light, distance, model.falloff);
     const float n_dot_l = glm::dot(n, l);
 
     // notes 5.2: angle of incidence; none through the surface.

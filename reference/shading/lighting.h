@@ -2,6 +2,7 @@
 // gl/shaders/lighting.glsl). For each point light, with L the unit vector to the light, d its
 // distance, N the unit normal and V the unit vector to the camera:
 //   proximity  P = S / (4 pi d^2)                       (5.1, falloff=inverse-square)
+//          or  P = 1 / (kc + kl d + kq d^2)             (falloff=gl)
 //   incidence  D = max(0, N.L)                          (5.2)
 //   specular   R = I - 2 (I.N) N with I = -L,  max(0, R.V)^n   (5.3, specular=reflected)
 //          or  H = normalize(L + V),  max(0, N.H)^n, only where N.L > 0  (specular=half-vector)

@@ -1,8 +1,9 @@
-// The table of pipelines. GL pipelines join it when the GL half of pipediff is built.
+// The table of pipelines, by the names of DESIGN.md.
 #include "pipelines.h"
 
 #include "error.h"
 #include "raster/cpu_raster.h"
+#include "shader/gl_shader.h"
 
 namespace pipediff {
 
@@ -10,6 +11,8 @@ const std::vector<Pipeline>& pipelines() {
   static const std::vector<Pipeline> table = {
       {"cpu-raster", "the notes' rasteriser (sections 2, 3, 5)", cpu_raster_supports,
        [](Shading) { return true; }, render_cpu_raster},
+      {"gl-shader", "OpenGL 3.3 core, GLSL: the notes' projection, Gouraud and Phong",
+       gl_shader_supports, [](Shading) { return true; }, render_gl_shader},
   };
   return table;
 }

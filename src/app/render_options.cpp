@@ -81,6 +81,7 @@ PreparedRender prepare_render(const RenderOptions& options) {
   RenderRequest& request = prepared.request;
   request = request_from_scene(prepared.scene);
   request.rules = rules.rules;
+  request.context = options.context;
   prepared.kept_rules = rules.kept;
   if (!options.shading.empty()) request.shading = parse_shading(options.shading);
   if (!options.size.empty()) parse_size(options.size, request.width, request.height);

@@ -52,6 +52,19 @@ TEST(Lighting, ProximityFallsWithTheSquareOfDistance) {
   EXPECT_NEAR(light_point(near.model, {0, 0, 0}, {0, 1, 0}, 10).diffuse.x, 0.25f, 1e-5f);
 }
 
+TEST(Lighting, GlAttenuationByHand) {
+  // 1 / (kc + kl d + kq d^2) with (1, 0.5, 0.25) at d = 2: 1 / (1 + 1 + 1) = 1/3.
+  OneLight one({0, 2, 0}, 2.0f, {0, 5, 0});
+  one.model.ambient = 0.0f;
+  one.model.falloff = Falloff::gl_attenuation;
+  one.lights[0].attenuation = {1.0f, 0.5f, 0.25f};
+  EXPECT_NEAR(light_point(one.model, {0, 0, 0}, {0, 1, 0}, 10).diffuse.x, 1.0f / 3.0f, 1e-6f);
+  // The default for strength S, kq = 4 pi / S, gives 1 / (1 + 4 pi d^2 / S): 1/2 where the
+  // notes' S / (4 pi d^2) gives 1.
+  one.lights[0].attenuation = gl_attenuation_for(one.lights[0].strength);
+  EXPECT_NEAR(light_point(one.model, {0, 0, 0}, {0, 1, 0}, 10).diffuse.x, 0.5f, 1e-6f);
+}
+
 TEST(Lighting, AngleOfIncidenceIsTheCosine) {
   // notes 5.2: light 60 degrees from the normal at unit distance: cos 60 = 0.5.
   OneLight one({std::sin(pi / 3), std::cos(pi / 3), 0}, 1.0f, {0, 5, 0});

@@ -1,0 +1,55 @@
+// The scene as OpenGL draws it: every triangle as three corners in world space, in scene order,
+// in runs that share a material. The near-plane rule `cull` drops a triangle with a vertex behind
+// the camera here, by the same test cpu-raster uses (camera.h, notes 3.5).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "pipeline_rules.h"
+#include "scene.h"
+
+namespace pipediff {
+
+struct GlVertex {
+  glm::vec3 position{0.0f};     // world space
+  glm::vec3 normal{0.0f};       // the corner's normal (`vn`, else the mean of notes 5.5)
+  glm::vec3 face_normal{0.0f};  // flat shading
+  glm::vec3 centroid{0.0f};     // flat shading lights the face here, as cpu-raster does
+  glm::vec2 uv{0.0f};
+  glm::vec3 base{1.0f};         // Kd times the vertex colour
+  std::uint32_t primitive = 0;  // the triangle's scene-wide index
+};
+
+struct MaterialRun {
+  int material = -1;
+  int first_triangle = 0;
+  int triangle_count = 0;
+};
+
+struct SceneGeometry {
+  std::vector<GlVertex> vertices;  // three per triangle
+  std::vector<MaterialRun> runs;
+  // The range of camera-space distance -z over the vertices in front of the camera.
+  float nearest = 1.0f, farthest = 2.0f;
+};
+
+SceneGeometry build_scene_geometry(const Scene& scene, NearPlane near_plane);
+
+// The notes' projection (3.4) as clip coordinates: for camera-space (x, y, z),
+//   w = f - z (f + |z| in front of the camera), clip x = 2 k x / W + w / W,
+//   clip y = 2 k y / H - w / H with k = f * pixels_per_unit,
+// which puts the notes' pixel coordinate (an integer at a pixel's centre) on GL's pixel
+// centre (half-integers). Depth: clip z = a z + b maps distance `nearest` to window z 1 and
+// `farthest` to 0, so that greater is nearer, ordering like 1/|z|.
+struct ClipMapping {
+  float focal_length, k;
+  glm::vec2 viewport;
+  float depth_a, depth_b;
+};
+ClipMapping clip_mapping(const Scene& scene, const SceneGeometry& geometry, int width, int height);
+
+}  // namespace pipediff

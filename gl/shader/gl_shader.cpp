@@ -1,0 +1,159 @@
+// gl-shader: upload the scene's triangles, draw them per material, read the frame back.
+#include "shader/gl_shader.h"
+
+#include <cstddef>
+#include <map>
+
+#include "colour.h"
+#include "platform/framebuffer.h"
+#include "platform/gl_context.h"
+#include "scene_geometry.h"
+#include "shader/program.h"
+#include "shader/shader_sources.h"
+
+namespace pipediff {
+namespace {
+
+// GL objects of one render, released together.
+struct Uploads {
+  const GlFunctions& gl;
+  GLuint vertex_array = 0, vertex_buffer = 0;
+  std::map<int, GLuint> textures;  // scene texture index -> GL texture
+  ~Uploads() {
+    for (auto& [index, texture] : textures) gl.DeleteTextures(1, &texture);
+    gl.DeleteBuffers(1, &vertex_buffer);
+    gl.DeleteVertexArrays(1, &vertex_array);
+  }
+};
+
+void upload_vertices(Uploads& up, const SceneGeometry& geometry) {
+  const GlFunctions& gl = up.gl;
+  gl.GenVertexArrays(1, &up.vertex_array);
+  gl.BindVertexArray(up.vertex_array);
+  gl.GenBuffers(1, &up.vertex_buffer);
+  gl.BindBuffer(GL_ARRAY_BUFFER, up.vertex_buffer);
+  gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(geometry.vertices.size() * sizeof(GlVertex)),
+                geometry.vertices.data(), GL_STATIC_DRAW);
+  struct Attribute {
+    GLint size;
+    std::size_t offset;
+  };
+  const Attribute attributes[] = {
+      {3, offsetof(GlVertex, position)},    {3, offsetof(GlVertex, normal)},
+      {3, offsetof(GlVertex, face_normal)}, {3, offsetof(GlVertex, centroid)},
+      {2, offsetof(GlVertex, uv)},          {3, offsetof(GlVertex, base)}};
+  for (GLuint i = 0; i < 6; ++i) {
+    gl.EnableVertexAttribArray(i);
+    gl.VertexAttribPointer(i, attributes[i].size, GL_FLOAT, GL_FALSE, sizeof(GlVertex),
+                           reinterpret_cast<const void*>(attributes[i].offset));
+  }
+  gl.EnableVertexAttribArray(6);
+  gl.VertexAttribIPointer(6, 1, GL_UNSIGNED_INT, sizeof(GlVertex),
+                          reinterpret_cast<const void*>(offsetof(GlVertex, primitive)));
+  check_gl(gl, "glBufferData (vertices)");
+}
+
+// Textures go up with their top row first, so t = 1 - v; they repeat, as the CPU side's do.
+GLuint texture_of(Uploads& up, const Scene& scene, int index, TextureFilter filter) {
+  const auto found = up.textures.find(index);
+  if (found != up.textures.end()) return found->second;
+  const GlFunctions& gl = up.gl;
+  const Image& image = scene.textures[index].image;
+  GLuint texture = 0;
+  gl.GenTextures(1, &texture);
+  gl.BindTexture(GL_TEXTURE_2D, texture);
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                image.pixels.data());
+  const GLint mode = filter == TextureFilter::gl_bilinear ? GL_LINEAR : GL_NEAREST;
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mode);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mode);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  check_gl(gl, "glTexImage2D");
+  up.textures[index] = texture;
+  return texture;
+}
+
+}  // namespace
+
+bool gl_shader_supports(std::size_t rule, int value) {
+  const std::string_view name = rule_table()[rule].name;
+  // GL decides coverage, depth and line rasterisation itself; everything else is a choice.
+  if (name == "coverage" || name == "depth" || name == "lines") {
+    return value == rule_table()[rule].gl_value;
+  }
+  return true;
+}
+
+Frame render_gl_shader(const Scene& scene, const RenderRequest& request) {
+  const auto context = create_gl_context(request.context, GlProfile::core_33);
+  const GlFunctions& gl = context->gl();
+  const PipelineRules& rules = request.rules;
+  const SceneGeometry geometry = build_scene_geometry(scene, rules.near_plane);
+  const ClipMapping clip = clip_mapping(scene, geometry, request.width, request.height);
+
+  const Framebuffer target(gl, request.width, request.height, GL_RGBA8UI, true);
+  Uploads uploads{gl};
+  if (!geometry.vertices.empty()) upload_vertices(uploads, geometry);
+
+  const std::string defines =
+      std::string("#define INTERP ") +
+      (rules.interpolation == Interpolation::affine ? "noperspective" : "smooth");
+  const Program program(
+      gl, shader_sources::raster_vert, shader_sources::raster_frag, defines,
+      {"position", "normal", "face_normal", "face_centre", "uv", "base", "primitive_id"});
+  program.use();
+  program.set_lighting(scene, rules);
+  program.set("camera_position", scene.camera.position);
+  gl.UniformMatrix3fv(program.uniform("orientation"), 1, GL_FALSE, &scene.camera.orientation[0][0]);
+  program.set("focal_length", clip.focal_length);
+  program.set("pixel_scale", clip.k);
+  program.set("viewport", clip.viewport);
+  program.set("depth_ab", glm::vec2(clip.depth_a, clip.depth_b));
+  program.set("shading", int(request.shading));
+  program.set("clamp_per_vertex", rules.colour_out == ColourOut::clamp_round_even ? 1 : 0);
+  program.set("colour_rule", rules.colour_out == ColourOut::clamp_round_even ? 1 : 0);
+  program.set("texture_rule", int(rules.texture));
+  program.set("diffuse_texture", 0);
+  check_gl(gl, "glUniform");
+
+  const Rgba8 bg = to_rgba8_truncate(scene.settings.background);
+  const GLuint clear_colour[4] = {bg.r, bg.g, bg.b, 255};
+  const GLuint clear_id[4] = {Frame::no_primitive, 0, 0, 0};
+  gl.ClearBufferuiv(GL_COLOR, 0, clear_colour);
+  gl.ClearBufferuiv(GL_COLOR, 1, clear_id);
+  gl.ClearDepth(0.0);  // greater is nearer: start infinitely far
+  gl.Clear(GL_DEPTH_BUFFER_BIT);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_GREATER);
+  if (rules.faces == Faces::cull_back) gl.Enable(GL_CULL_FACE);  // counter-clockwise is front
+  gl.PolygonMode(GL_FRONT_AND_BACK, request.wireframe ? GL_LINE : GL_FILL);
+  check_gl(gl, "clearing and state");
+
+  for (const MaterialRun& run : geometry.runs) {
+    const Material& material =
+        run.material >= 0 ? scene.materials[run.material] : default_material();
+    program.set("shininess", material.shininess);
+    program.set("material_specular", material.specular);
+    const bool textured = material.diffuse_texture >= 0;
+    program.set("has_texture", textured ? 1 : 0);
+    if (textured)
+      gl.BindTexture(GL_TEXTURE_2D,
+                     texture_of(uploads, scene, material.diffuse_texture, rules.texture));
+    gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
+  }
+  check_gl(gl, "glDrawArrays");
+
+  Frame frame;
+  frame.width = request.width;
+  frame.height = request.height;
+  frame.colour = target.read_colour();
+  frame.primitive = target.read_primitive_ids();
+  frame.depth = target.read_depth();
+  const GlInfo& info = context->info();
+  frame.device = {info.platform, info.vendor, info.renderer, info.version};
+  return frame;
+}
+
+}  // namespace pipediff

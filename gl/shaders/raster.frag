@@ -1,0 +1,49 @@
+// gl-shader's fragment stage: texturing, Phong lighting (notes 5.6), the colour rule, and the
+// scene-wide primitive id. The id arrives as a flat vertex attribute rather than through
+// gl_PrimitiveID: Mesa 22.3's softpipe draws nothing when a fragment shader reads that.
+INTERP in vec3 v_world;
+INTERP in vec3 v_normal;
+INTERP in vec2 v_uv;
+INTERP in vec3 v_base;
+INTERP in vec3 v_primary;
+INTERP in vec3 v_secondary;
+
+uniform int shading;
+uniform float shininess;
+uniform vec3 material_specular;
+uniform int clamp_per_vertex;
+uniform int has_texture;
+uniform int texture_rule;  // 0 the notes' floor(uv * size), 1 GL nearest, 2 GL bilinear
+uniform sampler2D diffuse_texture;  // uploaded top row first: t = 1 - v
+uniform int colour_rule;   // 0 clamp and truncate, 1 clamp and round to nearest even
+flat in uint v_primitive;
+
+layout(location = 0) out uvec4 colour;
+layout(location = 1) out uint primitive;
+
+vec3 texel() {
+  if (has_texture == 0) return vec3(1.0);
+  if (texture_rule == 0) {
+    ivec2 size = textureSize(diffuse_texture, 0);
+    vec2 wrapped = fract(v_uv);
+    ivec2 xy = min(ivec2(vec2(wrapped.x, 1.0 - wrapped.y) * vec2(size)), size - 1);
+    return texelFetch(diffuse_texture, xy, 0).rgb;
+  }
+  return texture(diffuse_texture, vec2(v_uv.x, 1.0 - v_uv.y)).rgb;
+}
+
+void main() {
+  vec3 base = v_base * texel();
+  vec3 lit;
+  if (shading == 2) {
+    LightTerms light = light_point(v_world, v_normal, shininess);
+    lit = base * light.diffuse + material_specular * light.specular;
+  } else if (clamp_per_vertex == 1) {
+    lit = texel() * v_primary + v_secondary;
+  } else {
+    lit = base * v_primary + material_specular * v_secondary;
+  }
+  vec3 scaled = clamp(lit, 0.0, 1.0) * 255.0;
+  colour = uvec4(colour_rule == 0 ? uvec3(scaled) : uvec3(roundEven(scaled)), 255u);
+  primitive = v_primitive;
+}

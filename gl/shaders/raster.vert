@@ -1,0 +1,53 @@
+// gl-shader's vertex stage: the notes' camera (2.3) and projection (3.4), and the lighting of
+// flat and Gouraud shading. INTERP is `noperspective` (affine, as the notes' rakes) or `smooth`.
+in vec3 position;
+in vec3 normal;
+in vec3 face_normal;
+in vec3 face_centre;
+in vec2 uv;
+in vec3 base;
+in uint primitive_id;  // the triangle's scene-wide index
+
+uniform vec3 camera_position;
+uniform mat3 orientation;  // C = [r u f]
+uniform float focal_length;
+uniform float pixel_scale;  // f times pixels per unit
+uniform vec2 viewport;
+uniform vec2 depth_ab;
+uniform int shading;  // 0 flat, 1 Gouraud, 2 Phong
+uniform float shininess;
+uniform vec3 material_specular;
+uniform int clamp_per_vertex;  // colour rule round-even: GL clamps lit colours per vertex
+
+INTERP out vec3 v_world;
+INTERP out vec3 v_normal;
+INTERP out vec2 v_uv;
+INTERP out vec3 v_base;
+INTERP out vec3 v_primary;    // flat and Gouraud: diffuse light (or base * it, clamped)
+INTERP out vec3 v_secondary;  // flat and Gouraud: specular light (or Ks * it, clamped)
+flat out uint v_primitive;
+
+void main() {
+  vec3 c = (position - camera_position) * orientation;  // notes 2.3: (p - position) C
+  float w = focal_length - c.z;                          // notes 3.4: f + |z| in front
+  gl_Position = vec4(2.0 * pixel_scale * c.x / viewport.x + w / viewport.x,
+                     2.0 * pixel_scale * c.y / viewport.y - w / viewport.y,
+                     depth_ab.x * c.z + depth_ab.y, w);
+  v_world = position;
+  v_normal = normal;
+  v_uv = uv;
+  v_base = base;
+  v_primitive = primitive_id;
+  v_primary = vec3(0.0);
+  v_secondary = vec3(0.0);
+  if (shading != 2) {
+    LightTerms light = shading == 0 ? light_point(face_centre, face_normal, shininess)
+                                    : light_point(position, normal, shininess);  // notes 5.5
+    v_primary = light.diffuse;
+    v_secondary = light.specular;
+    if (clamp_per_vertex == 1) {
+      v_primary = clamp(base * light.diffuse, 0.0, 1.0);
+      v_secondary = clamp(material_specular * light.specular, 0.0, 1.0);
+    }
+  }
+}
