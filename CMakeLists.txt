@@ -72,6 +72,7 @@ add_custom_command(
   COMMENT "Embedding GLSL sources"
   VERBATIM)
 add_library(pipediff_gl STATIC
+  gl/fixed/gl_fixed.cpp
   gl/platform/egl_context.cpp
   gl/platform/framebuffer.cpp
   gl/platform/gl_context.cpp

@@ -22,9 +22,12 @@ add_executable(pipediff_unit_tests
   unit/rakes_test.cpp
   unit/lighting_test.cpp
   unit/cpu_raster_test.cpp
+  # OpenGL (Mesa's llvmpipe here), against the CPU side
+  unit/gl_pipelines_test.cpp
+  unit/lighting_glsl_test.cpp
   unit/golden_test.cpp
 )
-target_link_libraries(pipediff_unit_tests PRIVATE pipediff_reference GTest::gtest GTest::gtest_main
+target_link_libraries(pipediff_unit_tests PRIVATE pipediff_reference pipediff_gl GTest::gtest GTest::gtest_main
   tinyobjloader::tinyobjloader)
 target_compile_definitions(pipediff_unit_tests PRIVATE
   PIPEDIFF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -32,7 +35,7 @@ target_compile_definitions(pipediff_unit_tests PRIVATE
 gtest_discover_tests(pipediff_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Command-line tests: real models from Debian's assimp-testmodels and our own hostile inputs.
-foreach(group help builtin models invalid hostile)
+foreach(group help builtin models invalid hostile gl)
   add_test(NAME cli.${group}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:pipediff> ${group})
 endforeach()

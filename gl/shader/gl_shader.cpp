@@ -97,11 +97,8 @@ Frame render_gl_shader(const Scene& scene, const RenderRequest& request) {
   Uploads uploads{gl};
   if (!geometry.vertices.empty()) upload_vertices(uploads, geometry);
 
-  const std::string defines =
-      std::string("#define INTERP ") +
-      (rules.interpolation == Interpolation::affine ? "noperspective" : "smooth");
   const Program program(
-      gl, shader_sources::raster_vert, shader_sources::raster_frag, defines,
+      gl, shader_sources::raster_vert, shader_sources::raster_frag, "",
       {"position", "normal", "face_normal", "face_centre", "uv", "base", "primitive_id"});
   program.use();
   program.set_lighting(scene, rules);
@@ -112,6 +109,7 @@ Frame render_gl_shader(const Scene& scene, const RenderRequest& request) {
   program.set("viewport", clip.viewport);
   program.set("depth_ab", glm::vec2(clip.depth_a, clip.depth_b));
   program.set("shading", int(request.shading));
+  program.set("affine", rules.interpolation == Interpolation::affine ? 1 : 0);
   program.set("clamp_per_vertex", rules.colour_out == ColourOut::clamp_round_even ? 1 : 0);
   program.set("colour_rule", rules.colour_out == ColourOut::clamp_round_even ? 1 : 0);
   program.set("texture_rule", int(rules.texture));

@@ -1,6 +1,6 @@
 // gl-shader: OpenGL 3.3 core with GLSL (gl/shaders). The vertex stage is the notes' camera and
 // projection; flat and Gouraud light in the vertex stage, Phong in the fragment stage, with
-// every lighting rule; affine or perspective interpolation; ids from gl_PrimitiveID.
+// every lighting rule; affine or perspective interpolation; scene-wide primitive ids.
 #pragma once
 
 #include <cstddef>

@@ -1,12 +1,14 @@
 // gl-shader's fragment stage: texturing, Phong lighting (notes 5.6), the colour rule, and the
 // scene-wide primitive id. The id arrives as a flat vertex attribute rather than through
 // gl_PrimitiveID: Mesa 22.3's softpipe draws nothing when a fragment shader reads that.
-INTERP in vec3 v_world;
-INTERP in vec3 v_normal;
-INTERP in vec2 v_uv;
-INTERP in vec3 v_base;
-INTERP in vec3 v_primary;
-INTERP in vec3 v_secondary;
+// Each varying arrives times v_weight (see raster.vert); divide it out first.
+in vec3 v_world;
+in vec3 v_normal;
+in vec2 v_uv;
+in vec3 v_base;
+in vec3 v_primary;
+in vec3 v_secondary;
+in float v_weight;
 
 uniform int shading;
 uniform float shininess;
@@ -21,27 +23,31 @@ flat in uint v_primitive;
 layout(location = 0) out uvec4 colour;
 layout(location = 1) out uint primitive;
 
+vec2 uv;
+
 vec3 texel() {
   if (has_texture == 0) return vec3(1.0);
   if (texture_rule == 0) {
     ivec2 size = textureSize(diffuse_texture, 0);
-    vec2 wrapped = fract(v_uv);
+    vec2 wrapped = fract(uv);
     ivec2 xy = min(ivec2(vec2(wrapped.x, 1.0 - wrapped.y) * vec2(size)), size - 1);
     return texelFetch(diffuse_texture, xy, 0).rgb;
   }
-  return texture(diffuse_texture, vec2(v_uv.x, 1.0 - v_uv.y)).rgb;
+  return texture(diffuse_texture, vec2(uv.x, 1.0 - uv.y)).rgb;
 }
 
 void main() {
-  vec3 base = v_base * texel();
+  uv = v_uv / v_weight;
+  vec3 primary = v_primary / v_weight, secondary = v_secondary / v_weight;
+  vec3 base = v_base / v_weight * texel();
   vec3 lit;
   if (shading == 2) {
-    LightTerms light = light_point(v_world, v_normal, shininess);
+    LightTerms light = light_point(v_world / v_weight, v_normal / v_weight, shininess);
     lit = base * light.diffuse + material_specular * light.specular;
   } else if (clamp_per_vertex == 1) {
-    lit = texel() * v_primary + v_secondary;
+    lit = texel() * primary + secondary;
   } else {
-    lit = base * v_primary + material_specular * v_secondary;
+    lit = base * primary + material_specular * secondary;
   }
   vec3 scaled = clamp(lit, 0.0, 1.0) * 255.0;
   colour = uvec4(colour_rule == 0 ? uvec3(scaled) : uvec3(roundEven(scaled)), 255u);

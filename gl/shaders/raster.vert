@@ -1,5 +1,9 @@
 // gl-shader's vertex stage: the notes' camera (2.3) and projection (3.4), and the lighting of
-// flat and Gouraud shading. INTERP is `noperspective` (affine, as the notes' rakes) or `smooth`.
+// flat and Gouraud shading.
+// Affine interpolation (the notes' rakes) without `noperspective`: each varying goes out times
+// w together with w itself, both interpolated perspective-correctly; their ratio in the
+// fragment stage is linear in screen space. (Mesa 22.3's clipper, in llvmpipe and softpipe
+// alike, garbles `noperspective` varyings of triangles it clips: measured on sphere's floor.)
 in vec3 position;
 in vec3 normal;
 in vec3 face_normal;
@@ -18,14 +22,16 @@ uniform int shading;  // 0 flat, 1 Gouraud, 2 Phong
 uniform float shininess;
 uniform vec3 material_specular;
 uniform int clamp_per_vertex;  // colour rule round-even: GL clamps lit colours per vertex
+uniform int affine;            // interpolation rule: 1 affine, 0 perspective-correct
 
-INTERP out vec3 v_world;
-INTERP out vec3 v_normal;
-INTERP out vec2 v_uv;
-INTERP out vec3 v_base;
-INTERP out vec3 v_primary;    // flat and Gouraud: diffuse light (or base * it, clamped)
-INTERP out vec3 v_secondary;  // flat and Gouraud: specular light (or Ks * it, clamped)
+out vec3 v_world;
+out vec3 v_normal;
+out vec2 v_uv;
+out vec3 v_base;
+out vec3 v_primary;    // flat and Gouraud: diffuse light (or base * it, clamped)
+out vec3 v_secondary;  // flat and Gouraud: specular light (or Ks * it, clamped)
 flat out uint v_primitive;
+out float v_weight;  // w for affine interpolation, else 1
 
 void main() {
   vec3 c = (position - camera_position) * orientation;  // notes 2.3: (p - position) C
@@ -33,21 +39,23 @@ void main() {
   gl_Position = vec4(2.0 * pixel_scale * c.x / viewport.x + w / viewport.x,
                      2.0 * pixel_scale * c.y / viewport.y - w / viewport.y,
                      depth_ab.x * c.z + depth_ab.y, w);
-  v_world = position;
-  v_normal = normal;
-  v_uv = uv;
-  v_base = base;
-  v_primitive = primitive_id;
-  v_primary = vec3(0.0);
-  v_secondary = vec3(0.0);
+  vec3 primary = vec3(0.0), secondary = vec3(0.0);
   if (shading != 2) {
     LightTerms light = shading == 0 ? light_point(face_centre, face_normal, shininess)
                                     : light_point(position, normal, shininess);  // notes 5.5
-    v_primary = light.diffuse;
-    v_secondary = light.specular;
+    primary = light.diffuse;
+    secondary = light.specular;
     if (clamp_per_vertex == 1) {
-      v_primary = clamp(base * light.diffuse, 0.0, 1.0);
-      v_secondary = clamp(material_specular * light.specular, 0.0, 1.0);
+      primary = clamp(base * light.diffuse, 0.0, 1.0);
+      secondary = clamp(material_specular * light.specular, 0.0, 1.0);
     }
   }
+  v_weight = affine == 1 ? w : 1.0;
+  v_world = position * v_weight;
+  v_normal = normal * v_weight;
+  v_uv = uv * v_weight;
+  v_base = base * v_weight;
+  v_primary = primary * v_weight;
+  v_secondary = secondary * v_weight;
+  v_primitive = primitive_id;
 }

@@ -2,6 +2,7 @@
 #include "pipelines.h"
 
 #include "error.h"
+#include "fixed/gl_fixed.h"
 #include "raster/cpu_raster.h"
 #include "shader/gl_shader.h"
 
@@ -10,9 +11,13 @@ namespace pipediff {
 const std::vector<Pipeline>& pipelines() {
   static const std::vector<Pipeline> table = {
       {"cpu-raster", "the notes' rasteriser (sections 2, 3, 5)", cpu_raster_supports,
-       [](Shading) { return true; }, render_cpu_raster},
+       [](Shading) { return true; }, "", render_cpu_raster},
       {"gl-shader", "OpenGL 3.3 core, GLSL: the notes' projection, Gouraud and Phong",
-       gl_shader_supports, [](Shading) { return true; }, render_gl_shader},
+       gl_shader_supports, [](Shading) { return true; }, "", render_gl_shader},
+      {"gl-fixed", "OpenGL 2.1 fixed function: glLight, glMaterial, glShadeModel",
+       gl_fixed_supports, gl_fixed_can_shade,
+       "fixed-function GL lights vertices, not pixels: use --shading gouraud or gl-shader",
+       render_gl_fixed},
   };
   return table;
 }

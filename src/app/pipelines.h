@@ -17,6 +17,7 @@ struct Pipeline {
   std::string description;
   RuleSupport supports;
   std::function<bool(Shading)> can_shade;
+  std::string shading_limit;  // why, when can_shade refuses a mode
   std::function<Frame(const Scene&, const RenderRequest&)> render;
 };
 

@@ -25,6 +25,11 @@ Command add_render_command(CLI::App& app) {
             const double ms = std::chrono::duration<double, std::milli>(
                                   std::chrono::steady_clock::now() - started)
                                   .count();
+            if (options->verbose && !frame.device.renderer.empty()) {
+              std::fprintf(stderr, "gl %s: %s | %s | %s\n", frame.device.platform.c_str(),
+                           frame.device.vendor.c_str(), frame.device.renderer.c_str(),
+                           frame.device.version.c_str());
+            }
             save_png(*output, frame.image());
             std::printf("wrote %s: %s, %s, %s, %dx%d in %.0f ms\n", output->c_str(),
                         options->scene.c_str(), prepared.pipeline->name.c_str(),

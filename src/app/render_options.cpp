@@ -88,7 +88,7 @@ PreparedRender prepare_render(const RenderOptions& options) {
   request.wireframe = request.wireframe || options.wireframe;
   if (!prepared.pipeline->can_shade(request.shading)) {
     throw InputError(prepared.pipeline->name + " cannot do " + shading_name(request.shading) +
-                     " shading");
+                     " shading; " + prepared.pipeline->shading_limit);
   }
 
   SceneStats stats = scene_stats(prepared.scene);

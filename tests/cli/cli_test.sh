@@ -164,6 +164,36 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
       fi
     done
     ;;
+  gl)
+    # Every GL pipeline, context and shading mode it honours, under llvmpipe and softpipe.
+    for driver in llvmpipe softpipe; do
+      for context in egl osmesa; do
+        for pipeline in gl-shader gl-fixed; do
+          for shading in flat gouraud phong; do
+            [ "$pipeline" = gl-fixed ] && [ "$shading" = phong ] && continue
+            GALLIUM_DRIVER=$driver run render --scene cornell --pipeline "$pipeline" --context "$context" \
+              --shading "$shading" --verbose -o "$work/$pipeline-$context-$shading.png"
+            if [ "$rc" -eq 0 ] && ! grep -q "renderer\|$driver" "$work/err"; then
+              fail "$driver $pipeline $context: --verbose does not name $driver: $(grep '^gl' "$work/err")"
+              continue
+            fi
+            expect_picture "$driver $pipeline --context $context $shading" "$work/$pipeline-$context-$shading.png"
+          done
+        done
+      done
+    done
+    expect_error "gl-fixed refuses Phong" "cannot do phong shading; fixed-function GL lights vertices" render --scene cornell --pipeline gl-fixed --shading phong -o "$work/x.png"
+    expect_error "gl-fixed refuses the reflected ray" "specular=reflected" render --scene cornell --pipeline gl-fixed --rules specular=reflected -o "$work/x.png"
+    expect_error "gl-fixed refuses the ambient floor" "ambient=floor" render --scene cornell --pipeline gl-fixed --rules ambient=floor -o "$work/x.png"
+    PIPEDIFF_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8 expect_error "libOSMesa unloadable" "try --context egl" \
+      render --scene cornell --pipeline gl-shader --context osmesa -o "$work/x.png"
+    # No EGL driver at all: glvnd given no vendor library.
+    __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json expect_error "no EGL driver" "try --context osmesa" \
+      render --scene cornell --pipeline gl-shader --context egl -o "$work/x.png"
+    __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json PIPEDIFF_OSMESA_LIBRARY=/nonexistent run \
+      render --scene cornell --pipeline cpu-raster -o "$work/cpu.png"
+    expect_picture "cpu-raster works without any GL" "$work/cpu.png"
+    ;;
   *)
     echo "unknown group $group"
     exit 2

@@ -1,0 +1,230 @@
+// gl-fixed: matrices, lights and materials, two passes (colour, then ids).
+#include "fixed/gl_fixed.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <map>
+
+#include "camera.h"
+#include "error.h"
+#include "platform/framebuffer.h"
+#include "platform/gl_context.h"
+#include "scene_geometry.h"
+
+namespace pipediff {
+namespace {
+
+constexpr float four_pi = 4.0f * 3.14159265358979f;
+constexpr float max_gl_shininess = 128.0f;  // GL 2.1's limit on GL_SHININESS
+
+// The clip mapping of scene_geometry.h written as the matrix GL multiplies camera space by.
+glm::mat4 projection_matrix(const ClipMapping& c) {
+  const float w = c.viewport.x, h = c.viewport.y, f = c.focal_length;
+  glm::mat4 p(0.0f);  // [column][row]
+  p[0][0] = 2.0f * c.k / w;
+  p[2][0] = -1.0f / w;
+  p[3][0] = f / w;  // clip x = 2k x / W + (f - z) / W
+  p[1][1] = 2.0f * c.k / h;
+  p[2][1] = 1.0f / h;
+  p[3][1] = -f / h;  // clip y = 2k y / H - (f - z) / H
+  p[2][2] = c.depth_a;
+  p[3][2] = c.depth_b;
+  p[2][3] = -1.0f;
+  p[3][3] = f;  // w = f - z
+  return p;
+}
+
+void set_lights(const GlFunctions& gl, const Scene& scene, const PipelineRules& rules) {
+  GLint max_lights = 8;
+  gl.GetIntegerv(GL_MAX_LIGHTS, &max_lights);
+  if (int(scene.lights.size()) > max_lights) {
+    throw InputError("the scene has " + std::to_string(scene.lights.size()) +
+                     " lights; fixed-function GL here has " + std::to_string(max_lights));
+  }
+  const float a = scene.settings.ambient;
+  const GLfloat model_ambient[4] = {a, a, a, 1.0f};
+  gl.LightModelfv(GL_LIGHT_MODEL_AMBIENT, model_ambient);
+  gl.LightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);  // V towards the eye, as the notes
+  gl.LightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);  // after texturing
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& light = scene.lights[i];
+    const GLenum id = GLenum(GL_LIGHT0 + i);
+    const GLfloat position[4] = {light.position.x, light.position.y, light.position.z, 1.0f};
+    const GLfloat colour[4] = {light.colour.r, light.colour.g, light.colour.b, 1.0f};
+    const GLfloat none[4] = {0, 0, 0, 1};
+    gl.Lightfv(id, GL_POSITION, position);  // world space: the modelview is the camera's
+    gl.Lightfv(id, GL_DIFFUSE, colour);
+    gl.Lightfv(id, GL_SPECULAR, colour);
+    gl.Lightfv(id, GL_AMBIENT, none);
+    // notes 5.1's S / (4 pi d^2) is GL attenuation with kc = kl = 0 and kq = 4 pi / S.
+    const glm::vec3 k =
+        rules.falloff == Falloff::gl_attenuation
+            ? light.attenuation
+            : glm::vec3(0.0f, 0.0f, light.strength > 0 ? four_pi / light.strength : 1e30f);
+    gl.Lightf(id, GL_CONSTANT_ATTENUATION, k.x);
+    gl.Lightf(id, GL_LINEAR_ATTENUATION, k.y);
+    gl.Lightf(id, GL_QUADRATIC_ATTENUATION, k.z);
+    gl.Enable(id);
+  }
+  check_gl(gl, "glLight");
+}
+
+// Client-side arrays straight from the shared vertex list.
+void set_arrays(const GlFunctions& gl, const std::vector<GlVertex>& v, bool face_normals) {
+  const GLsizei stride = sizeof(GlVertex);
+  gl.EnableClientState(GL_VERTEX_ARRAY);
+  gl.VertexPointer(3, GL_FLOAT, stride, &v[0].position);
+  gl.EnableClientState(GL_NORMAL_ARRAY);
+  gl.NormalPointer(GL_FLOAT, stride, face_normals ? &v[0].face_normal : &v[0].normal);
+  gl.EnableClientState(GL_COLOR_ARRAY);
+  gl.ColorPointer(3, GL_FLOAT, stride, &v[0].base);
+  gl.EnableClientState(GL_TEXTURE_COORD_ARRAY);
+  gl.TexCoordPointer(2, GL_FLOAT, stride, &v[0].uv);
+}
+
+class Textures {
+ public:
+  Textures(const GlFunctions& gl, const Scene& scene, TextureFilter filter)
+      : gl_(gl), scene_(scene), filter_(filter) {}
+  ~Textures() {
+    for (auto& [index, texture] : textures_) gl_.DeleteTextures(1, &texture);
+  }
+  // Uploaded top row first, so t = 1 - v (the texture matrix flips v).
+  void bind(int index) {
+    auto [it, added] = textures_.try_emplace(index, 0);
+    gl_.BindTexture(GL_TEXTURE_2D, it->second);
+    if (!added) return;
+    gl_.GenTextures(1, &it->second);
+    gl_.BindTexture(GL_TEXTURE_2D, it->second);
+    const Image& image = scene_.textures[index].image;
+    gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA,
+                   GL_UNSIGNED_BYTE, image.pixels.data());
+    const GLint mode = filter_ == TextureFilter::gl_bilinear ? GL_LINEAR : GL_NEAREST;
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mode);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mode);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    check_gl(gl_, "glTexImage2D");
+  }
+
+ private:
+  const GlFunctions& gl_;
+  const Scene& scene_;
+  TextureFilter filter_;
+  std::map<int, GLuint> textures_;
+};
+
+void clear(const GlFunctions& gl, glm::vec3 colour) {
+  gl.ClearColor(colour.r, colour.g, colour.b, 1.0f);
+  gl.ClearDepth(0.0);  // greater is nearer: start infinitely far
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+}  // namespace
+
+bool gl_fixed_supports(std::size_t rule, int value) {
+  const RuleInfo& info = rule_table()[rule];
+  // Either value: the culling choices, and falloff (the notes' is a special case of GL's).
+  // Nearest texturing is the same lookup both ways; bilinear is GL's alone.
+  if (info.name == "faces" || info.name == "near" || info.name == "falloff" ||
+      info.name == "texture") {
+    return true;
+  }
+  return value == info.gl_value;
+}
+
+bool gl_fixed_can_shade(Shading shading) { return shading != Shading::phong; }
+
+Frame render_gl_fixed(const Scene& scene, const RenderRequest& request) {
+  if (!gl_fixed_can_shade(request.shading)) {
+    throw InputError("gl-fixed cannot do Phong shading: fixed-function GL lights vertices only");
+  }
+  const auto context = create_gl_context(request.context, GlProfile::compatibility_21);
+  const GlFunctions& gl = context->gl();
+  const PipelineRules& rules = request.rules;
+  const SceneGeometry geometry = build_scene_geometry(scene, rules.near_plane);
+  const ClipMapping clip = clip_mapping(scene, geometry, request.width, request.height);
+  const Framebuffer target(gl, request.width, request.height, GL_RGBA8, false);
+
+  gl.MatrixMode(GL_PROJECTION);
+  const glm::mat4 projection = projection_matrix(clip);
+  gl.LoadMatrixf(&projection[0][0]);
+  gl.MatrixMode(GL_TEXTURE);
+  const GLfloat flip_v[16] = {1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1, 0, 0, 1, 0, 1};  // t = 1 - v
+  gl.LoadMatrixf(flip_v);
+  gl.MatrixMode(GL_MODELVIEW);
+  const glm::mat4 view = world_to_camera_matrix(scene.camera);  // notes 2.3 and 2.4
+  gl.LoadMatrixf(&view[0][0]);
+  check_gl(gl, "glLoadMatrixf");
+
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_GREATER);
+  gl.Disable(GL_DITHER);
+  if (rules.faces == Faces::cull_back) gl.Enable(GL_CULL_FACE);
+  gl.PolygonMode(GL_FRONT_AND_BACK, request.wireframe ? GL_LINE : GL_FILL);
+  const bool flat = request.shading == Shading::flat;
+  gl.ShadeModel(flat ? GL_FLAT : GL_SMOOTH);
+
+  // Pass 1: the picture.
+  clear(gl, scene.settings.background);
+  gl.Enable(GL_LIGHTING);
+  gl.Enable(GL_NORMALIZE);
+  set_lights(gl, scene, rules);
+  gl.Enable(GL_COLOR_MATERIAL);  // the vertex colour (Kd times `v` colour) is the material's
+  gl.ColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  Textures textures(gl, scene, rules.texture);
+  if (!geometry.vertices.empty()) set_arrays(gl, geometry.vertices, flat);
+  for (const MaterialRun& run : geometry.runs) {
+    const Material& m = run.material >= 0 ? scene.materials[run.material] : default_material();
+    const GLfloat specular[4] = {m.specular.r, m.specular.g, m.specular.b, 1.0f};
+    gl.Materialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
+    gl.Materialf(GL_FRONT_AND_BACK, GL_SHININESS, std::min(m.shininess, max_gl_shininess));
+    if (m.diffuse_texture >= 0) {
+      gl.Enable(GL_TEXTURE_2D);
+      textures.bind(m.diffuse_texture);
+    } else {
+      gl.Disable(GL_TEXTURE_2D);
+    }
+    gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
+  }
+  check_gl(gl, "glDrawArrays (colour pass)");
+  Frame frame;
+  frame.width = request.width;
+  frame.height = request.height;
+  frame.colour = target.read_colour();
+  frame.depth = target.read_depth();
+
+  // Pass 2: each triangle in a colour that encodes its id + 1 (0 is the background).
+  std::vector<Rgba8> id_colours(geometry.vertices.size());
+  for (std::size_t i = 0; i < id_colours.size(); ++i) {
+    const std::uint32_t c = geometry.vertices[i].primitive + 1;
+    id_colours[i] = {std::uint8_t(c), std::uint8_t(c >> 8), std::uint8_t(c >> 16),
+                     std::uint8_t(c >> 24)};
+  }
+  clear(gl, glm::vec3(0.0f));
+  gl.ClearColor(0, 0, 0, 0);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+  gl.Disable(GL_LIGHTING);
+  gl.Disable(GL_TEXTURE_2D);
+  gl.ShadeModel(GL_FLAT);
+  if (!geometry.vertices.empty())
+    gl.ColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Rgba8), id_colours.data());
+  for (const MaterialRun& run : geometry.runs) {
+    gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
+  }
+  check_gl(gl, "glDrawArrays (id pass)");
+  const std::vector<Rgba8> ids = target.read_colour();
+  frame.primitive.resize(ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const std::uint32_t c = std::uint32_t(ids[i].r) | std::uint32_t(ids[i].g) << 8 |
+                            std::uint32_t(ids[i].b) << 16 | std::uint32_t(ids[i].a) << 24;
+    frame.primitive[i] = c == 0 ? Frame::no_primitive : c - 1;
+  }
+  const GlInfo& info = context->info();
+  frame.device = {info.platform, info.vendor, info.renderer, info.version};
+  return frame;
+}
+
+}  // namespace pipediff
