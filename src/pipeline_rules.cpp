@@ -31,6 +31,7 @@ void with_rule(Rules& r, std::size_t index, F&& f) {
     case 8: return f(r.colour_out);
     case 9: return f(r.texture);
     case 10: return f(r.lines);
+    case 11: return f(r.flat);
   }
 }
 
@@ -54,63 +55,34 @@ std::vector<std::string_view> split(std::string_view text, char separator) {
 }  // namespace
 
 const std::vector<RuleInfo>& rule_table() {
+  // clang-format off
   static const std::vector<RuleInfo> table = {
-      {"coverage",
-       {"rakes", "pixel-centre"},
-       0,
-       1,
+      {"coverage", {"rakes", "pixel-centre"}, 0, 1,
        "which pixels a triangle fills: the notes' rakes (3.3) or GL's pixel-centre sampling"},
-      {"interpolation",
-       {"affine", "perspective"},
-       0,
-       1,
+      {"interpolation", {"affine", "perspective"}, 0, 1,
        "attributes across a triangle: affine in screen space (3.3.1) or perspective-correct"},
-      {"near",
-       {"cull", "clip"},
-       0,
-       1,
+      {"near", {"cull", "clip"}, 0, 1,
        "a triangle with a vertex behind the camera: culled (3.5) or clipped"},
-      {"depth",
-       {"inverse-z", "window-z24"},
-       0,
-       1,
+      {"depth", {"inverse-z", "window-z24"}, 0, 1,
        "the depth test: 1/|z| as float, larger wins (3.4.1), or 24-bit window z"},
-      {"faces",
-       {"all", "cull-back"},
-       0,
-       0,
+      {"faces", {"all", "cull-back"}, 0, 0,
        "back-face culling: off or on, the same choice on every side"},
-      {"specular",
-       {"reflected", "half-vector"},
-       0,
-       1,
+      {"specular", {"reflected", "half-vector"}, 0, 1,
        "specular term: reflected ray (R.V)^n (5.3) or half vector (N.H)^n gated by N.L > 0"},
-      {"falloff",
-       {"inverse-square", "gl"},
-       0,
-       1,
+      {"falloff", {"inverse-square", "gl"}, 0, 1,
        "light falloff: S / (4 pi d^2) (5.1) or 1 / (kc + kl d + kq d^2)"},
-      {"ambient",
-       {"floor", "add"},
-       0,
-       1,
+      {"ambient", {"floor", "add"}, 0, 1,
        "ambient light (5.4): a floor max(I, a) or an added term"},
-      {"colour",
-       {"clamp-truncate", "round-even"},
-       0,
-       1,
+      {"colour", {"clamp-truncate", "round-even"}, 0, 1,
        "float to 8 bits: clamp per pixel and truncate, or clamp per vertex and round to even"},
-      {"texture",
-       {"nearest", "gl-nearest", "gl-bilinear"},
-       0,
-       1,
+      {"texture", {"nearest", "gl-nearest", "gl-bilinear"}, 0, 1,
        "texture lookup: nearest by floor(uv * size), or GL texel centres (nearest, bilinear)"},
-      {"lines",
-       {"dda", "gl"},
-       0,
-       1,
+      {"lines", {"dda", "gl"}, 0, 1,
        "wireframe lines: the DDA of 3.2 with max(2, |dx|, |dy|) steps, or GL's rasterisation"},
+      {"flat", {"centroid", "provoking-vertex"}, 0, 1,
+       "flat shading lights a face once: at its centroid, or at its last vertex as GL_FLAT"},
   };
+  // clang-format on
   return table;
 }
 

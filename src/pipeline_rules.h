@@ -22,6 +22,7 @@ enum class Ambient { floor, add };
 enum class ColourOut { clamp_truncate, clamp_round_even };
 enum class TextureFilter { notes_nearest, gl_nearest, gl_bilinear };
 enum class Lines { dda, gl };
+enum class FlatPoint { centroid, provoking_vertex };
 
 struct PipelineRules {
   Coverage coverage = Coverage::rakes;
@@ -35,6 +36,7 @@ struct PipelineRules {
   ColourOut colour_out = ColourOut::clamp_truncate;
   TextureFilter texture = TextureFilter::notes_nearest;
   Lines lines = Lines::dda;
+  FlatPoint flat = FlatPoint::centroid;
 
   friend bool operator==(const PipelineRules&, const PipelineRules&) = default;
 };

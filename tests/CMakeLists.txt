@@ -20,6 +20,7 @@ add_executable(pipediff_unit_tests
   unit/line_test.cpp
   unit/projection_test.cpp
   unit/rakes_test.cpp
+  unit/pixel_centres_test.cpp
   unit/lighting_test.cpp
   unit/cpu_raster_test.cpp
   # OpenGL (Mesa's llvmpipe here), against the CPU side

@@ -110,6 +110,7 @@ Frame render_gl_shader(const Scene& scene, const RenderRequest& request) {
   program.set("depth_ab", glm::vec2(clip.depth_a, clip.depth_b));
   program.set("shading", int(request.shading));
   program.set("affine", rules.interpolation == Interpolation::affine ? 1 : 0);
+  program.set("flat_at_vertex", rules.flat == FlatPoint::provoking_vertex ? 1 : 0);
   program.set("clamp_per_vertex", rules.colour_out == ColourOut::clamp_round_even ? 1 : 0);
   program.set("colour_rule", rules.colour_out == ColourOut::clamp_round_even ? 1 : 0);
   program.set("texture_rule", int(rules.texture));

@@ -19,6 +19,8 @@ uniform int texture_rule;  // 0 the notes' floor(uv * size), 1 GL nearest, 2 GL 
 uniform sampler2D diffuse_texture;  // uploaded top row first: t = 1 - v
 uniform int colour_rule;   // 0 clamp and truncate, 1 clamp and round to nearest even
 flat in uint v_primitive;
+flat in vec3 v_flat_primary;
+flat in vec3 v_flat_secondary;
 
 layout(location = 0) out uvec4 colour;
 layout(location = 1) out uint primitive;
@@ -38,7 +40,8 @@ vec3 texel() {
 
 void main() {
   uv = v_uv / v_weight;
-  vec3 primary = v_primary / v_weight, secondary = v_secondary / v_weight;
+  vec3 primary = shading == 0 ? v_flat_primary : v_primary / v_weight;
+  vec3 secondary = shading == 0 ? v_flat_secondary : v_secondary / v_weight;
   vec3 base = v_base / v_weight * texel();
   vec3 lit;
   if (shading == 2) {

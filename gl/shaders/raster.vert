@@ -23,6 +23,7 @@ uniform float shininess;
 uniform vec3 material_specular;
 uniform int clamp_per_vertex;  // colour rule round-even: GL clamps lit colours per vertex
 uniform int affine;            // interpolation rule: 1 affine, 0 perspective-correct
+uniform int flat_at_vertex;    // flat rule: 1 light at the vertex (the last one is used), 0 centroid
 
 out vec3 v_world;
 out vec3 v_normal;
@@ -31,6 +32,8 @@ out vec3 v_base;
 out vec3 v_primary;    // flat and Gouraud: diffuse light (or base * it, clamped)
 out vec3 v_secondary;  // flat and Gouraud: specular light (or Ks * it, clamped)
 flat out uint v_primitive;
+flat out vec3 v_flat_primary;  // flat shading: the provoking (last) vertex's values
+flat out vec3 v_flat_secondary;
 out float v_weight;  // w for affine interpolation, else 1
 
 void main() {
@@ -41,8 +44,9 @@ void main() {
                      depth_ab.x * c.z + depth_ab.y, w);
   vec3 primary = vec3(0.0), secondary = vec3(0.0);
   if (shading != 2) {
-    LightTerms light = shading == 0 ? light_point(face_centre, face_normal, shininess)
-                                    : light_point(position, normal, shininess);  // notes 5.5
+    LightTerms light = shading == 1 ? light_point(position, normal, shininess)  // notes 5.5
+                                    : light_point(flat_at_vertex == 1 ? position : face_centre,
+                                                  face_normal, shininess);
     primary = light.diffuse;
     secondary = light.specular;
     if (clamp_per_vertex == 1) {
@@ -58,4 +62,6 @@ void main() {
   v_primary = primary * v_weight;
   v_secondary = secondary * v_weight;
   v_primitive = primitive_id;
+  v_flat_primary = primary;
+  v_flat_secondary = secondary;
 }

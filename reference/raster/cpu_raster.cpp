@@ -10,6 +10,7 @@
 #include "camera.h"
 #include "normals.h"
 #include "raster/line.h"
+#include "raster/pixel_centres.h"
 #include "raster/projection.h"
 #include "raster/rakes.h"
 #include "shading/lighting.h"
@@ -151,9 +152,12 @@ void draw_triangle(const RasterContext& context, const Mesh& mesh, const WorldMe
   const glm::vec3 face = face_normal(positions[0], positions[1], positions[2]);
   const Shading shading = context.request.shading;
   if (shading == Shading::flat) {
-    // Flat: one lighting of the face, at its centroid, with the face normal.
-    const glm::vec3 centroid = (positions[0] + positions[1] + positions[2]) / 3.0f;
-    const LightTerms light = light_point(context.lighting, centroid, face, material.shininess);
+    // Flat: one lighting of the face with the face normal, at its centroid or (as GL_FLAT) at
+    // its last vertex.
+    const glm::vec3 point = context.request.rules.flat == FlatPoint::centroid
+                                ? (positions[0] + positions[1] + positions[2]) / 3.0f
+                                : positions[2];
+    const LightTerms light = light_point(context.lighting, point, face, material.shininess);
     for (RasterVertex& c : corners) {
       c.v.diffuse_light = light.diffuse;
       c.v.specular_light = light.specular;
@@ -182,7 +186,11 @@ void draw_triangle(const RasterContext& context, const Mesh& mesh, const WorldMe
   if (context.request.wireframe) {
     for (int k = 0; k < 3; ++k) draw_line(corners[k], corners[(k + 1) % 3], width, height, plot);
   } else {
-    fill_triangle_rakes(corners[0], corners[1], corners[2], width, height, plot);
+    if (context.request.rules.coverage == Coverage::pixel_centre) {
+      fill_triangle_pixel_centres(corners[0], corners[1], corners[2], width, height, plot);
+    } else {
+      fill_triangle_rakes(corners[0], corners[1], corners[2], width, height, plot);
+    }
   }
 }
 
@@ -223,7 +231,10 @@ void draw_lines_and_points(const RasterContext& context, const Mesh& mesh, const
 bool cpu_raster_supports(std::size_t rule, int value) {
   const auto& name = rule_table()[rule].name;
   // Rules with both values implemented; the rest follow the notes only (for now).
-  if (name == "faces" || name == "ambient" || name == "specular" || name == "falloff") return true;
+  if (name == "faces" || name == "ambient" || name == "specular" || name == "falloff" ||
+      name == "coverage" || name == "flat") {
+    return true;
+  }
   return value == rule_table()[rule].notes_value;
 }
 

@@ -26,5 +26,4 @@ glm::vec2 project_to_pixel(glm::vec3 camera_space, const ImagePlane& plane);
 // notes 3.4.1: depth is 1 / |z|; larger is nearer, 0 is infinitely far.
 float inverse_depth(glm::vec3 camera_space);
 
-
 }  // namespace pipediff

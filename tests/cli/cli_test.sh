@@ -173,7 +173,7 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
             [ "$pipeline" = gl-fixed ] && [ "$shading" = phong ] && continue
             GALLIUM_DRIVER=$driver run render --scene cornell --pipeline "$pipeline" --context "$context" \
               --shading "$shading" --verbose -o "$work/$pipeline-$context-$shading.png"
-            if [ "$rc" -eq 0 ] && ! grep -q "renderer\|$driver" "$work/err"; then
+            if [ "$rc" -eq 0 ] && ! grep -q "^gl .*$driver" "$work/err"; then
               fail "$driver $pipeline $context: --verbose does not name $driver: $(grep '^gl' "$work/err")"
               continue
             fi

@@ -94,27 +94,28 @@ TEST(GlPipelines, EveryPipelineAndContextDrawsCornellOnTheSameTriangles) {
   for (const Case& c : cases) {
     RenderRequest request = request_from_scene(scene);
     request.shading = c.shading;
+    const Frame notes = render_cpu_raster(scene, request);
     request.rules = resolve_rules("notes", c.supports, c.pipeline).rules;
     request.context = c.context;
     const Frame gl = c.render(scene, request);
-    request.rules = cpu_rules_like(request.rules);
+    request.rules = cpu_rules_like(request.rules);  // GL's coverage rule included
     const Frame cpu = render_cpu_raster(scene, request);
     ASSERT_EQ(gl.colour.size(), cpu.colour.size());
     EXPECT_FALSE(gl.device.renderer.empty());
-    // The notes' rakes fill both triangles' pixels on a shared edge and GL fills one: every
-    // edge can cost a pixel (measured on llvmpipe: 97.8% the same triangle at 512x512). Within
-    // one pixel, the triangles must agree everywhere.
+    // With the rules GL follows, cpu-raster fills the same pixels with the same triangles.
     const double same = fraction_same_primitive(cpu, gl);
-    const double nearby = fraction_same_primitive_nearby(cpu, gl);
-    EXPECT_GE(same, 0.975) << name_of(c) << " on " << gl.device.renderer;
+    EXPECT_GE(same, 0.99) << name_of(c) << " on " << gl.device.renderer;
+    // Against the notes' rakes, which fill both triangles' pixels on a shared edge where GL
+    // fills one, every edge can cost a pixel; within one pixel the triangles agree.
+    const double same_as_notes = fraction_same_primitive(notes, gl);
+    const double nearby = fraction_same_primitive_nearby(notes, gl);
     EXPECT_GE(nearby, 0.999) << name_of(c) << " on " << gl.device.renderer;
-    // The same picture to a person: a small mean difference per channel (0-255). gl-fixed's
-    // flat shading lights each triangle at its last (provoking) vertex, the notes at its
-    // centroid: on the Cornell box's big walls near the lamp that is a real difference.
-    const bool provoking_vertex = c.render == render_gl_fixed && c.shading == Shading::flat;
-    EXPECT_LT(mean_abs_difference(cpu, gl), provoking_vertex ? 40.0 : 6.0) << name_of(c);
-    std::printf("%-24s same triangle %.4f, within a pixel %.5f, mean |difference| %.3f\n",
-                name_of(c).c_str(), same, nearby, mean_abs_difference(cpu, gl));
+    // The same picture to a person: a small mean difference per channel (0-255).
+    EXPECT_LT(mean_abs_difference(cpu, gl), 6.0) << name_of(c);
+    std::printf(
+        "%-24s same triangle %.4f (notes' rakes: %.4f, within a pixel %.5f), mean |difference| "
+        "%.3f\n",
+        name_of(c).c_str(), same, same_as_notes, nearby, mean_abs_difference(cpu, gl));
   }
 }
 
@@ -167,6 +168,23 @@ TEST(GlPipelines, EachLightingRuleHasTheSameEffectOnBothSides) {
     EXPECT_GT(pixels_differing(gl, gl_notes), 1000u) << rule << " changes nothing";
     EXPECT_LT(mean_abs_difference(gl, cpu), 3.0) << rule;
   }
+}
+
+TEST(GlPipelines, FlatShadingLightsTheCentroidOrTheProvokingVertexOnBothSides) {
+  // GL_FLAT takes the last vertex's lit colour; the notes light the face once, here at its
+  // centroid. On the Cornell box's big walls near the lamp the two differ widely.
+  const Scene scene = load_scene("cornell");
+  RenderRequest request = request_from_scene(scene);
+  request.shading = Shading::flat;
+  request.rules.coverage = Coverage::pixel_centre;
+  const Frame cpu_centroid = render_cpu_raster(scene, request);
+  const Frame gl_centroid = render_gl_shader(scene, request);
+  request.rules.flat = FlatPoint::provoking_vertex;
+  const Frame cpu_vertex = render_cpu_raster(scene, request);
+  const Frame gl_vertex = render_gl_shader(scene, request);
+  EXPECT_GT(mean_abs_difference(cpu_centroid, cpu_vertex), 10.0);
+  EXPECT_LT(mean_abs_difference(cpu_centroid, gl_centroid), 0.5);
+  EXPECT_LT(mean_abs_difference(cpu_vertex, gl_vertex), 0.5);
 }
 
 TEST(GlPipelines, TextureLookups) {

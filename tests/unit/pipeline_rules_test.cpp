@@ -36,6 +36,7 @@ TEST(PipelineRules, PresetsMatchTheDesignTable) {
   EXPECT_EQ(gl.falloff, Falloff::gl_attenuation);
   EXPECT_EQ(gl.ambient, Ambient::add);
   EXPECT_EQ(gl.colour_out, ColourOut::clamp_round_even);
+  EXPECT_EQ(gl.flat, FlatPoint::provoking_vertex);
   EXPECT_EQ(gl.faces, Faces::all);  // the same choice on every side
 }
 
@@ -84,5 +85,5 @@ TEST(PipelineRules, DescribeNamesEveryRuleInTableOrder) {
   EXPECT_EQ(describe_rules(notes_rules()),
             "coverage=rakes,interpolation=affine,near=cull,depth=inverse-z,faces=all,"
             "specular=reflected,falloff=inverse-square,ambient=floor,colour=clamp-truncate,"
-            "texture=nearest,lines=dda");
+            "texture=nearest,lines=dda,flat=centroid");
 }

@@ -1,0 +1,73 @@
+// The `gl` coverage rule: a triangle covers the pixels whose centres lie inside it, decided by
+// edge functions, with a tie rule for centres exactly on an edge so that two triangles sharing
+// that edge cover each such pixel once. In pipediff's pixel space integer coordinates are pixel
+// centres (see projection.h); GL's window coordinates are these plus one half, with y up.
+// Attributes (V: glm::vec2 pixel plus lerp(V, V, float)) are interpolated with the screen-space
+// barycentric weights: affine, as the notes' rakes.
+//
+// Tie rule: GL leaves it to the implementation. This one is the common top-left rule, top and
+// left as the picture shows them: a centre on an edge counts when the edge is a left edge, or
+// a horizontal edge along the triangle's top. (Which rule llvmpipe follows is for the
+// conformance work to pin down; ties need a centre exactly on an edge, which is rare.)
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "raster/interpolation.h"
+
+namespace pipediff {
+
+namespace pixel_centres_detail {
+
+// Twice the signed area of (a, b, p), in y-down pixel space.
+inline double edge(glm::vec2 a, glm::vec2 b, double px, double py) {
+  return (double(b.x) - a.x) * (py - a.y) - (double(b.y) - a.y) * (px - a.x);
+}
+
+// Whether a centre exactly on the edge a -> b belongs to the triangle, for edges oriented so
+// that the inside has edge() > 0.
+inline bool owns_ties(glm::vec2 a, glm::vec2 b) {
+  const double dx = double(b.x) - a.x, dy = double(b.y) - a.y;
+  // With the interior on the positive side, a left edge (interior to its right on screen) runs
+  // up the screen (dy < 0), and a top edge (interior below it) runs towards +x.
+  return dy < 0.0 || (dy == 0.0 && dx > 0.0);
+}
+
+}  // namespace pixel_centres_detail
+
+template <class V, class Plot>
+void fill_triangle_pixel_centres(V v0, V v1, V v2, int width, int height, Plot&& plot) {
+  using namespace pixel_centres_detail;
+  double area = edge(v0.pixel, v1.pixel, v2.pixel.x, v2.pixel.y);
+  if (area == 0.0 || !std::isfinite(area)) return;  // zero-area triangles cover nothing
+  if (area < 0.0) {
+    std::swap(v1, v2);
+    area = -area;
+  }
+  const double min_x = std::min({v0.pixel.x, v1.pixel.x, v2.pixel.x});
+  const double max_x = std::max({v0.pixel.x, v1.pixel.x, v2.pixel.x});
+  const double min_y = std::min({v0.pixel.y, v1.pixel.y, v2.pixel.y});
+  const double max_y = std::max({v0.pixel.y, v1.pixel.y, v2.pixel.y});
+  const int x0 = int(std::max(0.0, std::ceil(min_x))),
+            x1 = int(std::min(width - 1.0, std::floor(max_x)));
+  const int y0 = int(std::max(0.0, std::ceil(min_y))),
+            y1 = int(std::min(height - 1.0, std::floor(max_y)));
+  const bool ties[3] = {owns_ties(v1.pixel, v2.pixel), owns_ties(v2.pixel, v0.pixel),
+                        owns_ties(v0.pixel, v1.pixel)};
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const double w[3] = {edge(v1.pixel, v2.pixel, x, y), edge(v2.pixel, v0.pixel, x, y),
+                           edge(v0.pixel, v1.pixel, x, y)};
+      bool inside = true;
+      for (int k = 0; k < 3 && inside; ++k) inside = w[k] > 0.0 || (w[k] == 0.0 && ties[k]);
+      if (!inside) continue;
+      // Barycentric weights: w[k] / area belongs to vertex k.
+      const float b1 = float(w[1] / area), b2 = float(w[2] / area);
+      const V first = b2 < 1.0f ? lerp(v0, v1, b1 / (1.0f - b2)) : v0;
+      plot(x, y, lerp(first, v2, b2));
+    }
+  }
+}
+
+}  // namespace pipediff

@@ -1,0 +1,84 @@
+// The `gl` coverage rule: pixel centres inside the triangle, each shared edge's pixels once.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+#include <utility>
+
+#include <glm/geometric.hpp>
+
+#include "raster/pixel_centres.h"
+
+using namespace pipediff;
+
+namespace {
+
+struct Point {
+  glm::vec2 pixel;
+};
+Point lerp(const Point& a, const Point& b, float t) {
+  return {pipediff::lerp(a.pixel, b.pixel, t)};
+}
+
+using Coverage = std::map<std::pair<int, int>, int>;
+
+void fill(Coverage& coverage, glm::vec2 a, glm::vec2 b, glm::vec2 c, int size = 32) {
+  fill_triangle_pixel_centres(Point{a}, Point{b}, Point{c}, size, size,
+                              [&](int x, int y, const Point&) {
+                                ++coverage[{x, y}];
+                              });
+}
+
+}  // namespace
+
+TEST(PixelCentres, ASquareCutAlongItsDiagonalIsCoveredExactlyOnce) {
+  // The square from (-0.5, -0.5) to (7.5, 7.5) holds the centres 0..7 in x and y: 64 pixels.
+  // The diagonal passes exactly through the centres (x, x): the tie rule gives each to one
+  // triangle. Both windings, either diagonal.
+  const glm::vec2 a{-0.5f, -0.5f}, b{7.5f, -0.5f}, c{7.5f, 7.5f}, d{-0.5f, 7.5f};
+  for (int variant = 0; variant < 4; ++variant) {
+    Coverage coverage;
+    if (variant == 0) fill(coverage, a, b, c), fill(coverage, a, c, d);
+    if (variant == 1) fill(coverage, a, c, b), fill(coverage, a, d, c);
+    if (variant == 2) fill(coverage, a, b, d), fill(coverage, b, c, d);
+    if (variant == 3) fill(coverage, b, a, d), fill(coverage, c, b, d);
+    EXPECT_EQ(coverage.size(), 64u) << "variant " << variant;
+    for (const auto& [pixel, times] : coverage)
+      EXPECT_EQ(times, 1) << pixel.first << "," << pixel.second;
+  }
+}
+
+TEST(PixelCentres, AFanAroundACentreCoversEachPixelOnce) {
+  // Eight triangles around (16, 16) (a pixel centre) out to a ring through centres: no pixel
+  // twice, no hole inside the ring's convex hull.
+  const glm::vec2 centre{16, 16};
+  const glm::vec2 ring[8] = {{26, 16}, {23, 23}, {16, 26}, {9, 23},
+                             {6, 16},  {9, 9},   {16, 6},  {23, 9}};
+  Coverage coverage;
+  for (int i = 0; i < 8; ++i) fill(coverage, centre, ring[i], ring[(i + 1) % 8]);
+  for (const auto& [pixel, times] : coverage)
+    EXPECT_EQ(times, 1) << pixel.first << "," << pixel.second;
+  for (int y = 10; y <= 22; ++y)
+    for (int x = 10; x <= 22; ++x) EXPECT_EQ(coverage.count({x, y}), 1u) << x << "," << y;
+}
+
+TEST(PixelCentres, CoveredPixelsFollowTheArea) {
+  // Centre sampling counts the area to within about half a pixel per unit of perimeter.
+  std::mt19937 random(3);
+  std::uniform_real_distribution<float> coordinate(1.0f, 30.0f);
+  for (int trial = 0; trial < 200; ++trial) {
+    const glm::vec2 a{coordinate(random), coordinate(random)},
+        b{coordinate(random), coordinate(random)}, c{coordinate(random), coordinate(random)};
+    Coverage coverage;
+    fill(coverage, a, b, c);
+    const float area = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)) / 2.0f;
+    const float perimeter = glm::length(b - a) + glm::length(c - b) + glm::length(a - c);
+    EXPECT_LE(std::abs(float(coverage.size()) - area), 0.5f * perimeter + 2.0f) << trial;
+  }
+}
+
+TEST(PixelCentres, ZeroAreaTrianglesCoverNothing) {
+  Coverage coverage;
+  fill(coverage, {1, 1}, {5, 5}, {9, 9});
+  EXPECT_TRUE(coverage.empty());
+}
