@@ -187,6 +187,11 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
     expect_error "gl-fixed refuses the ambient floor" "ambient=floor" render --scene cornell --pipeline gl-fixed --rules ambient=floor -o "$work/x.png"
     PIPEDIFF_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8 expect_error "libOSMesa unloadable" "try --context egl" \
       render --scene cornell --pipeline gl-shader --context osmesa -o "$work/x.png"
+    # The context version is not available: Mesa told to offer OpenGL 3.0 at most.
+    MESA_GL_VERSION_OVERRIDE=3.0 expect_error "no OpenGL 3.3 through EGL" "cannot create an OpenGL 3.3 core context" \
+      render --scene cornell --pipeline gl-shader --context egl -o "$work/x.png"
+    MESA_GL_VERSION_OVERRIDE=3.0 expect_error "no OpenGL 3.3 through OSMesa" "cannot create an OpenGL 3.3 core context" \
+      render --scene cornell --pipeline gl-shader --context osmesa -o "$work/x.png"
     # No EGL driver at all: glvnd given no vendor library.
     __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json expect_error "no EGL driver" "try --context osmesa" \
       render --scene cornell --pipeline gl-shader --context egl -o "$work/x.png"
