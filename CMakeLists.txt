@@ -23,14 +23,20 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # Debian builds the stb imp
 add_library(pipediff_core STATIC
   src/camera.cpp
   src/colour.cpp
+  src/colour_map.cpp
+  src/compare.cpp
+  src/diff_pictures.cpp
   src/image.cpp
   src/mtl_loader.cpp
   src/normals.cpp
   src/obj_loader.cpp
+  src/output_file.cpp
   src/pipeline_rules.cpp
   src/ppm.cpp
+  src/report.cpp
   src/scene_file.cpp
   src/scene_info.cpp
+  src/text.cpp
   src/triangulate.cpp
   src/warnings.cpp
 )
@@ -91,7 +97,10 @@ target_link_libraries(pipediff_gl PUBLIC pipediff_core PRIVATE PkgConfig::EGL ${
 # The command-line tool.
 add_executable(pipediff
   src/app/main.cpp
+  src/app/compare_command.cpp
+  src/app/diff_command.cpp
   src/app/info_command.cpp
+  src/app/policy_options.cpp
   src/app/pipelines.cpp
   src/app/render_command.cpp
   src/app/render_options.cpp
@@ -101,4 +110,8 @@ target_link_libraries(pipediff PRIVATE pipediff_reference pipediff_gl CLI11::CLI
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+option(PIPEDIFF_BENCHMARKS "Build the benchmarks (bench/)" ON)
+if(PIPEDIFF_BENCHMARKS)
+  add_subdirectory(bench)
 endif()

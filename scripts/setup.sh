@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6 libosmesa6-dev libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
   libglfw3-dev libimgui-dev xvfb
-  assimp-testmodels imagemagick openimageio-tools
+  assimp-testmodels imagemagick openimageio-tools chromium
 )
 # The npm models (the Stanford bunny) need npm; this machine image may carry its own Node.js,
 # which conflicts with Debian's npm package, so Debian's is installed only where none exists.

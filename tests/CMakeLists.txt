@@ -7,6 +7,8 @@ add_executable(pipediff_unit_tests
   # core
   unit/camera_test.cpp
   unit/colour_test.cpp
+  unit/compare_test.cpp
+  unit/diff_pictures_test.cpp
   unit/normals_test.cpp
   unit/pipeline_rules_test.cpp
   unit/scene_file_test.cpp
@@ -36,7 +38,7 @@ target_compile_definitions(pipediff_unit_tests PRIVATE
 gtest_discover_tests(pipediff_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Command-line tests: real models from Debian's assimp-testmodels and our own hostile inputs.
-foreach(group help builtin models invalid hostile gl)
+foreach(group help builtin models invalid hostile gl compare)
   add_test(NAME cli.${group}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:pipediff> ${group})
 endforeach()

@@ -15,5 +15,7 @@ struct Command {
 
 Command add_render_command(CLI::App& app);
 Command add_info_command(CLI::App& app);
+Command add_compare_command(CLI::App& app);
+Command add_diff_command(CLI::App& app);
 
 }  // namespace pipediff

@@ -21,7 +21,8 @@ Command add_render_command(CLI::App& app) {
   return {command, [options, output]() {
             const auto started = std::chrono::steady_clock::now();
             const PreparedRender prepared = prepare_render(*options);
-            const Frame frame = prepared.pipeline->render(prepared.scene, prepared.request);
+            const PreparedSide& side = prepared.side;
+            const Frame frame = side.pipeline->render(prepared.scene, side.request);
             const double ms = std::chrono::duration<double, std::milli>(
                                   std::chrono::steady_clock::now() - started)
                                   .count();
@@ -32,8 +33,8 @@ Command add_render_command(CLI::App& app) {
             }
             save_png(*output, frame.image());
             std::printf("wrote %s: %s, %s, %s, %dx%d in %.0f ms\n", output->c_str(),
-                        options->scene.c_str(), prepared.pipeline->name.c_str(),
-                        shading_name(prepared.request.shading), frame.width, frame.height, ms);
+                        options->scene.c_str(), side.pipeline->name.c_str(),
+                        shading_name(side.request.shading), frame.width, frame.height, ms);
             return 0;
           }};
 }

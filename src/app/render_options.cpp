@@ -53,12 +53,15 @@ const char* shading_name(Shading shading) {
   return "?";
 }
 
-void add_render_options(CLI::App& command, RenderOptions& options) {
+void add_render_options(CLI::App& command, RenderOptions& options, bool with_pipeline) {
   command
       .add_option("--scene", options.scene,
                   "built-in name (cornell, cornell-textured, sphere), scene .json or model .obj")
       ->required();
-  command.add_option("--pipeline", options.pipeline, "cpu-raster")->capture_default_str();
+  if (with_pipeline) {
+    command.add_option("--pipeline", options.pipeline, "cpu-raster, gl-shader or gl-fixed")
+        ->capture_default_str();
+  }
   command.add_option("--context", options.context, "GL context for GL pipelines: egl or osmesa")
       ->capture_default_str();
   command.add_option("--rules", options.rules, rules_help())->capture_default_str();
@@ -68,62 +71,76 @@ void add_render_options(CLI::App& command, RenderOptions& options) {
   command.add_flag("-v,--verbose", options.verbose, "print the scene, the rules and what was kept");
 }
 
-PreparedRender prepare_render(const RenderOptions& options) {
-  PreparedRender prepared;
-  prepared.pipeline = &find_pipeline(options.pipeline);
-  if (options.context != "egl" && options.context != "osmesa") {
-    throw InputError("--context: unknown context '" + options.context + "'; use egl or osmesa");
-  }
-  const RuleRequest rules =
-      resolve_rules(options.rules, prepared.pipeline->supports, prepared.pipeline->name);
-  prepared.scene = load_scene(options.scene);
-
-  RenderRequest& request = prepared.request;
-  request = request_from_scene(prepared.scene);
-  request.rules = rules.rules;
-  request.context = options.context;
-  prepared.kept_rules = rules.kept;
-  if (!options.shading.empty()) request.shading = parse_shading(options.shading);
-  if (!options.size.empty()) parse_size(options.size, request.width, request.height);
-  request.wireframe = request.wireframe || options.wireframe;
-  if (!prepared.pipeline->can_shade(request.shading)) {
-    throw InputError(prepared.pipeline->name + " cannot do " + shading_name(request.shading) +
-                     " shading; " + prepared.pipeline->shading_limit);
-  }
-
-  SceneStats stats = scene_stats(prepared.scene);
+Scene load_render_scene(const RenderOptions& options) {
+  Scene scene = load_scene(options.scene);
+  SceneStats stats = scene_stats(scene);
   if (stats.triangles + stats.lines + stats.points == 0) {
     if (stats.vertices == 0) {
       throw InputError(options.scene, 0,
                        "has no vertices, faces, lines or points: nothing to render");
     }
     // A point cloud: its vertices are all there is to draw.
-    for (Mesh& mesh : prepared.scene.meshes) {
+    for (Mesh& mesh : scene.meshes) {
       for (int i = 0; i < int(mesh.positions.size()); ++i) mesh.points.push_back(i);
     }
     warn(options.scene + ": no faces, lines or points; drawing its " +
          std::to_string(stats.vertices) + " vertices as points");
-    stats = scene_stats(prepared.scene);
+    stats = scene_stats(scene);
   }
   if (stats.triangles > 0 && stats.degenerate_triangles == stats.triangles &&
       stats.lines + stats.points == 0) {
     warn(options.scene + ": every one of its " + std::to_string(stats.triangles) +
          " triangles has zero area; the picture will show none of them");
   }
-  for (const std::string& kept : rules.kept) {
-    std::fprintf(stderr, "pipediff: note: rule %s\n", kept.c_str());
-  }
   if (options.verbose) {
     std::fprintf(stderr,
                  "scene %s: %zu vertices, %zu triangles, %zu lines, %zu points, %zu materials, "
                  "%zu textures, %zu lights\n",
                  options.scene.c_str(), stats.vertices, stats.triangles, stats.lines, stats.points,
-                 stats.materials, stats.textures, prepared.scene.lights.size());
+                 stats.materials, stats.textures, scene.lights.size());
+  }
+  return scene;
+}
+
+PreparedSide prepare_side(const RenderOptions& options, const Scene& scene) {
+  PreparedSide side;
+  side.pipeline = &find_pipeline(options.pipeline);
+  if (options.context != "egl" && options.context != "osmesa") {
+    throw InputError("--context: unknown context '" + options.context + "'; use egl or osmesa");
+  }
+  const RuleRequest rules =
+      resolve_rules(options.rules, side.pipeline->supports, side.pipeline->name);
+  RenderRequest& request = side.request;
+  request = request_from_scene(scene);
+  request.rules = rules.rules;
+  request.context = options.context;
+  side.kept_rules = rules.kept;
+  if (!options.shading.empty()) request.shading = parse_shading(options.shading);
+  if (!options.size.empty()) parse_size(options.size, request.width, request.height);
+  request.wireframe = request.wireframe || options.wireframe;
+  if (!side.pipeline->can_shade(request.shading)) {
+    throw InputError(side.pipeline->name + " cannot do " + shading_name(request.shading) +
+                     " shading; " + side.pipeline->shading_limit);
+  }
+  for (const std::string& kept : rules.kept) {
+    std::fprintf(stderr, "pipediff: note: %s: rule %s\n", side.pipeline->name.c_str(),
+                 kept.c_str());
+  }
+  if (options.verbose) {
     std::fprintf(stderr, "pipeline %s, %s shading%s, %dx%d\nrules %s\n",
-                 prepared.pipeline->name.c_str(), shading_name(request.shading),
+                 side.pipeline->name.c_str(), shading_name(request.shading),
                  request.wireframe ? ", wireframe" : "", request.width, request.height,
                  describe_rules(request.rules).c_str());
   }
+  return side;
+}
+
+PreparedRender prepare_render(const RenderOptions& options) {
+  // Options are checked before the scene is loaded, so a typo fails fast.
+  find_pipeline(options.pipeline);
+  PreparedRender prepared;
+  prepared.scene = load_render_scene(options);
+  prepared.side = prepare_side(options, prepared.scene);
   return prepared;
 }
 

@@ -24,16 +24,24 @@ struct RenderOptions {
   bool verbose = false;
 };
 
-void add_render_options(CLI::App& command, RenderOptions& options);
+// `with_pipeline`: render takes --pipeline; diff takes --a and --b instead.
+void add_render_options(CLI::App& command, RenderOptions& options, bool with_pipeline = true);
 
-struct PreparedRender {
-  Scene scene;
+// One pipeline's part: what it will draw and with which rules.
+struct PreparedSide {
   const Pipeline* pipeline = nullptr;
   RenderRequest request;
   std::vector<std::string> kept_rules;  // rules the pipeline held at its own value
 };
 
-// Loads and checks everything before any pixel is drawn; throws InputError on bad input.
+struct PreparedRender {
+  Scene scene;
+  PreparedSide side;
+};
+
+// Each checks everything before any pixel is drawn and throws InputError on bad input.
+Scene load_render_scene(const RenderOptions& options);
+PreparedSide prepare_side(const RenderOptions& options, const Scene& scene);
 PreparedRender prepare_render(const RenderOptions& options);
 
 const char* shading_name(Shading shading);

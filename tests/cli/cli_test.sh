@@ -86,7 +86,7 @@ case "$group" in
     run render --scene cornell --wireframe --size 320x200 -o "$work/wire.png"
     expect_picture "render cornell wireframe 320x200" "$work/wire.png" 320x200
     run render --scene cornell --rules gl -o "$work/gl.png"
-    if [ "$rc" -eq 0 ] && grep -q "note: rule coverage=rakes" "$work/err"; then pass "--rules gl names the rules cpu-raster kept"; else fail "--rules gl: exit $rc: $(cat "$work/err")"; fi
+    if [ "$rc" -eq 0 ] && grep -q "note: cpu-raster: rule interpolation=affine" "$work/err"; then pass "--rules gl names the rules cpu-raster kept"; else fail "--rules gl: exit $rc: $(cat "$work/err")"; fi
     run render --scene cornell --verbose -o "$work/v.png"
     grep -q "38 triangles" "$work/err" && grep -q "rules coverage=rakes" "$work/err" && pass "render --verbose" || fail "render --verbose: $(cat "$work/err")"
     run info "$here/../../scenes/cornell.obj" --json
@@ -138,7 +138,7 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
     expect_error "unknown pipeline" "gl-banana" render --scene cornell --pipeline gl-banana -o "$work/x.png"
     expect_error "unknown shading" "toon" render --scene cornell --shading toon -o "$work/x.png"
     expect_error "unknown rule" "wobble" render --scene cornell --rules wobble=yes -o "$work/x.png"
-    expect_error "rule cpu-raster cannot follow" "coverage=pixel-centre" render --scene cornell --rules coverage=pixel-centre -o "$work/x.png"
+    expect_error "rule cpu-raster cannot follow" "interpolation=perspective" render --scene cornell --rules interpolation=perspective -o "$work/x.png"
     expect_error "unknown context" "vulkan" render --scene cornell --context vulkan -o "$work/x.png"
     # Unreadable: root reads anything, so run as nobody (setpriv, from util-linux) when root.
     chmod 755 "$work"
@@ -198,6 +198,63 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
     __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json PIPEDIFF_OSMESA_LIBRARY=/nonexistent run \
       render --scene cornell --pipeline cpu-raster -o "$work/cpu.png"
     expect_picture "cpu-raster works without any GL" "$work/cpu.png"
+    ;;
+  compare)
+    run render --scene cornell --size 96x64 -o "$work/a.png"
+    cp "$work/a.png" "$work/same.png"
+    run render --scene cornell --size 96x64 --shading flat -o "$work/b.png"
+    run render --scene cornell --size 64x64 -o "$work/small.png"
+    run compare "$work/a.png" "$work/same.png"
+    [ "$rc" -eq 0 ] && pass "compare: identical images pass" || fail "compare identical: exit $rc $(cat "$work/err")"
+    run compare "$work/a.png" "$work/b.png"
+    [ "$rc" -eq 1 ] && grep -q "^FAIL" "$work/out" && pass "compare: differing images exit 1" || fail "compare differing: exit $rc"
+    run compare "$work/a.png" "$work/b.png" --tolerance 255
+    [ "$rc" -eq 0 ] && pass "compare: within a tolerance of 255 they pass" || fail "compare --tolerance 255: exit $rc"
+    expect_error "compare: size mismatch" "96x64" compare "$work/a.png" "$work/small.png"
+    expect_error "compare: unreadable file" "missing.png" compare "$work/a.png" "$work/missing.png"
+    expect_error "compare: bad policy" "--policy" compare "$work/a.png" "$work/b.png" --policy fuzzy
+    expect_error "compare: bad fraction" "--max-fraction" compare "$work/a.png" "$work/b.png" --max-fraction 2
+    run compare "$work/a.png" "$work/b.png" --json - --heatmap "$work/heat.png"
+    if [ "$rc" -eq 1 ] && python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+keys = {"identical", "width", "height", "max_abs", "mean_abs", "rmse", "psnr", "pixels_differing",
+        "pixels_over_tolerance", "fraction_over_tolerance", "worst", "pass", "policy"}
+assert set(d) == keys, set(d) ^ keys
+assert d["width"] == 96 and d["height"] == 64 and d["pass"] is False and d["identical"] is False
+assert set(d["worst"]) == {"x", "y", "a", "b"}
+' "$work/out"; then pass "compare --json - prints the metric keys"; else fail "compare --json: $(head -c 400 "$work/out")"; fi
+    identify "$work/heat.png" >/dev/null 2>&1 && pass "compare --heatmap writes a PNG" || fail "compare --heatmap"
+
+    run diff --scene cornell --a cpu-raster --b gl-shader --size 128x128 --out "$work/diff"
+    missing=""
+    for f in a.png b.png heatmap.png mask.png composite.png report.json report.html; do
+      [ -s "$work/diff/$f" ] || missing="$missing $f"
+    done
+    if [ "$rc" -le 1 ] && [ -z "$missing" ] && grep -q "causes" "$work/out"; then pass "diff writes every output"; else fail "diff: exit $rc, missing:$missing $(cat "$work/err")"; fi
+    if python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+keys = {"identical", "width", "height", "max_abs", "mean_abs", "rmse", "psnr", "pixels_differing",
+        "pixels_over_tolerance", "fraction_over_tolerance", "worst", "causes", "pass", "a", "b", "policy"}
+assert set(d) == keys, set(d) ^ keys
+assert set(d["causes"]) == {"coverage", "visibility", "shading"}
+assert d["a"]["pipeline"] == "cpu-raster" and d["b"]["pipeline"] == "gl-shader"
+assert d["a"]["gl_renderer"] is None and "llvmpipe" in d["b"]["gl_renderer"], d["b"]
+assert sum(d["causes"].values()) == d["pixels_differing"]
+' "$work/diff/report.json"; then pass "diff report.json has exactly the contract's keys"; else fail "diff report.json"; fi
+    if command -v chromium >/dev/null; then
+      # The report opens from disk in a browser and shows its images (a page of text alone has
+      # a few dozen colours; with the renders embedded it has thousands).
+      timeout 60 chromium --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking \
+        --disable-component-update --disable-sync --user-data-dir="$work/chrome" --window-size=1280,2000 \
+        --screenshot="$work/report.png" "file://$work/diff/report.html" >/dev/null 2>&1
+      colours=$(identify -format '%k' "$work/report.png" 2>/dev/null || echo 0)
+      [ "${colours:-0}" -gt 1000 ] && pass "report.html in headless Chromium shows its images ($colours colours)" || fail "report.html screenshot: $colours colours"
+    else
+      fail "chromium is not installed (scripts/setup.sh installs it)"
+    fi
+    expect_error "diff: unknown pipeline" "gl-banana" diff --scene cornell --a cpu-raster --b gl-banana --out "$work/d2"
     ;;
   *)
     echo "unknown group $group"

@@ -1,0 +1,56 @@
+// pipediff compare A.png B.png: exit 0 when B matches A under the policy, 1 when not, 2 on error.
+#include <cstdio>
+#include <memory>
+
+#include "commands.h"
+#include "diff_pictures.h"
+#include "error.h"
+#include "policy_options.h"
+#include "report.h"
+
+namespace pipediff {
+
+Command add_compare_command(CLI::App& app) {
+  CLI::App* command = app.add_subcommand(
+      "compare", "Compare two images: exit 0 within the policy, 1 beyond it, 2 on an error");
+  struct Options {
+    std::string a, b, json, heatmap;
+    PolicyOptions policy;
+  };
+  auto options = std::make_shared<Options>();
+  command->add_option("A", options->a, "the reference image (PNG, JPEG or PPM)")->required();
+  command->add_option("B", options->b, "the image compared with it")->required();
+  add_policy_options(*command, options->policy);
+  command->add_option("--json", options->json,
+                      "write the figures as JSON to FILE, or - for stdout");
+  command->add_option("--heatmap", options->heatmap, "write the error heatmap to FILE (PNG)");
+
+  return {command, [options]() {
+            const ComparePolicy policy = make_policy(options->policy);
+            const Image a = load_image(options->a), b = load_image(options->b);
+            if (a.width != b.width || a.height != b.height) {
+              throw InputError(options->b, 0,
+                               "is " + std::to_string(b.width) + "x" + std::to_string(b.height) +
+                                   ", " + options->a + " is " + std::to_string(a.width) + "x" +
+                                   std::to_string(a.height) + ": only images of one size compare");
+            }
+            const CompareResult result = compare(a, b, policy);
+            if (!options->heatmap.empty()) save_png(options->heatmap, error_heatmap(result));
+            nlohmann::json report = metrics_json(result);
+            report["policy"] = policy_json(policy);
+            if (options->json == "-") {
+              std::printf("%s\n", report.dump(2).c_str());
+            } else {
+              if (!options->json.empty()) write_json(options->json, report);
+              std::printf(
+                  "%s: max_abs %d, mean_abs %.4f, rmse %.4f, %zu pixels differ, %zu over "
+                  "tolerance (%.4f%%)\n",
+                  result.pass ? "pass" : "FAIL", result.max_abs_overall, result.mean_abs,
+                  result.rmse, result.pixels_differing, result.pixels_over_tolerance,
+                  100.0 * result.fraction_over_tolerance);
+            }
+            return result.pass ? 0 : 1;
+          }};
+}
+
+}  // namespace pipediff

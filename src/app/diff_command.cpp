@@ -1,0 +1,143 @@
+// pipediff diff: one scene through two pipelines, compared; pictures and reports in --out.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "commands.h"
+#include "diff_pictures.h"
+#include "error.h"
+#include "output_file.h"
+#include "policy_options.h"
+#include "render_options.h"
+#include "report.h"
+
+namespace pipediff {
+namespace {
+
+struct DiffOptions {
+  RenderOptions render;
+  std::string a = "cpu-raster", b = "gl-shader";
+  std::string a_rules, b_rules, a_context, b_context;  // empty: --rules, --context
+  std::string out;
+  PolicyOptions policy;
+};
+
+RenderOptions side_options(const DiffOptions& o, const std::string& pipeline,
+                           const std::string& rules, const std::string& context) {
+  RenderOptions side = o.render;
+  side.pipeline = pipeline;
+  if (!rules.empty()) side.rules = rules;
+  if (!context.empty()) side.context = context;
+  return side;
+}
+
+SideInfo side_info(const RenderOptions& options, const PreparedSide& side, const Frame& frame) {
+  return {side.pipeline->name, options.context, describe_rules(side.request.rules), frame.device,
+          side.kept_rules};
+}
+
+std::string panel_label(const char* letter, const RenderOptions& options, const Frame& frame) {
+  std::string label = std::string(letter) + ": " + options.pipeline + ", rules " + options.rules;
+  if (!frame.device.renderer.empty()) {
+    label += "\n" + options.context + ", " +
+             frame.device.renderer.substr(0, frame.device.renderer.find(' '));
+  }
+  return label;
+}
+
+std::string figures_text(const CompareResult& r) {
+  char line[512];
+  std::string text;
+  std::snprintf(line, sizeof line, "max_abs %d   mean_abs %.4f   rmse %.4f   psnr %s   %s\n",
+                r.max_abs_overall, r.mean_abs, r.rmse,
+                r.psnr ? std::to_string(*r.psnr).substr(0, 6).c_str() : "inf (identical)",
+                r.pass ? "PASS" : "FAIL");
+  text += line;
+  std::snprintf(line, sizeof line, "pixels differing %zu (%.3f%%)", r.pixels_differing,
+                100.0 * double(r.pixels_differing) / double(std::max(1, r.width * r.height)));
+  text += line;
+  if (r.causes) {
+    std::snprintf(line, sizeof line, ":  coverage %zu   visibility %zu   shading %zu",
+                  r.causes->coverage, r.causes->visibility, r.causes->shading);
+    text += line;
+  }
+  return text;
+}
+
+}  // namespace
+
+Command add_diff_command(CLI::App& app) {
+  CLI::App* command = app.add_subcommand(
+      "diff", "Render a scene through two pipelines and report where and why they differ");
+  auto o = std::make_shared<DiffOptions>();
+  add_render_options(*command, o->render, false);
+  command->add_option("--a", o->a, "the first pipeline (the reference)")->capture_default_str();
+  command->add_option("--b", o->b, "the second pipeline")->capture_default_str();
+  command->add_option("--a-rules", o->a_rules, "rules for A only (default: --rules)");
+  command->add_option("--b-rules", o->b_rules, "rules for B only (default: --rules)");
+  command->add_option("--a-context", o->a_context, "GL context for A only (default: --context)");
+  command->add_option("--b-context", o->b_context, "GL context for B only (default: --context)");
+  command
+      ->add_option("--out", o->out,
+                   "folder for a.png, b.png, heatmap.png, mask.png, "
+                   "composite.png, report.json and report.html")
+      ->required();
+  add_policy_options(*command, o->policy);
+
+  return {
+      command, [o]() {
+        const ComparePolicy policy = make_policy(o->policy);
+        const RenderOptions a_options = side_options(*o, o->a, o->a_rules, o->a_context);
+        const RenderOptions b_options = side_options(*o, o->b, o->b_rules, o->b_context);
+        find_pipeline(o->a);
+        find_pipeline(o->b);
+        const Scene scene = load_render_scene(o->render);
+        const PreparedSide a = prepare_side(a_options, scene);
+        const PreparedSide b = prepare_side(b_options, scene);
+        const Frame frame_a = a.pipeline->render(scene, a.request);
+        const Frame frame_b = b.pipeline->render(scene, b.request);
+        if (frame_a.width != frame_b.width || frame_a.height != frame_b.height) {
+          throw InputError("the two pipelines drew different sizes");
+        }
+        const CompareResult result = compare(frame_a, frame_b, policy);
+
+        std::error_code ec;
+        std::filesystem::create_directories(o->out, ec);
+        if (!std::filesystem::is_directory(o->out)) {
+          throw InputError(o->out, 0, "cannot create the output folder");
+        }
+        const std::string dir = o->out;
+        const Image image_a = frame_a.image(), image_b = frame_b.image();
+        const Image heatmap = error_heatmap(result);
+        save_png(dir + "/a.png", image_a);
+        save_png(dir + "/b.png", image_b);
+        save_png(dir + "/heatmap.png", heatmap);
+        save_png(dir + "/mask.png", cause_mask(result));
+        save_png(dir + "/composite.png",
+                 composite({{&image_a, panel_label("A", a_options, frame_a)},
+                            {&image_b, panel_label("B", b_options, frame_b)},
+                            {&heatmap, "difference (log scale), max " +
+                                           std::to_string(result.max_abs_overall)}},
+                           figures_text(result)));
+        const nlohmann::json report = diff_report_json(
+            result, policy, side_info(a_options, a, frame_a), side_info(b_options, b, frame_b));
+        write_json(dir + "/report.json", report);
+        write_file_atomically(dir + "/report.html", diff_report_html(report, o->render.scene, dir));
+
+        std::printf("%-26s %s\n%-26s %s\n", "A", a.pipeline->name.c_str(), "B",
+                    b.pipeline->name.c_str());
+        std::printf("%-26s %d\n%-26s %.4f\n%-26s %.4f\n", "max_abs", result.max_abs_overall,
+                    "mean_abs", result.mean_abs, "rmse", result.rmse);
+        std::printf("%-26s %zu (%.3f%%)\n", "pixels differing", result.pixels_differing,
+                    100.0 * double(result.pixels_differing) / double(result.width * result.height));
+        if (result.causes) {
+          std::printf("%-26s coverage %zu, visibility %zu, shading %zu\n", "causes",
+                      result.causes->coverage, result.causes->visibility, result.causes->shading);
+        }
+        std::printf("%-26s %s\n%-26s %s/composite.png, report.html\n", "result",
+                    result.pass ? "pass" : "FAIL (beyond the policy)", "wrote", dir.c_str());
+        return result.pass ? 0 : 1;
+      }};
+}
+
+}  // namespace pipediff

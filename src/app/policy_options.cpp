@@ -1,0 +1,52 @@
+// --policy, --tolerance, --max-fraction, --hard-fail, --radius, --alpha.
+#include "policy_options.h"
+
+#include "error.h"
+
+namespace pipediff {
+
+void add_policy_options(CLI::App& command, PolicyOptions& options) {
+  ComparePolicy& p = options.policy;
+  command.add_option("--policy", options.kind, "exact, threshold or position-tolerant")
+      ->capture_default_str();
+  command
+      .add_option(
+          "--tolerance", p.tolerance,
+          "per-channel tolerance, 0-255: a pixel is over it when any channel differs by more")
+      ->capture_default_str();
+  command
+      .add_option("--max-fraction", p.max_fraction,
+                  "the fraction of pixels (0-1) allowed over the tolerance")
+      ->capture_default_str();
+  command.add_option("--hard-fail", p.hard_fail,
+                     "no channel difference may reach this (1-255; default off)");
+  command
+      .add_option("--radius", p.radius, "position-tolerant: a match within +-radius pixels counts")
+      ->capture_default_str();
+  command.add_flag("--alpha", p.include_alpha, "compare alpha too");
+}
+
+ComparePolicy make_policy(const PolicyOptions& options) {
+  ComparePolicy policy = options.policy;
+  if (options.kind == "exact") {
+    policy.kind = PolicyKind::exact;
+  } else if (options.kind == "threshold") {
+    policy.kind = PolicyKind::threshold;
+  } else if (options.kind == "position-tolerant") {
+    policy.kind = PolicyKind::position_tolerant;
+  } else {
+    throw InputError("--policy: unknown policy '" + options.kind +
+                     "'; use exact, threshold or position-tolerant");
+  }
+  if (policy.tolerance < 0 || policy.tolerance > 255)
+    throw InputError("--tolerance must be 0 to 255");
+  if (!(policy.max_fraction >= 0.0 && policy.max_fraction <= 1.0)) {
+    throw InputError("--max-fraction must be 0 to 1");
+  }
+  if (policy.hard_fail < 1 || policy.hard_fail > 256)
+    throw InputError("--hard-fail must be 1 to 255");
+  if (policy.radius < 0 || policy.radius > 64) throw InputError("--radius must be 0 to 64");
+  return policy;
+}
+
+}  // namespace pipediff
