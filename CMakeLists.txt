@@ -85,6 +85,7 @@ add_library(pipediff_gl STATIC
   gl/platform/gl_functions.cpp
   gl/platform/osmesa_context.cpp
   gl/scene_geometry.cpp
+  gl/scene_textures.cpp
   gl/shader/gl_shader.cpp
   gl/shader/program.cpp
   ${PIPEDIFF_EMBEDDED_SHADERS}

@@ -4,6 +4,7 @@
 #include "compare.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -63,19 +64,22 @@ SegmentSums diff_segment(const Rgba8* a, const Rgba8* b, int n, int tolerance,
   return {sum, sum_squares, differing, over, {max_r, max_g, max_b, max_a}};
 }
 
-// Most pixels of a typical pair do not differ: zero error bytes are counted eight at a time.
-void add_to_histogram(const std::uint8_t* error, int n, std::size_t* histogram) {
+// Counts the non-zero error bytes only (the caller adds the zeros from the differing count).
+// Most pixels of a typical pair do not differ, so eight bytes are tested at a time and only the
+// set bytes of a word are visited.
+void add_differing_to_histogram(const std::uint8_t* error, int n, std::size_t* histogram) {
   int i = 0;
   for (; i + 8 <= n; i += 8) {
     std::uint64_t word;
     std::memcpy(&word, error + i, 8);
-    if (word == 0) {
-      histogram[0] += 8;
-      continue;
+    while (word != 0) {
+      const int shift = std::countr_zero(word) & ~7;
+      ++histogram[(word >> shift) & 0xff];
+      word &= ~(std::uint64_t(0xff) << shift);
     }
-    for (int j = i; j < i + 8; ++j) ++histogram[error[j]];
   }
-  for (; i < n; ++i) ++histogram[error[i]];
+  for (; i < n; ++i)
+    if (error[i] != 0) ++histogram[error[i]];
 }
 
 // Each differing pixel's cause, from the ids alone (the error says whether it differs).
@@ -148,10 +152,8 @@ void compare_rows(const Sides& s, const ComparePolicy& policy, int y_begin, int 
       differing_in_row += sums.differing;
       for (int c = 0; c < 4; ++c) out.max_abs[c] = std::max(out.max_abs[c], sums.max_abs[c]);
 
-      if (sums.differing == 0)
-        out.histogram[0] += std::size_t(n);
-      else
-        add_to_histogram(error + at, n, out.histogram.data());
+      out.histogram[0] += std::size_t(n) - sums.differing;
+      if (sums.differing != 0) add_differing_to_histogram(error + at, n, out.histogram.data());
 
       // The worst pixel: only a segment whose maximum beats the best so far is searched.
       int segment_max = std::max({sums.max_abs[0], sums.max_abs[1], sums.max_abs[2]});
@@ -188,32 +190,53 @@ struct Window {
   std::size_t count = 0;
 };
 
+// sums[x] = column[x] + ... + column[x + k - 1] for every x with x + k <= width. Sums over runs
+// of 1, 2, 4, ... columns are built by doubling, each pass one vectorised add with no serial
+// dependency, and k's binary digits pick the runs that make up k.
+void window_sums(const std::vector<std::uint16_t>& column, int k, std::vector<std::uint16_t>& run,
+                 std::vector<std::uint16_t>& next, std::vector<std::uint16_t>& sums) {
+  const int width = int(column.size()), windows = width - k + 1;
+  std::copy(column.begin(), column.end(), run.begin());
+  std::fill(sums.begin(), sums.begin() + windows, 0);
+  int covered = 0;
+  for (int length = 1; length <= k; length *= 2) {
+    if (k & length) {
+      for (int x = 0; x < windows; ++x) sums[x] += run[x + covered];
+      covered += length;
+    }
+    if (length * 2 > k) break;
+    for (int x = 0; x + 2 * length <= width; ++x) next[x] = run[x] + run[x + length];
+    run.swap(next);
+  }
+}
+
 // The densest k x k window whose top row lies in [y_begin, y_end). column[x] counts the
-// differing pixels of column x within the current band of k rows; a window's count is a
-// sliding sum over it. A band holding no more differing pixels than the best window so far
-// cannot beat it, which skips most bands of a typical pair.
+// differing pixels of column x within the current band of k rows. A band holding no more
+// differing pixels than the best window so far cannot beat it, which skips most bands when
+// differences are sparse.
 Window densest_in_bands(const std::uint8_t* error, const std::uint32_t* row_differing, int width,
                         int k, int y_begin, int y_end) {
-  std::vector<std::uint8_t> column(width, 0);  // at most k <= 16
+  std::vector<std::uint16_t> column(width, 0), run(width), next(width), sums(width);
   auto add_row = [&](int y, int sign) {
     if (row_differing[y] == 0) return;
     const std::uint8_t* row = error + std::size_t(y) * width;
-    for (int x = 0; x < width; ++x) column[x] += std::uint8_t(sign * (row[x] != 0));
+    for (int x = 0; x < width; ++x) column[x] += std::uint16_t(sign * (row[x] != 0));
   };
   std::size_t band = 0;
   for (int y = y_begin; y < y_begin + k; ++y) {
     add_row(y, 1);
     band += row_differing[y];
   }
+  const int windows = width - k + 1;
   Window best{0, y_begin, 0};
   for (int y = y_begin; y < y_end; ++y) {
     if (band > best.count) {
-      std::size_t sum = 0;
-      for (int x = 0; x < k; ++x) sum += column[x];
-      if (sum > best.count) best = {0, y, sum};
-      for (int x = 1; x + k <= width; ++x) {
-        sum += std::size_t(column[x + k - 1]) - column[x - 1];
-        if (sum > best.count) best = {x, y, sum};
+      window_sums(column, k, run, next, sums);
+      std::uint16_t most = 0;
+      for (int x = 0; x < windows; ++x) most = std::max(most, sums[x]);
+      if (most > best.count) {
+        const int x = int(std::find(sums.begin(), sums.begin() + windows, most) - sums.begin());
+        best = {x, y, most};
       }
     }
     if (y + 1 < y_end) {

@@ -3,13 +3,13 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <map>
 
 #include "camera.h"
 #include "error.h"
 #include "platform/framebuffer.h"
 #include "platform/gl_context.h"
 #include "scene_geometry.h"
+#include "scene_textures.h"
 
 namespace pipediff {
 namespace {
@@ -82,39 +82,6 @@ void set_arrays(const GlFunctions& gl, const std::vector<GlVertex>& v, bool face
   gl.TexCoordPointer(2, GL_FLOAT, stride, &v[0].uv);
 }
 
-class Textures {
- public:
-  Textures(const GlFunctions& gl, const Scene& scene, TextureFilter filter)
-      : gl_(gl), scene_(scene), filter_(filter) {}
-  ~Textures() {
-    for (auto& [index, texture] : textures_) gl_.DeleteTextures(1, &texture);
-  }
-  // Uploaded top row first, so t = 1 - v (the texture matrix flips v).
-  void bind(int index) {
-    auto [it, added] = textures_.try_emplace(index, 0);
-    gl_.BindTexture(GL_TEXTURE_2D, it->second);
-    if (!added) return;
-    gl_.GenTextures(1, &it->second);
-    gl_.BindTexture(GL_TEXTURE_2D, it->second);
-    const Image& image = scene_.textures[index].image;
-    gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA,
-                   GL_UNSIGNED_BYTE, image.pixels.data());
-    const GLint mode = filter_ == TextureFilter::gl_bilinear ? GL_LINEAR : GL_NEAREST;
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mode);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mode);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    check_gl(gl_, "glTexImage2D");
-  }
-
- private:
-  const GlFunctions& gl_;
-  const Scene& scene_;
-  TextureFilter filter_;
-  std::map<int, GLuint> textures_;
-};
-
 void clear(const GlFunctions& gl, glm::vec3 colour) {
   gl.ClearColor(colour.r, colour.g, colour.b, 1.0f);
   gl.ClearDepth(0.0);  // greater is nearer: start infinitely far
@@ -174,7 +141,7 @@ Frame render_gl_fixed(const Scene& scene, const RenderRequest& request) {
   gl.Enable(GL_COLOR_MATERIAL);  // the vertex colour (Kd times `v` colour) is the material's
   gl.ColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
   gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-  Textures textures(gl, scene, rules.texture);
+  SceneTextures textures(gl, scene, rules.texture);
   if (!geometry.vertices.empty()) set_arrays(gl, geometry.vertices, flat);
   for (const MaterialRun& run : geometry.runs) {
     const Material& m = run.material >= 0 ? scene.materials[run.material] : default_material();

@@ -2,12 +2,12 @@
 #include "shader/gl_shader.h"
 
 #include <cstddef>
-#include <map>
 
 #include "colour.h"
 #include "platform/framebuffer.h"
 #include "platform/gl_context.h"
 #include "scene_geometry.h"
+#include "scene_textures.h"
 #include "shader/program.h"
 #include "shader/shader_sources.h"
 
@@ -18,9 +18,7 @@ namespace {
 struct Uploads {
   const GlFunctions& gl;
   GLuint vertex_array = 0, vertex_buffer = 0;
-  std::map<int, GLuint> textures;  // scene texture index -> GL texture
   ~Uploads() {
-    for (auto& [index, texture] : textures) gl.DeleteTextures(1, &texture);
     gl.DeleteBuffers(1, &vertex_buffer);
     gl.DeleteVertexArrays(1, &vertex_array);
   }
@@ -53,28 +51,6 @@ void upload_vertices(Uploads& up, const SceneGeometry& geometry) {
   check_gl(gl, "glBufferData (vertices)");
 }
 
-// Textures go up with their top row first, so t = 1 - v; they repeat, as the CPU side's do.
-GLuint texture_of(Uploads& up, const Scene& scene, int index, TextureFilter filter) {
-  const auto found = up.textures.find(index);
-  if (found != up.textures.end()) return found->second;
-  const GlFunctions& gl = up.gl;
-  const Image& image = scene.textures[index].image;
-  GLuint texture = 0;
-  gl.GenTextures(1, &texture);
-  gl.BindTexture(GL_TEXTURE_2D, texture);
-  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                image.pixels.data());
-  const GLint mode = filter == TextureFilter::gl_bilinear ? GL_LINEAR : GL_NEAREST;
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mode);
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mode);
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-  check_gl(gl, "glTexImage2D");
-  up.textures[index] = texture;
-  return texture;
-}
-
 }  // namespace
 
 bool gl_shader_supports(std::size_t rule, int value) {
@@ -95,6 +71,7 @@ Frame render_gl_shader(const Scene& scene, const RenderRequest& request) {
 
   const Framebuffer target(gl, request.width, request.height, GL_RGBA8UI, true);
   Uploads uploads{gl};
+  SceneTextures textures(gl, scene, rules.texture);
   if (!geometry.vertices.empty()) upload_vertices(uploads, geometry);
 
   const Program program(
@@ -137,9 +114,7 @@ Frame render_gl_shader(const Scene& scene, const RenderRequest& request) {
     program.set("material_specular", material.specular);
     const bool textured = material.diffuse_texture >= 0;
     program.set("has_texture", textured ? 1 : 0);
-    if (textured)
-      gl.BindTexture(GL_TEXTURE_2D,
-                     texture_of(uploads, scene, material.diffuse_texture, rules.texture));
+    if (textured) textures.bind(material.diffuse_texture);
     gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
   }
   check_gl(gl, "glDrawArrays");
