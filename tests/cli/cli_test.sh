@@ -243,6 +243,28 @@ assert d["a"]["pipeline"] == "cpu-raster" and d["b"]["pipeline"] == "gl-shader"
 assert d["a"]["gl_renderer"] is None and "llvmpipe" in d["b"]["gl_renderer"], d["b"]
 assert sum(d["causes"].values()) == d["pixels_differing"]
 ' "$work/diff/report.json"; then pass "diff report.json has exactly the contract's keys"; else fail "diff report.json"; fi
+    # report.json's figures against ImageMagick and OpenImageIO on the same a.png and b.png.
+    im_ae=$(compare -metric AE "$work/diff/a.png" "$work/diff/b.png" null: 2>&1 || true)
+    im_rmse=$(compare -metric RMSE "$work/diff/a.png" "$work/diff/b.png" null: 2>&1 | sed 's/.*(\(.*\)).*/\1/' || true)
+    idiff -fail 0 -warn 0 "$work/diff/a.png" "$work/diff/b.png" > "$work/idiff.txt" 2>&1 || true
+    if python3 - "$work/diff/report.json" "$im_ae" "$im_rmse" "$work/idiff.txt" <<'PY'
+import json, re, sys
+d = json.load(open(sys.argv[1]))
+idiff = open(sys.argv[4]).read()
+assert int(float(sys.argv[2])) == d["pixels_differing"], ("ImageMagick AE", sys.argv[2])
+# ImageMagick's normalised RMSE over RGB, in 0-255 units.
+assert abs(float(sys.argv[3]) * 255 - d["rmse"]) < 0.01, ("ImageMagick RMSE", sys.argv[3])
+# idiff averages over RGBA (alpha equal here): mean scales by 3/4, RMS by sqrt(3/4).
+mean = float(re.search(r"Mean error = ([0-9.e-]+)", idiff).group(1)) * 255
+rms = float(re.search(r"RMS error = ([0-9.e-]+)", idiff).group(1)) * 255
+peak = float(re.search(r"Max error\s+= ([0-9.e-]+)", idiff).group(1)) * 255
+count = int(re.search(r"(\d+) pixels \([0-9.]+%\) over 0", idiff).group(1))
+assert abs(mean - d["mean_abs"] * 3 / 4) < 1e-3, ("idiff mean", mean)
+assert abs(rms - d["rmse"] * (3 / 4) ** 0.5) < 1e-3, ("idiff rms", rms)
+assert round(peak) == d["max_abs"], ("idiff max", peak)
+assert count == d["pixels_differing"], ("idiff count", count)
+PY
+    then pass "report.json agrees with ImageMagick compare and idiff"; else fail "report.json against ImageMagick and idiff"; fi
     if command -v chromium >/dev/null; then
       # The report opens from disk in a browser and shows its images (a page of text alone has
       # a few dozen colours; with the renders embedded it has thousands).
