@@ -28,7 +28,22 @@ struct Varyings {
   glm::vec3 base{1.0f};           // Kd times the vertex colour
   glm::vec3 diffuse_light{0.0f};  // flat and Gouraud: lit at the vertices
   glm::vec3 specular_light{0.0f};
+  // Perspective-correct interpolation: the attributes above (but depth) travel divided by the
+  // vertex's w = f + |z|, with 1/w here; the pixel divides them back. 1 under affine.
+  float one_over_w = 1.0f;
 };
+
+// Varyings times `k`, all but the depth: the step into and out of perspective-correct form.
+Varyings scaled(Varyings v, float k) {
+  v.world *= k;
+  v.normal *= k;
+  v.uv *= k;
+  v.base *= k;
+  v.diffuse_light *= k;
+  v.specular_light *= k;
+  v.one_over_w *= k;
+  return v;
+}
 
 // A vertex in pixel space with its attributes: what the rakes and lines interpolate.
 struct RasterVertex {
@@ -46,6 +61,7 @@ RasterVertex lerp(const RasterVertex& a, const RasterVertex& b, float t) {
   r.v.base = pipediff::lerp(a.v.base, b.v.base, t);
   r.v.diffuse_light = pipediff::lerp(a.v.diffuse_light, b.v.diffuse_light, t);
   r.v.specular_light = pipediff::lerp(a.v.specular_light, b.v.specular_light, t);
+  r.v.one_over_w = pipediff::lerp(a.v.one_over_w, b.v.one_over_w, t);
   return r;
 }
 
@@ -107,7 +123,8 @@ void write_pixel(const RasterContext& context, int x, int y, std::uint32_t primi
   if (!(v.inverse_depth > frame.depth[i])) return;
   frame.depth[i] = v.inverse_depth;
   frame.primitive[i] = primitive;
-  frame.colour[i] = to_rgba8_truncate(shade_pixel(context, surface, v));
+  const Varyings pixel = v.one_over_w == 1.0f ? v : scaled(v, 1.0f / v.one_over_w);
+  frame.colour[i] = to_rgba8_truncate(shade_pixel(context, surface, pixel));
 }
 
 const Material& material_of(const Scene& scene, int index) {
@@ -178,6 +195,13 @@ void draw_triangle(const RasterContext& context, const Mesh& mesh, const WorldMe
     }
   }
 
+  if (context.request.rules.interpolation == Interpolation::perspective) {
+    for (int k = 0; k < 3; ++k) {
+      const float w =
+          context.plane.focal_length - world_to_camera(context.scene.camera, positions[k]).z;
+      corners[k].v = scaled(corners[k].v, 1.0f / w);
+    }
+  }
   const int width = context.frame.width, height = context.frame.height;
   const Surface surface{material, shading == Shading::phong};
   auto plot = [&](int x, int y, const RasterVertex& r) {
@@ -232,7 +256,7 @@ bool cpu_raster_supports(std::size_t rule, int value) {
   const auto& name = rule_table()[rule].name;
   // Rules with both values implemented; the rest follow the notes only (for now).
   if (name == "faces" || name == "ambient" || name == "specular" || name == "falloff" ||
-      name == "coverage" || name == "flat") {
+      name == "coverage" || name == "flat" || name == "interpolation") {
     return true;
   }
   return value == rule_table()[rule].notes_value;

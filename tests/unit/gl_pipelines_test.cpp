@@ -49,6 +49,12 @@ double mean_abs_difference(const Frame& a, const Frame& b) {
   return sum / (3.0 * double(a.colour.size()));
 }
 
+std::size_t pixels_differing(const Frame& a, const Frame& b) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < a.colour.size(); ++i) count += !(a.colour[i] == b.colour[i]);
+  return count;
+}
+
 // The rules `gl` follows, as far as cpu-raster can follow them too.
 PipelineRules cpu_rules_like(const PipelineRules& gl) {
   PipelineRules cpu = notes_rules();
@@ -128,29 +134,24 @@ TEST(GlPipelines, TheDepthBufferHasTwentyFourBits) {
   }
 }
 
-TEST(GlPipelines, AffineAndPerspectiveInterpolationDifferAndAffineMatchesTheNotes) {
+TEST(GlPipelines, AffineAndPerspectiveInterpolationDifferAndEachMatchesTheCpuSide) {
   // The textured Cornell box seen from its published camera: the floor's checkerboard slants
   // away, where affine and perspective-correct texture lookups part.
   const Scene scene = load_scene("cornell-textured");
   RenderRequest request = request_from_scene(scene);
   request.shading = Shading::flat;
-  const Frame cpu = render_cpu_raster(scene, request);  // the notes: affine
-  request.rules = resolve_rules("notes", gl_shader_supports, "gl-shader").rules;
-  ASSERT_EQ(request.rules.interpolation, Interpolation::affine);
-  const Frame affine = render_gl_shader(scene, request);
+  request.rules.coverage = Coverage::pixel_centre;  // GL's, so only the interpolation differs
+  const Frame cpu_affine = render_cpu_raster(scene, request);
+  const Frame gl_affine = render_gl_shader(scene, request);
   request.rules.interpolation = Interpolation::perspective;
-  const Frame perspective = render_gl_shader(scene, request);
-  const double to_affine = mean_abs_difference(cpu, affine);
-  const double to_perspective = mean_abs_difference(cpu, perspective);
-  EXPECT_GT(mean_abs_difference(affine, perspective), 1.0);
-  EXPECT_LT(to_affine, to_perspective)
-      << "affine " << to_affine << ", perspective " << to_perspective;
-}
-
-std::size_t pixels_differing(const Frame& a, const Frame& b) {
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < a.colour.size(); ++i) count += !(a.colour[i] == b.colour[i]);
-  return count;
+  const Frame cpu_perspective = render_cpu_raster(scene, request);
+  const Frame gl_perspective = render_gl_shader(scene, request);
+  EXPECT_GT(pixels_differing(gl_affine, gl_perspective), 5000u);
+  EXPECT_GT(pixels_differing(cpu_affine, cpu_perspective), 5000u);
+  // Each GL picture is far nearer the CPU picture of the same choice than of the other.
+  EXPECT_LT(mean_abs_difference(cpu_affine, gl_affine), 0.2);
+  EXPECT_LT(mean_abs_difference(cpu_perspective, gl_perspective), 0.2);
+  EXPECT_GT(mean_abs_difference(cpu_affine, gl_perspective), 1.0);
 }
 
 TEST(GlPipelines, EachLightingRuleHasTheSameEffectOnBothSides) {
