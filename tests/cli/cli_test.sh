@@ -85,8 +85,8 @@ case "$group" in
     done
     run render --scene cornell --wireframe --size 320x200 -o "$work/wire.png"
     expect_picture "render cornell wireframe 320x200" "$work/wire.png" 320x200
-    run render --scene cornell --rules gl -o "$work/gl.png"
-    if [ "$rc" -eq 0 ] && grep -q "note: cpu-raster: rule interpolation=affine" "$work/err"; then pass "--rules gl names the rules cpu-raster kept"; else fail "--rules gl: exit $rc: $(cat "$work/err")"; fi
+run render --scene cornell --pipeline gl-shader --rules notes -o "$work/gl.png"
+    if [ "$rc" -eq 0 ] && grep -q "note: gl-shader: rule coverage=pixel-centre (gl-shader cannot do rakes)" "$work/err"; then pass "a preset names the rules the pipeline kept"; else fail "--rules notes on gl-shader: exit $rc: $(cat "$work/err")"; fi
     run render --scene cornell --verbose -o "$work/v.png"
     grep -q "38 triangles" "$work/err" && grep -q "rules coverage=rakes" "$work/err" && pass "render --verbose" || fail "render --verbose: $(cat "$work/err")"
     run info "$here/../../scenes/cornell.obj" --json
@@ -138,7 +138,7 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
     expect_error "unknown pipeline" "gl-banana" render --scene cornell --pipeline gl-banana -o "$work/x.png"
     expect_error "unknown shading" "toon" render --scene cornell --shading toon -o "$work/x.png"
     expect_error "unknown rule" "wobble" render --scene cornell --rules wobble=yes -o "$work/x.png"
-    expect_error "rule cpu-raster cannot follow" "interpolation=perspective" render --scene cornell --rules interpolation=perspective -o "$work/x.png"
+    expect_error "a rule the pipeline cannot follow" "gl-shader cannot follow coverage=rakes" render --scene cornell --pipeline gl-shader --rules coverage=rakes -o "$work/x.png"
     expect_error "unknown context" "vulkan" render --scene cornell --context vulkan -o "$work/x.png"
     # Unreadable: root reads anything, so run as nobody (setpriv, from util-linux) when root.
     chmod 755 "$work"
