@@ -1,6 +1,6 @@
 // The comparer: one pass over both images' bytes (threads over bands of rows) gives the sums, the
-// maxima, the error image, the histogram, the worst pixel and the causes; a second, cheaper pass
-// over the error image finds the densest window.
+// maxima, the error image, its histogram (and from it the counts), the worst pixel and the
+// causes; a second, cheaper pass over the error image finds the densest window.
 #include "compare.h"
 
 #include <algorithm>
@@ -11,6 +11,17 @@
 #include <thread>
 
 #include "error.h"
+
+// The vectorised loops are also built for AVX2 and AVX-512 (x86-64-v3, v4) and picked at load
+// time for the CPU at hand (GCC's function multi-versioning); elsewhere they are built once.
+// Define PIPEDIFF_NO_VECTOR_CLONES to build and test the baseline loops alone.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(PIPEDIFF_NO_VECTOR_CLONES)
+#define PIPEDIFF_VECTOR_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define PIPEDIFF_VECTOR_CLONES
+#endif
 
 namespace pipediff {
 namespace {
@@ -29,45 +40,46 @@ struct Sides {
 // (4096 * 4 * 255^2 < 2^32), which keeps the vectorised accumulators narrow.
 constexpr int max_segment = 4096;
 struct SegmentSums {
-  std::uint32_t sum = 0, sum_squares = 0, differing = 0, over = 0;
-  int max_abs[4] = {0, 0, 0, 0};
+  std::uint32_t sum = 0, sum_squares = 0;
+  std::uint8_t max_abs[4] = {0, 0, 0, 0};
 };
 
-// The hot loop: straight-line integer code over n pixels that GCC and Clang vectorise. Every
-// quantity is accumulated branch-free so the loop streams at memory speed.
+// The hot loop: straight-line integer code over n pixels that GCC and Clang vectorise, kept to
+// what needs every pixel (the counts come from the histogram, which skips equal pixels).
+// Differences stay in 8-bit lanes (max - min) wherever they can, so a vector holds the most.
 template <bool with_alpha>
-SegmentSums diff_segment(const Rgba8* a, const Rgba8* b, int n, int tolerance,
-                         std::uint8_t* error) {
-  std::uint32_t sum = 0, sum_squares = 0, differing = 0, over = 0;
-  int max_r = 0, max_g = 0, max_b = 0, max_a = 0;
+PIPEDIFF_VECTOR_CLONES SegmentSums diff_segment(const Rgba8* __restrict a,
+                                                const Rgba8* __restrict b, int n,
+                                                std::uint8_t* __restrict error) {
+  std::uint32_t sum = 0, sum_squares = 0;
+  std::uint8_t max_r = 0, max_g = 0, max_b = 0, max_a = 0;
   for (int i = 0; i < n; ++i) {
-    const int dr = std::abs(int(a[i].r) - int(b[i].r));
-    const int dg = std::abs(int(a[i].g) - int(b[i].g));
-    const int db = std::abs(int(a[i].b) - int(b[i].b));
-    const int da = std::abs(int(a[i].a) - int(b[i].a));
-    int m = std::max(std::max(dr, dg), db);
+    const std::uint8_t dr = std::max(a[i].r, b[i].r) - std::min(a[i].r, b[i].r);
+    const std::uint8_t dg = std::max(a[i].g, b[i].g) - std::min(a[i].g, b[i].g);
+    const std::uint8_t db = std::max(a[i].b, b[i].b) - std::min(a[i].b, b[i].b);
+    const std::uint8_t da = std::max(a[i].a, b[i].a) - std::min(a[i].a, b[i].a);
+    std::uint8_t m = std::max(std::max(dr, dg), db);
     sum += std::uint32_t(dr + dg + db);
     sum_squares += std::uint32_t(dr * dr + dg * dg + db * db);
     if constexpr (with_alpha) {
       m = std::max(m, da);
-      sum += std::uint32_t(da);
+      sum += da;
       sum_squares += std::uint32_t(da * da);
     }
-    error[i] = std::uint8_t(m);
-    differing += m != 0;
-    over += m > tolerance;
+    error[i] = m;
     max_r = std::max(max_r, dr);
     max_g = std::max(max_g, dg);
     max_b = std::max(max_b, db);
     max_a = std::max(max_a, da);  // reported even when alpha is not compared
   }
-  return {sum, sum_squares, differing, over, {max_r, max_g, max_b, max_a}};
+  return {sum, sum_squares, {max_r, max_g, max_b, max_a}};
 }
 
-// Counts the non-zero error bytes only (the caller adds the zeros from the differing count).
-// Most pixels of a typical pair do not differ, so eight bytes are tested at a time and only the
-// set bytes of a word are visited.
-void add_differing_to_histogram(const std::uint8_t* error, int n, std::size_t* histogram) {
+// Counts the non-zero error bytes into the histogram and returns how many there were (the
+// differing pixels). Most pixels of a typical pair do not differ, so eight bytes are tested at a
+// time and only the set bytes of a word are visited.
+std::uint32_t add_differing_to_histogram(const std::uint8_t* error, int n, std::size_t* histogram) {
+  std::uint32_t differing = 0;
   int i = 0;
   for (; i + 8 <= n; i += 8) {
     std::uint64_t word;
@@ -75,30 +87,33 @@ void add_differing_to_histogram(const std::uint8_t* error, int n, std::size_t* h
     while (word != 0) {
       const int shift = std::countr_zero(word) & ~7;
       ++histogram[(word >> shift) & 0xff];
+      ++differing;
       word &= ~(std::uint64_t(0xff) << shift);
     }
   }
   for (; i < n; ++i)
-    if (error[i] != 0) ++histogram[error[i]];
+    if (error[i] != 0) ++histogram[error[i]], ++differing;
+  return differing;
 }
 
-// Each differing pixel's cause, from the ids alone (the error says whether it differs).
-void classify_segment(const std::uint32_t* id_a, const std::uint32_t* id_b,
-                      const std::uint8_t* error, int n, Cause* cause_map, CauseCounts& counts) {
-  std::size_t coverage = 0, visibility = 0, shading = 0;
+// Each differing pixel's cause, from the ids alone (the error says whether it differs). The
+// cause is computed as a number, not chosen by branches, so the loop vectorises.
+static_assert(int(Cause::coverage) == 1 && int(Cause::visibility) == 2 && int(Cause::shading) == 3);
+PIPEDIFF_VECTOR_CLONES void classify_segment(const std::uint32_t* __restrict id_a,
+                                             const std::uint32_t* __restrict id_b,
+                                             const std::uint8_t* __restrict error, int n,
+                                             Cause* __restrict cause_map, CauseCounts& counts) {
+  std::uint32_t coverage = 0, visibility = 0, shading = 0;
   for (int i = 0; i < n; ++i) {
-    const bool differs = error[i] != 0;
-    const bool same = id_a[i] == id_b[i];
-    const bool one_background =
-        (id_a[i] == Frame::no_primitive) != (id_b[i] == Frame::no_primitive);
-    const Cause cause = !differs         ? Cause::none
-                        : same           ? Cause::shading
-                        : one_background ? Cause::coverage
-                                         : Cause::visibility;
-    cause_map[i] = cause;
-    coverage += cause == Cause::coverage;
-    visibility += cause == Cause::visibility;
-    shading += cause == Cause::shading;
+    const int differs = error[i] != 0;
+    const int same = id_a[i] == id_b[i];
+    const int one_background = (id_a[i] == Frame::no_primitive) != (id_b[i] == Frame::no_primitive);
+    // same id: shading (3); else one side background: coverage (1); else visibility (2)
+    const int cause = differs * (same ? 3 : 2 - one_background);
+    cause_map[i] = Cause(cause);
+    coverage += cause == 1;
+    visibility += cause == 2;
+    shading += cause == 3;
   }
   counts.coverage += coverage;
   counts.visibility += visibility;
@@ -126,7 +141,7 @@ bool match_nearby(Rgba8 p, const Rgba8* other, int width, int height, int x, int
 // One thread's share of the main pass.
 struct BandResult {
   std::uint64_t sum = 0, sum_squares = 0;
-  std::size_t differing = 0, over = 0;
+  std::size_t failing_neighbourhood = 0;  // position_tolerant only
   int max_abs[4] = {0, 0, 0, 0};
   std::array<std::size_t, 256> histogram{};
   int worst_error = -1, worst_x = 0, worst_y = 0;
@@ -142,22 +157,21 @@ void compare_rows(const Sides& s, const ComparePolicy& policy, int y_begin, int 
     for (int x = 0; x < s.width; x += max_segment) {
       const int n = std::min(max_segment, s.width - x);
       const std::size_t at = std::size_t(y) * s.width + x;
-      const SegmentSums sums =
-          policy.include_alpha
-              ? diff_segment<true>(s.a + at, s.b + at, n, policy.tolerance, error + at)
-              : diff_segment<false>(s.a + at, s.b + at, n, policy.tolerance, error + at);
+      const SegmentSums sums = policy.include_alpha
+                                   ? diff_segment<true>(s.a + at, s.b + at, n, error + at)
+                                   : diff_segment<false>(s.a + at, s.b + at, n, error + at);
       out.sum += sums.sum;
       out.sum_squares += sums.sum_squares;
-      out.differing += sums.differing;
-      differing_in_row += sums.differing;
-      for (int c = 0; c < 4; ++c) out.max_abs[c] = std::max(out.max_abs[c], sums.max_abs[c]);
+      for (int c = 0; c < 4; ++c) out.max_abs[c] = std::max<int>(out.max_abs[c], sums.max_abs[c]);
+      int segment_max = std::max({sums.max_abs[0], sums.max_abs[1], sums.max_abs[2]});
+      if (policy.include_alpha) segment_max = std::max<int>(segment_max, sums.max_abs[3]);
 
-      out.histogram[0] += std::size_t(n) - sums.differing;
-      if (sums.differing != 0) add_differing_to_histogram(error + at, n, out.histogram.data());
+      const std::uint32_t differing =
+          segment_max == 0 ? 0 : add_differing_to_histogram(error + at, n, out.histogram.data());
+      out.histogram[0] += std::size_t(n) - differing;
+      differing_in_row += differing;
 
       // The worst pixel: only a segment whose maximum beats the best so far is searched.
-      int segment_max = std::max({sums.max_abs[0], sums.max_abs[1], sums.max_abs[2]});
-      if (policy.include_alpha) segment_max = std::max(segment_max, sums.max_abs[3]);
       if (segment_max > out.worst_error) {
         const auto* hit = static_cast<const std::uint8_t*>(std::memchr(error + at, segment_max, n));
         out.worst_error = segment_max;
@@ -165,16 +179,14 @@ void compare_rows(const Sides& s, const ComparePolicy& policy, int y_begin, int 
         out.worst_y = y;
       }
 
-      if (!position_tolerant) {
-        out.over += sums.over;
-      } else if (sums.over != 0) {
+      if (position_tolerant && segment_max > policy.tolerance) {
         // Only pixels over tolerance where they stand need their neighbourhood searched.
         for (int i = 0; i < n; ++i) {
           if (error[at + i] <= policy.tolerance) continue;
           const bool pass_ab = match_nearby(s.a[at + i], s.b, s.width, s.height, x + i, y, policy);
           const bool pass_ba =
               pass_ab && match_nearby(s.b[at + i], s.a, s.width, s.height, x + i, y, policy);
-          out.over += !pass_ba;
+          out.failing_neighbourhood += !pass_ba;
         }
       }
 
@@ -185,29 +197,61 @@ void compare_rows(const Sides& s, const ComparePolicy& policy, int y_begin, int 
   }
 }
 
+// out[x] = in[x] + in[x + shift] for x < n. The buffers never overlap; saying so (restrict)
+// lets the compiler vectorise without a run-time overlap check that can send it down the slow
+// scalar path.
+void add_shifted(const std::uint8_t* __restrict in, int shift, int n,
+                 std::uint8_t* __restrict out) {
+  for (int x = 0; x < n; ++x) out[x] = std::uint8_t(in[x] + in[x + shift]);
+}
+
+// column[x] += (added[x] != 0) - (removed[x] != 0): a band of rows moves down by one.
+PIPEDIFF_VECTOR_CLONES void move_band(const std::uint8_t* __restrict added,
+                                      const std::uint8_t* __restrict removed, int n,
+                                      std::uint8_t* __restrict column) {
+  for (int x = 0; x < n; ++x)
+    column[x] = std::uint8_t(column[x] + (added[x] != 0) - (removed[x] != 0));
+}
+
 struct Window {
   int x = 0, y = 0;
   std::size_t count = 0;
 };
 
-// sums[x] = column[x] + ... + column[x + k - 1] for every x with x + k <= width. Sums over runs
-// of 1, 2, 4, ... columns are built by doubling, each pass one vectorised add with no serial
-// dependency, and k's binary digits pick the runs that make up k.
-void window_sums(const std::vector<std::uint16_t>& column, int k, std::vector<std::uint16_t>& run,
-                 std::vector<std::uint16_t>& next, std::vector<std::uint16_t>& sums) {
+// The largest sum of k adjacent entries of column (at most k x k = 256) and the first x where
+// it starts, when it is more than to_beat (otherwise count 0: the search for x is skipped). For k =
+// 16, runs of 2, 4 and 8 are built by doubling (each pass one vectorised byte add with no serial
+// dependency; a run of 8 holds at most 128) and a window is two runs of 8. A smaller k only comes
+// from an image under 16 pixels a side: summed directly.
+PIPEDIFF_VECTOR_CLONES Window best_in_band(const std::vector<std::uint8_t>& column, int k,
+                                           std::size_t to_beat, std::vector<std::uint8_t>& a,
+                                           std::vector<std::uint8_t>& b) {
   const int width = int(column.size()), windows = width - k + 1;
-  std::copy(column.begin(), column.end(), run.begin());
-  std::fill(sums.begin(), sums.begin() + windows, 0);
-  int covered = 0;
-  for (int length = 1; length <= k; length *= 2) {
-    if (k & length) {
-      for (int x = 0; x < windows; ++x) sums[x] += run[x + covered];
-      covered += length;
-    }
-    if (length * 2 > k) break;
-    for (int x = 0; x + 2 * length <= width; ++x) next[x] = run[x] + run[x + length];
-    run.swap(next);
+  std::vector<int> small;
+  if (k != 16) {
+    small.assign(windows, 0);
+    for (int x = 0; x < windows; ++x)
+      for (int i = 0; i < k; ++i) small[x] += column[x + i];
   }
+  auto window_at = [&](int x) { return k == 16 ? int(a[x]) + a[x + 8] : small[x]; };
+  int most = 0;
+  if (k == 16) {
+    add_shifted(column.data(), 1, width - 1, a.data());
+    add_shifted(a.data(), 2, width - 3, b.data());
+    add_shifted(b.data(), 4, width - 7, a.data());
+    // 16-bit lanes: eight windows per vector (a sum is at most 256).
+    const std::uint8_t* run8 = a.data();
+    std::int16_t most16 = 0;
+    for (int x = 0; x < windows; ++x)
+      most16 = std::max(most16, std::int16_t(run8[x] + run8[x + 8]));
+    most = most16;
+  } else {
+    most = *std::max_element(small.begin(), small.end());
+  }
+  if (std::size_t(most) <= to_beat) return {};
+  Window best{0, 0, std::size_t(most)};
+  while (window_at(best.x) != most) ++best.x;
+  return best;
 }
 
 // The densest k x k window whose top row lies in [y_begin, y_end). column[x] counts the
@@ -216,32 +260,22 @@ void window_sums(const std::vector<std::uint16_t>& column, int k, std::vector<st
 // differences are sparse.
 Window densest_in_bands(const std::uint8_t* error, const std::uint32_t* row_differing, int width,
                         int k, int y_begin, int y_end) {
-  std::vector<std::uint16_t> column(width, 0), run(width), next(width), sums(width);
-  auto add_row = [&](int y, int sign) {
-    if (row_differing[y] == 0) return;
-    const std::uint8_t* row = error + std::size_t(y) * width;
-    for (int x = 0; x < width; ++x) column[x] += std::uint16_t(sign * (row[x] != 0));
-  };
+  std::vector<std::uint8_t> column(width, 0), scratch_a(width), scratch_b(width);
+  auto row = [&](int y) { return error + std::size_t(y) * width; };
   std::size_t band = 0;
   for (int y = y_begin; y < y_begin + k; ++y) {
-    add_row(y, 1);
+    for (int x = 0; x < width; ++x) column[x] += row(y)[x] != 0;
     band += row_differing[y];
   }
-  const int windows = width - k + 1;
   Window best{0, y_begin, 0};
   for (int y = y_begin; y < y_end; ++y) {
     if (band > best.count) {
-      window_sums(column, k, run, next, sums);
-      std::uint16_t most = 0;
-      for (int x = 0; x < windows; ++x) most = std::max(most, sums[x]);
-      if (most > best.count) {
-        const int x = int(std::find(sums.begin(), sums.begin() + windows, most) - sums.begin());
-        best = {x, y, most};
-      }
+      const Window in_band = best_in_band(column, k, best.count, scratch_a, scratch_b);
+      if (in_band.count > best.count) best = {in_band.x, y, in_band.count};
     }
     if (y + 1 < y_end) {
-      add_row(y, -1);
-      add_row(y + k, 1);
+      if (row_differing[y] + row_differing[y + k] != 0)
+        move_band(row(y + k), row(y), width, column.data());
       band += std::size_t(row_differing[y + k]) - row_differing[y];
     }
   }
@@ -332,8 +366,7 @@ CompareResult compare_sides(const Sides& s, const ComparePolicy& policy) {
   for (const BandResult& band : bands) {  // in row order, so the first worst pixel is kept
     sum += band.sum;
     sum_squares += band.sum_squares;
-    r.pixels_differing += band.differing;
-    r.pixels_over_tolerance += band.over;
+    r.pixels_over_tolerance += band.failing_neighbourhood;
     for (int c = 0; c < 4; ++c) r.max_abs[c] = std::max(r.max_abs[c], band.max_abs[c]);
     for (int e = 0; e < 256; ++e) r.histogram[e] += band.histogram[e];
     if (band.worst_error > worst_error) {
@@ -347,6 +380,9 @@ CompareResult compare_sides(const Sides& s, const ComparePolicy& policy) {
       r.causes->shading += band.causes.shading;
     }
   }
+  r.pixels_differing = n - r.histogram[0];
+  if (policy.kind != PolicyKind::position_tolerant)
+    for (int e = policy.tolerance + 1; e < 256; ++e) r.pixels_over_tolerance += r.histogram[e];
   const std::size_t worst_at = std::size_t(r.worst.y) * s.width + r.worst.x;
   r.worst.a = s.a[worst_at];
   r.worst.b = s.b[worst_at];

@@ -85,7 +85,7 @@ case "$group" in
     done
     run render --scene cornell --wireframe --size 320x200 -o "$work/wire.png"
     expect_picture "render cornell wireframe 320x200" "$work/wire.png" 320x200
-run render --scene cornell --pipeline gl-shader --rules notes -o "$work/gl.png"
+    run render --scene cornell --pipeline gl-shader --rules notes -o "$work/gl.png"
     if [ "$rc" -eq 0 ] && grep -q "note: gl-shader: rule coverage=pixel-centre (gl-shader cannot do rakes)" "$work/err"; then pass "a preset names the rules the pipeline kept"; else fail "--rules notes on gl-shader: exit $rc: $(cat "$work/err")"; fi
     run render --scene cornell --verbose -o "$work/v.png"
     grep -q "38 triangles" "$work/err" && grep -q "rules coverage=rakes" "$work/err" && pass "render --verbose" || fail "render --verbose: $(cat "$work/err")"

@@ -218,6 +218,22 @@ TEST(CompareDensest, SmallImageUsesItsSmallerSide) {
   EXPECT_EQ(r.densest.y, 0);
 }
 
+TEST(CompareDensest, TiesAcrossThreadsKeepTheFirst) {
+  // 600x500 is large enough for threads, which split the rows. Two equal 4x4 blocks, at x, y
+  // 100-103 and at x 300-303, y 400-403: both give windows of 16. The first in row-major order
+  // holds the upper block: x0, y0 in [103 - 15, 100] = [88, 100], so (88, 88).
+  std::vector<std::pair<int, int>> where;
+  for (int d = 0; d < 16; ++d) {
+    where.push_back({100 + d % 4, 100 + d / 4});
+    where.push_back({300 + d % 4, 400 + d / 4});
+  }
+  const CompareResult r = compare(Image(600, 500, rgba(50, 50, 50)),
+                                  with_differences(600, 500, where), ComparePolicy{});
+  EXPECT_EQ(r.densest.count, 16u);
+  EXPECT_EQ(r.densest.x, 88);
+  EXPECT_EQ(r.densest.y, 88);
+}
+
 // --- Policies at their boundaries ----------------------------------------------------------
 
 TEST(ComparePolicies, ToleranceEqualPassesOneLessFails) {
@@ -512,6 +528,16 @@ TEST(CompareReference, LargeDensePairWithAlphaAgrees) {
   const Image b = perturb(a, 0.5, 60, 4, true);
   expect_matches_reference(a, b, 10, false);
   expect_matches_reference(a, b, 10, true);
+}
+
+TEST(CompareReference, RowsWiderThanOneSegmentAgree) {
+  // 5000 pixels a row: compare works through a row in runs of 4096 pixels, so the sums, maxima
+  // and the worst pixel must carry across the join at x = 4096 (the worst sits just after it).
+  const Image a = noise(5000, 60, 8);
+  Image b = perturb(a, 0.05, 25, 9);
+  b.at(4100, 30) = rgba(a.at(4100, 30).r ^ 255, a.at(4100, 30).g, a.at(4100, 30).b);
+  expect_matches_reference(a, b, 4, false);
+  expect_matches_reference(a, b, 4, true);
 }
 
 TEST(CompareReference, LargeFramesCauses) {
