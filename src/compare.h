@@ -14,7 +14,11 @@
 
 namespace pipediff {
 
-enum class PolicyKind { exact, threshold, position_tolerant };
+enum class PolicyKind {
+  exact,              // pass: no compared channel differs (the other settings are not used)
+  threshold,          // pass: fraction over tolerance <= max_fraction, max difference < hard_fail
+  position_tolerant,  // pass: every pixel has a match within radius both ways, and hard_fail
+};
 
 // Defaults: threshold with tolerance 0, max_fraction 0 and hard_fail off, so the default
 // passes only when no compared channel differs at all; radius 1 for position_tolerant.
