@@ -1,6 +1,8 @@
 // report.json and report.html.
 #include "report.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "output_file.h"
@@ -105,8 +107,31 @@ void write_json(const std::string& path, const nlohmann::json& json) {
   write_file_atomically(path, json.dump(2) + "\n");
 }
 
-std::string diff_report_html(const nlohmann::json& report, const std::string& scene,
-                             const std::string& dir) {
+// The histogram of per-pixel errors as an inline SVG bar chart, bars on a log count scale.
+std::string histogram_svg(const CompareResult& result) {
+  std::size_t most = 1;
+  for (std::size_t i = 1; i < 256; ++i) most = std::max(most, result.histogram[i]);
+  std::string bars;
+  for (std::size_t i = 1; i < 256; ++i) {
+    if (!result.histogram[i]) continue;
+    const double h = 100.0 * std::log1p(double(result.histogram[i])) / std::log1p(double(most));
+    char bar[160];
+    std::snprintf(
+        bar, sizeof bar,
+        "<rect x=\"%zu\" y=\"%.1f\" width=\"2\" height=\"%.1f\"><title>%zu: %zu</title></rect>",
+        i * 2, 100.0 - h, h, i, result.histogram[i]);
+    bars += bar;
+  }
+  return "<svg viewBox=\"0 0 512 100\" width=\"512\" height=\"100\" fill=\"#35b779\" "
+         "style=\"background:#222\">" +
+         bars +
+         "</svg><br><small>pixels by their largest channel "
+         "difference, 1 to 255 left to right (count on a log scale; 0 not drawn: " +
+         std::to_string(result.histogram[0]) + " pixels equal)</small>";
+}
+
+std::string diff_report_html(const nlohmann::json& report, const CompareResult& result,
+                             const std::string& scene, const std::string& dir) {
   auto image = [&](const char* name, const char* alt) {
     return "<img alt=\"" + std::string(alt) + "\" src=\"data:image/png;base64," +
            base64(read_file(dir + "/" + name)) + "\">";
@@ -126,6 +151,13 @@ std::string diff_report_html(const nlohmann::json& report, const std::string& sc
     rows += "<tr><th>" + std::string(key) + "</th><td>" + escape_html(report[key].dump()) +
             "</td></tr>\n";
   }
+  rows += "<tr><th>worst pixel</th><td>(" + std::to_string(result.worst.x) + ", " +
+          std::to_string(result.worst.y) + "): " + report["worst"]["a"].dump() + " against " +
+          report["worst"]["b"].dump() + "</td></tr>\n";
+  rows += "<tr><th>densest window</th><td>" + std::to_string(result.densest.size) + "x" +
+          std::to_string(result.densest.size) + " at (" + std::to_string(result.densest.x) + ", " +
+          std::to_string(result.densest.y) + "): " + std::to_string(result.densest.count) +
+          " pixels differ</td></tr>\n";
   if (report.contains("causes")) {
     for (const char* cause : {"coverage", "visibility", "shading"}) {
       rows += "<tr><th>cause: " + std::string(cause) + "</th><td>" +
@@ -148,12 +180,10 @@ std::string diff_report_html(const nlohmann::json& report, const std::string& sc
          "</p>\n"
          "<h2>At a glance</h2>\n" +
          image("composite.png", "A, B and their difference") + "\n<h2>Figures</h2>\n<table>\n" +
-         rows +
-         "</table>\n"
-         "<h2>Pictures</h2>\n<div class=\"panels\">\n<figure>" +
-         image("a.png", "A") + "<figcaption>A</figcaption></figure>\n<figure>" +
-         image("b.png", "B") + "<figcaption>B</figcaption></figure>\n<figure>" +
-         image("heatmap.png", "error heatmap") +
+         rows + "</table>\n<h2>Errors</h2>\n" + histogram_svg(result) +
+         "\n<h2>Pictures</h2>\n<div class=\"panels\">\n<figure>" + image("a.png", "A") +
+         "<figcaption>A</figcaption></figure>\n<figure>" + image("b.png", "B") +
+         "<figcaption>B</figcaption></figure>\n<figure>" + image("heatmap.png", "error heatmap") +
          "<figcaption>per-pixel error</figcaption></figure>\n<figure>" +
          image("mask.png", "causes") +
          "<figcaption>cause of each difference</figcaption></figure>\n</div>\n"

@@ -33,7 +33,8 @@ void write_json(const std::string& path, const nlohmann::json& json);
 
 // A page that opens from disk: the figures, both sides' descriptions, and the PNGs of `dir`
 // (a.png, b.png, heatmap.png, mask.png, composite.png) embedded as data URIs.
-std::string diff_report_html(const nlohmann::json& report, const std::string& scene,
-                             const std::string& dir);
+// `result` adds what report.json leaves out: the densest window and the error histogram.
+std::string diff_report_html(const nlohmann::json& report, const CompareResult& result,
+                             const std::string& scene, const std::string& dir);
 
 }  // namespace pipediff

@@ -122,7 +122,8 @@ Command add_diff_command(CLI::App& app) {
         const nlohmann::json report = diff_report_json(
             result, policy, side_info(a_options, a, frame_a), side_info(b_options, b, frame_b));
         write_json(dir + "/report.json", report);
-        write_file_atomically(dir + "/report.html", diff_report_html(report, o->render.scene, dir));
+        write_file_atomically(dir + "/report.html",
+                              diff_report_html(report, result, o->render.scene, dir));
 
         std::printf("%-26s %s\n%-26s %s\n", "A", a.pipeline->name.c_str(), "B",
                     b.pipeline->name.c_str());
