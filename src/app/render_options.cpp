@@ -35,9 +35,10 @@ void parse_size(const std::string& text, int& width, int& height) {
 std::string rules_help() {
   std::string help = "notes, gl, or RULE=VALUE,... (after a preset: gl,faces=cull-back). Rules:";
   for (const RuleInfo& rule : rule_table()) {
-    help += "\n  " + std::string(rule.name) + "=";
-    for (std::size_t v = 0; v < rule.values.size(); ++v)
-      help += (v ? "|" : "") + std::string(rule.values[v]);
+    help.append("\n  ").append(rule.name).append("=");
+    for (std::size_t v = 0; v < rule.values.size(); ++v) {
+      help.append(v ? "|" : "").append(rule.values[v]);
+    }
   }
   return help;
 }
