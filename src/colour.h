@@ -28,6 +28,10 @@ constexpr Rgba8 unpack_argb(std::uint32_t c) {
 // 255 and truncate towards zero (an int conversion). The `gl` rule rounds instead.
 Rgba8 to_rgba8_truncate(glm::vec3 colour);
 
+// The `gl` colour rule: clamp to [0, 1], scale by 255, round to nearest with halves to even
+// (GLSL's roundEven; llvmpipe's conversion of normalised colours).
+Rgba8 to_rgba8_round_even(glm::vec3 colour);
+
 // 8 bits to float in [0, 1]: c / 255.
 glm::vec3 to_float(Rgba8 c);
 

@@ -24,6 +24,7 @@ add_executable(pipediff_unit_tests
   unit/rakes_test.cpp
   unit/pixel_centres_test.cpp
   unit/lighting_test.cpp
+  unit/texture_sampling_test.cpp
   unit/cpu_raster_test.cpp
   # OpenGL (Mesa's llvmpipe here), against the CPU side
   unit/gl_pipelines_test.cpp

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
@@ -98,21 +99,30 @@ struct RasterContext {
 struct Surface {
   const Material& material;
   bool lit_per_pixel;  // Phong; otherwise the light was worked out at the vertices (or is 1)
+  // colour=round-even: the vertices carry clamp(base * light) and clamp(Ks * specular), as GL
+  // clamps each vertex's colour before interpolating it.
+  bool clamped_at_vertices = false;
 };
 
 // The fragment stage: the colour of one pixel of a surface.
 glm::vec3 shade_pixel(const RasterContext& context, const Surface& surface, const Varyings& v) {
   const Material& material = surface.material;
-  glm::vec3 base = v.base;
+  const PipelineRules& rules = context.request.rules;
+  glm::vec3 texel(1.0f);
   if (material.diffuse_texture >= 0) {
-    base *= sample_nearest(context.scene.textures[material.diffuse_texture].image, v.uv);
+    texel =
+        sample_texture(context.scene.textures[material.diffuse_texture].image, v.uv, rules.texture);
   }
   if (surface.lit_per_pixel) {
     // notes 5.6: light each pixel with the interpolated normal.
     const LightTerms light = light_point(context.lighting, v.world, v.normal, material.shininess);
-    return surface_colour(light, base, material.specular);
+    return surface_colour(light, v.base * texel, material.specular);
   }
-  return surface_colour({v.diffuse_light, v.specular_light}, base, material.specular);
+  if (surface.clamped_at_vertices) {
+    // GL: the vertices' lit colours, clamped there, modulate the texel (specular added after).
+    return texel * v.diffuse_light + v.specular_light;
+  }
+  return surface_colour({v.diffuse_light, v.specular_light}, v.base * texel, material.specular);
 }
 
 // The depth test of notes 3.4.1 (larger 1/|z| is nearer) and the write.
@@ -124,7 +134,10 @@ void write_pixel(const RasterContext& context, int x, int y, std::uint32_t primi
   frame.depth[i] = v.inverse_depth;
   frame.primitive[i] = primitive;
   const Varyings pixel = v.one_over_w == 1.0f ? v : scaled(v, 1.0f / v.one_over_w);
-  frame.colour[i] = to_rgba8_truncate(shade_pixel(context, surface, pixel));
+  const glm::vec3 colour = shade_pixel(context, surface, pixel);
+  frame.colour[i] = context.request.rules.colour_out == ColourOut::clamp_round_even
+                        ? to_rgba8_round_even(colour)
+                        : to_rgba8_truncate(colour);
 }
 
 const Material& material_of(const Scene& scene, int index) {
@@ -195,6 +208,14 @@ void draw_triangle(const RasterContext& context, const Mesh& mesh, const WorldMe
     }
   }
 
+  const bool clamp_vertices =
+      shading != Shading::phong && context.request.rules.colour_out == ColourOut::clamp_round_even;
+  if (clamp_vertices) {
+    for (RasterVertex& c : corners) {
+      c.v.diffuse_light = glm::clamp(c.v.base * c.v.diffuse_light, 0.0f, 1.0f);
+      c.v.specular_light = glm::clamp(material.specular * c.v.specular_light, 0.0f, 1.0f);
+    }
+  }
   if (context.request.rules.interpolation == Interpolation::perspective) {
     for (int k = 0; k < 3; ++k) {
       const float w =
@@ -203,7 +224,7 @@ void draw_triangle(const RasterContext& context, const Mesh& mesh, const WorldMe
     }
   }
   const int width = context.frame.width, height = context.frame.height;
-  const Surface surface{material, shading == Shading::phong};
+  const Surface surface{material, shading == Shading::phong, clamp_vertices};
   auto plot = [&](int x, int y, const RasterVertex& r) {
     write_pixel(context, x, y, primitive, surface, r.v);
   };
@@ -256,7 +277,8 @@ bool cpu_raster_supports(std::size_t rule, int value) {
   const auto& name = rule_table()[rule].name;
   // Rules with both values implemented; the rest follow the notes only (for now).
   if (name == "faces" || name == "ambient" || name == "specular" || name == "falloff" ||
-      name == "coverage" || name == "flat" || name == "interpolation") {
+      name == "coverage" || name == "flat" || name == "interpolation" || name == "colour" ||
+      name == "texture") {
     return true;
   }
   return value == rule_table()[rule].notes_value;

@@ -26,3 +26,11 @@ TEST(Colour, EightBitsToFloat) {
   EXPECT_FLOAT_EQ(c.g, 0.2f);
   EXPECT_FLOAT_EQ(c.b, 1.0f);
 }
+
+TEST(Colour, RoundToNearestEvenAtExactHalves) {
+  // 0.5 * 255 = 127.5 exactly: truncation gives 127, rounding to even 128. 0.25 * 255 = 63.75
+  // rounds to 64 and 0.75 * 255 = 191.25 to 191; 1/510 * 255 = 0.5 rounds to even, 0.
+  EXPECT_EQ(to_rgba8_round_even({0.5f, 0.25f, 0.75f}), (Rgba8{128, 64, 191, 255}));
+  EXPECT_EQ(to_rgba8_truncate({0.5f, 0.25f, 0.75f}), (Rgba8{127, 63, 191, 255}));
+  EXPECT_EQ(to_rgba8_round_even({1.0f / 510.0f, 1.5f, -2.0f}), (Rgba8{0, 255, 0, 255}));
+}
