@@ -24,6 +24,7 @@ add_library(pipediff_core STATIC
   src/camera.cpp
   src/colour.cpp
   src/colour_map.cpp
+  src/depth_range.cpp
   src/compare.cpp
   src/diff_pictures.cpp
   src/image.cpp

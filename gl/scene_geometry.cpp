@@ -7,14 +7,13 @@
 #include <glm/matrix.hpp>
 
 #include "camera.h"
+#include "depth_range.h"
 #include "normals.h"
 
 namespace pipediff {
 
 SceneGeometry build_scene_geometry(const Scene& scene, NearPlane near_plane) {
   SceneGeometry geometry;
-  float nearest = 0.0f, farthest = 0.0f;
-  bool any_in_front = false;
   std::uint32_t scene_index = 0;
   for (const Instance& instance : scene.instances) {
     const Mesh& mesh = scene.meshes[instance.mesh];
@@ -31,14 +30,7 @@ SceneGeometry build_scene_geometry(const Scene& scene, NearPlane near_plane) {
       bool behind = false;
       for (int k = 0; k < 3; ++k) {
         p[k] = world[triangle.corners[k].position];
-        const glm::vec3 c = world_to_camera(scene.camera, p[k]);
-        behind = behind || behind_camera(c);
-        if (!behind_camera(c)) {
-          const float d = -c.z;
-          nearest = any_in_front ? std::min(nearest, d) : d;
-          farthest = any_in_front ? std::max(farthest, d) : d;
-          any_in_front = true;
-        }
+        behind = behind || behind_camera(world_to_camera(scene.camera, p[k]));
       }
       if (behind && near_plane == NearPlane::cull) continue;  // notes 3.5
 
@@ -68,22 +60,14 @@ SceneGeometry build_scene_geometry(const Scene& scene, NearPlane near_plane) {
       }
     }
   }
-  if (any_in_front) {
-    geometry.nearest = nearest;
-    geometry.farthest = std::max(farthest, nearest * 1.001f);
-  }
   return geometry;
 }
 
-ClipMapping clip_mapping(const Scene& scene, const SceneGeometry& geometry, int width, int height) {
+ClipMapping clip_mapping(const Scene& scene, int width, int height) {
   const Camera& camera = scene.camera;
   const float f = camera.focal_length;
-  // Leave room either side so that no vertex lands on the depth range's ends.
-  const float n = 0.5f * geometry.nearest, far = 2.0f * geometry.farthest;
-  // With d = -z: ndc z = (b - a d) / (f + d) is 1 at d = n and -1 at d = far.
-  const float a = (2.0f * f + n + far) / (far - n);
-  const float b = f + n + a * n;
-  return {f, f * pixels_per_unit(camera, height), glm::vec2(width, height), a, b};
+  const DepthMapping depth = depth_mapping(scene_depth_range(scene), f);
+  return {f, f * pixels_per_unit(camera, height), glm::vec2(width, height), depth.a, depth.b};
 }
 
 }  // namespace pipediff

@@ -33,8 +33,6 @@ struct MaterialRun {
 struct SceneGeometry {
   std::vector<GlVertex> vertices;  // three per triangle
   std::vector<MaterialRun> runs;
-  // The range of camera-space distance -z over the vertices in front of the camera.
-  float nearest = 1.0f, farthest = 2.0f;
 };
 
 SceneGeometry build_scene_geometry(const Scene& scene, NearPlane near_plane);
@@ -43,13 +41,13 @@ SceneGeometry build_scene_geometry(const Scene& scene, NearPlane near_plane);
 //   w = f - z (f + |z| in front of the camera), clip x = 2 k x / W + w / W,
 //   clip y = 2 k y / H - w / H with k = f * pixels_per_unit,
 // which puts the notes' pixel coordinate (an integer at a pixel's centre) on GL's pixel
-// centre (half-integers). Depth: clip z = a z + b maps distance `nearest` to window z 1 and
-// `farthest` to 0, so that greater is nearer, ordering like 1/|z|.
+// centre (half-integers). Depth: clip z = a z + b of depth_range.h, the same range cpu-raster's
+// window-z rule uses.
 struct ClipMapping {
   float focal_length, k;
   glm::vec2 viewport;
   float depth_a, depth_b;
 };
-ClipMapping clip_mapping(const Scene& scene, const SceneGeometry& geometry, int width, int height);
+ClipMapping clip_mapping(const Scene& scene, int width, int height);
 
 }  // namespace pipediff

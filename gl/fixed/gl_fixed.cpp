@@ -111,7 +111,7 @@ Frame render_gl_fixed(const Scene& scene, const RenderRequest& request) {
   const GlFunctions& gl = context->gl();
   const PipelineRules& rules = request.rules;
   const SceneGeometry geometry = build_scene_geometry(scene, rules.near_plane);
-  const ClipMapping clip = clip_mapping(scene, geometry, request.width, request.height);
+  const ClipMapping clip = clip_mapping(scene, request.width, request.height);
   const Framebuffer target(gl, request.width, request.height, GL_RGBA8, false);
 
   gl.MatrixMode(GL_PROJECTION);

@@ -67,7 +67,7 @@ Frame render_gl_shader(const Scene& scene, const RenderRequest& request) {
   const GlFunctions& gl = context->gl();
   const PipelineRules& rules = request.rules;
   const SceneGeometry geometry = build_scene_geometry(scene, rules.near_plane);
-  const ClipMapping clip = clip_mapping(scene, geometry, request.width, request.height);
+  const ClipMapping clip = clip_mapping(scene, request.width, request.height);
 
   const Framebuffer target(gl, request.width, request.height, GL_RGBA8UI, true);
   Uploads uploads{gl};

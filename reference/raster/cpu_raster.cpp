@@ -9,6 +9,7 @@
 #include <glm/matrix.hpp>
 
 #include "camera.h"
+#include "depth_range.h"
 #include "normals.h"
 #include "raster/line.h"
 #include "raster/pixel_centres.h"
@@ -93,6 +94,8 @@ struct RasterContext {
   ImagePlane plane;
   LightingModel lighting;
   Frame& frame;
+  float near_distance;  // GL's near plane (depth_range.h), for the `clip` rule
+  DepthMapping depth;   // GL's window depth, for the `window-z24` rule
 };
 
 // How the pixels of one primitive get their colour.
@@ -130,8 +133,14 @@ void write_pixel(const RasterContext& context, int x, int y, std::uint32_t primi
                  const Surface& surface, const Varyings& v) {
   Frame& frame = context.frame;
   const std::size_t i = frame.index(x, y);
-  if (!(v.inverse_depth > frame.depth[i])) return;
-  frame.depth[i] = v.inverse_depth;
+  float depth = v.inverse_depth;
+  if (context.request.rules.depth == DepthRule::window_z24) {
+    // A 24-bit depth buffer holds round(z (2^24 - 1)); ties then go to the first drawn.
+    constexpr double steps = 16777215.0;
+    depth = float(std::nearbyint(std::clamp(double(depth), 0.0, 1.0) * steps) / steps);
+  }
+  if (!(depth > frame.depth[i])) return;
+  frame.depth[i] = depth;
   frame.primitive[i] = primitive;
   const Varyings pixel = v.one_over_w == 1.0f ? v : scaled(v, 1.0f / v.one_over_w);
   const glm::vec3 colour = shade_pixel(context, surface, pixel);
@@ -158,20 +167,50 @@ bool project(const RasterContext& context, glm::vec3 world, RasterVertex& out) {
   return std::isfinite(out.pixel.x) && std::isfinite(out.pixel.y);
 }
 
-void draw_triangle(const RasterContext& context, const Mesh& mesh, const WorldMesh& world,
-                   const Triangle& triangle, std::uint32_t primitive) {
-  const Material& material = material_of(context.scene, triangle.material);
-  std::array<RasterVertex, 3> corners;
-  std::array<glm::vec3, 3> positions;
-  for (int k = 0; k < 3; ++k) {
-    const Corner& corner = triangle.corners[k];
-    positions[k] = world.positions[corner.position];
-    if (!project(context, positions[k], corners[k])) return;  // notes 3.5: cull the triangle
-    Varyings& v = corners[k].v;
-    v.uv = corner.uv >= 0 ? mesh.uvs[corner.uv] : glm::vec2(0.0f);
-    v.base = material.diffuse * vertex_colour(mesh, corner.position);
-  }
+// A corner before projection: its camera-space position and its attributes.
+struct ClipVertex {
+  glm::vec3 camera{0.0f};
+  Varyings v;
+};
 
+ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t) {
+  RasterVertex ra{glm::vec2(0.0f), a.v}, rb{glm::vec2(0.0f), b.v};
+  return {pipediff::lerp(a.camera, b.camera, t), lerp(ra, rb, t).v};
+}
+
+// The `clip` near-plane rule: the part of the polygon at distance >= `near` (Sutherland and
+// Hodgman against one plane, in camera space, where clip coordinates are linear).
+std::vector<ClipVertex> clip_near(const std::vector<ClipVertex>& polygon, float near) {
+  std::vector<ClipVertex> out;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const ClipVertex& a = polygon[i];
+    const ClipVertex& b = polygon[(i + 1) % polygon.size()];
+    const float da = -a.camera.z - near, db = -b.camera.z - near;
+    if (da >= 0.0f) out.push_back(a);
+    if ((da >= 0.0f) != (db >= 0.0f)) out.push_back(lerp(a, b, da / (da - db)));
+  }
+  return out;
+}
+
+// Pixel position, depth (as the depth rule says) and the perspective step of one corner.
+RasterVertex to_raster(const RasterContext& context, const ClipVertex& c) {
+  RasterVertex r;
+  r.pixel = project_to_pixel(c.camera, context.plane);
+  r.v = c.v;
+  if (context.request.rules.interpolation == Interpolation::perspective) {
+    r.v = scaled(r.v, 1.0f / (context.plane.focal_length - c.camera.z));
+  }
+  r.v.inverse_depth = context.request.rules.depth == DepthRule::window_z24
+                          ? window_depth(context.depth, context.plane.focal_length, c.camera.z)
+                          : inverse_depth(c.camera);
+  return r;
+}
+
+void rasterise(const RasterContext& context, const std::array<RasterVertex, 3>& corners,
+               const Surface& surface, std::uint32_t primitive) {
+  for (const RasterVertex& c : corners) {
+    if (!std::isfinite(c.pixel.x) || !std::isfinite(c.pixel.y)) return;
+  }
   // Counter-clockwise as the camera sees it is the front. Pixel y points down, so a front face
   // has a negative signed area in pixel space.
   const glm::vec2 e1 = corners[1].pixel - corners[0].pixel,
@@ -179,16 +218,49 @@ void draw_triangle(const RasterContext& context, const Mesh& mesh, const WorldMe
   const float pixel_area = e1.x * e2.y - e1.y * e2.x;
   if (context.request.rules.faces == Faces::cull_back && !(pixel_area < 0.0f)) return;
 
+  const int width = context.frame.width, height = context.frame.height;
+  auto plot = [&](int x, int y, const RasterVertex& r) {
+    write_pixel(context, x, y, primitive, surface, r.v);
+  };
+  if (context.request.wireframe) {
+    for (int k = 0; k < 3; ++k) draw_line(corners[k], corners[(k + 1) % 3], width, height, plot);
+  } else if (context.request.rules.coverage == Coverage::pixel_centre) {
+    fill_triangle_pixel_centres(corners[0], corners[1], corners[2], width, height, plot);
+  } else {
+    fill_triangle_rakes(corners[0], corners[1], corners[2], width, height, plot);
+  }
+}
+
+void draw_triangle(const RasterContext& context, const Mesh& mesh, const WorldMesh& world,
+                   const Triangle& triangle, std::uint32_t primitive) {
+  const Material& material = material_of(context.scene, triangle.material);
+  const PipelineRules& rules = context.request.rules;
+  std::array<ClipVertex, 3> corners;
+  std::array<glm::vec3, 3> positions;
+  bool any_behind = false, any_near = false;
+  for (int k = 0; k < 3; ++k) {
+    const Corner& corner = triangle.corners[k];
+    positions[k] = world.positions[corner.position];
+    corners[k].camera = world_to_camera(context.scene.camera, positions[k]);
+    any_behind = any_behind || behind_camera(corners[k].camera);
+    any_near = any_near || -corners[k].camera.z < context.near_distance;
+    Varyings& v = corners[k].v;
+    v.world = positions[k];
+    v.uv = corner.uv >= 0 ? mesh.uvs[corner.uv] : glm::vec2(0.0f);
+    v.base = material.diffuse * vertex_colour(mesh, corner.position);
+  }
+  if (any_behind && rules.near_plane == NearPlane::cull) return;  // notes 3.5
+
   const glm::vec3 face = face_normal(positions[0], positions[1], positions[2]);
   const Shading shading = context.request.shading;
   if (shading == Shading::flat) {
     // Flat: one lighting of the face with the face normal, at its centroid or (as GL_FLAT) at
     // its last vertex.
-    const glm::vec3 point = context.request.rules.flat == FlatPoint::centroid
+    const glm::vec3 point = rules.flat == FlatPoint::centroid
                                 ? (positions[0] + positions[1] + positions[2]) / 3.0f
                                 : positions[2];
     const LightTerms light = light_point(context.lighting, point, face, material.shininess);
-    for (RasterVertex& c : corners) {
+    for (ClipVertex& c : corners) {
       c.v.diffuse_light = light.diffuse;
       c.v.specular_light = light.specular;
     }
@@ -209,34 +281,31 @@ void draw_triangle(const RasterContext& context, const Mesh& mesh, const WorldMe
   }
 
   const bool clamp_vertices =
-      shading != Shading::phong && context.request.rules.colour_out == ColourOut::clamp_round_even;
+      shading != Shading::phong && rules.colour_out == ColourOut::clamp_round_even;
   if (clamp_vertices) {
-    for (RasterVertex& c : corners) {
+    for (ClipVertex& c : corners) {
       c.v.diffuse_light = glm::clamp(c.v.base * c.v.diffuse_light, 0.0f, 1.0f);
       c.v.specular_light = glm::clamp(material.specular * c.v.specular_light, 0.0f, 1.0f);
     }
   }
-  if (context.request.rules.interpolation == Interpolation::perspective) {
-    for (int k = 0; k < 3; ++k) {
-      const float w =
-          context.plane.focal_length - world_to_camera(context.scene.camera, positions[k]).z;
-      corners[k].v = scaled(corners[k].v, 1.0f / w);
-    }
-  }
-  const int width = context.frame.width, height = context.frame.height;
   const Surface surface{material, shading == Shading::phong, clamp_vertices};
-  auto plot = [&](int x, int y, const RasterVertex& r) {
-    write_pixel(context, x, y, primitive, surface, r.v);
-  };
-  if (context.request.wireframe) {
-    for (int k = 0; k < 3; ++k) draw_line(corners[k], corners[(k + 1) % 3], width, height, plot);
-  } else {
-    if (context.request.rules.coverage == Coverage::pixel_centre) {
-      fill_triangle_pixel_centres(corners[0], corners[1], corners[2], width, height, plot);
-    } else {
-      fill_triangle_rakes(corners[0], corners[1], corners[2], width, height, plot);
+
+  if (rules.near_plane == NearPlane::clip && any_near) {
+    // GL's near plane: cut the triangle there and draw what is left as a fan.
+    const std::vector<ClipVertex> polygon =
+        clip_near({corners.begin(), corners.end()}, context.near_distance);
+    for (std::size_t i = 1; i + 1 < polygon.size(); ++i) {
+      rasterise(context,
+                {to_raster(context, polygon[0]), to_raster(context, polygon[i]),
+                 to_raster(context, polygon[i + 1])},
+                surface, primitive);
     }
+    return;
   }
+  rasterise(context,
+            {to_raster(context, corners[0]), to_raster(context, corners[1]),
+             to_raster(context, corners[2])},
+            surface, primitive);
 }
 
 // OBJ `l` and `p` elements: drawn in the material's colour, unlit (they have no normal).
@@ -278,7 +347,7 @@ bool cpu_raster_supports(std::size_t rule, int value) {
   // Rules with both values implemented; the rest follow the notes only (for now).
   if (name == "faces" || name == "ambient" || name == "specular" || name == "falloff" ||
       name == "coverage" || name == "flat" || name == "interpolation" || name == "colour" ||
-      name == "texture") {
+      name == "texture" || name == "near" || name == "depth") {
     return true;
   }
   return value == rule_table()[rule].notes_value;
@@ -294,8 +363,14 @@ Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
   lighting.specular = request.rules.specular;
   lighting.falloff = request.rules.falloff;
   lighting.ambient_rule = request.rules.ambient;
-  const RasterContext context{
-      scene, request, image_plane(scene.camera, request.width, request.height), lighting, frame};
+  const DepthRange range = scene_depth_range(scene);
+  const RasterContext context{scene,
+                              request,
+                              image_plane(scene.camera, request.width, request.height),
+                              lighting,
+                              frame,
+                              range.near_distance,
+                              depth_mapping(range, scene.camera.focal_length)};
 
   // Primitive ids: triangles of every instance in order first, then lines and points.
   std::uint32_t triangle_id = 0, other_id = 0;
