@@ -1,6 +1,8 @@
 // cpu-raster end to end on small hand-built scenes: depth order, culling, ids, shading modes.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "camera.h"
@@ -133,4 +135,38 @@ TEST(CpuRaster, WireframeStrokesOnlyTheEdges) {
   // The square spans 2 * 0.5 * f/(f+|z|) = 1/3 unit = 21.3 pixels: four sides and a diagonal.
   EXPECT_GT(drawn, 60u);
   EXPECT_LT(drawn, 120u);
+}
+
+TEST(CpuRaster, ATriangleCrossingTheNearPlaneIsClippedUnderTheGlRule) {
+  // One corner behind the camera: the notes cull the triangle; GL's rule cuts it at the near
+  // plane and draws the rest, which still covers the middle of the image.
+  Scene scene = empty_scene();
+  Mesh mesh;
+  mesh.positions = {{-1, -1, -2}, {1, -1, -2}, {0, 1, 1}};
+  mesh.triangles.push_back({{Corner{0}, Corner{1}, Corner{2}}, -1});
+  scene.meshes.push_back(mesh);
+  scene.instances.push_back({0, glm::mat4(1.0f)});
+  RenderRequest r = request();
+  r.rules.near_plane = NearPlane::clip;
+  const Frame clipped = render_cpu_raster(scene, r);
+  std::size_t drawn = 0;
+  for (std::uint32_t id : clipped.primitive) drawn += id == 0u;
+  EXPECT_GT(drawn, 200u);
+  r.rules.near_plane = NearPlane::cull;
+  const Frame culled = render_cpu_raster(scene, r);
+  for (std::uint32_t id : culled.primitive) EXPECT_EQ(id, Frame::no_primitive);
+}
+
+TEST(CpuRaster, WindowDepthOrdersLikeInverseDepth) {
+  Scene scene = empty_scene();
+  add_square(scene, -2.0f, 0.5f, {1, 0, 0});
+  add_square(scene, -4.0f, 1.0f, {0, 0, 1});
+  RenderRequest r = request();
+  r.rules.depth = DepthRule::window_z24;
+  const Frame frame = render_cpu_raster(scene, r);
+  EXPECT_EQ(centre(frame), (Rgba8{255, 0, 0, 255}));  // greater is nearer, as 1/|z|
+  const float z = frame.depth[frame.index(32, 32)];
+  EXPECT_GT(z, 0.0f);
+  EXPECT_LT(z, 1.0f);
+  EXPECT_LT(frame.depth[frame.index(2, 2)], z);  // the far square behind, nearer the far plane
 }
