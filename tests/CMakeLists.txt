@@ -29,6 +29,8 @@ add_executable(pipediff_unit_tests
   # OpenGL (Mesa's llvmpipe here), against the CPU side
   unit/gl_pipelines_test.cpp
   unit/lighting_glsl_test.cpp
+  # conformance: cpu-raster (gl rules) against llvmpipe
+  conformance/conformance_test.cpp
   unit/golden_test.cpp
 )
 target_link_libraries(pipediff_unit_tests PRIVATE pipediff_reference pipediff_gl GTest::gtest GTest::gtest_main

@@ -1,9 +1,9 @@
 // The `gl` coverage rule: a triangle covers the pixels whose centres lie inside it, decided by
-// edge functions, with a tie rule for centres exactly on an edge so that two triangles sharing
-// that edge cover each such pixel once. In pipediff's pixel space integer coordinates are pixel
-// centres (see projection.h); GL's window coordinates are these plus one half, with y up.
-// Attributes (V: glm::vec2 pixel plus lerp(V, V, float)) are interpolated with the screen-space
-// barycentric weights: affine, as the notes' rakes.
+// edge functions on vertices snapped to 1/256 pixel, with a tie rule for centres exactly on an edge
+// so that two triangles sharing that edge cover each such pixel once. In pipediff's pixel space
+// integer coordinates are pixel centres (see projection.h); GL's window coordinates are these plus
+// one half, with y up. Attributes (V: glm::vec2 pixel plus lerp(V, V, float)) are interpolated with
+// the screen-space barycentric weights: affine, as the notes' rakes.
 //
 // Tie rule: GL leaves it to the implementation. This one is the common top-left rule, top and
 // left as the picture shows them: a centre on an edge counts when the edge is a left edge, or
@@ -36,9 +36,17 @@ inline bool owns_ties(glm::vec2 a, glm::vec2 b) {
 
 }  // namespace pixel_centres_detail
 
+// GL_SUBPIXEL_BITS is 8 on llvmpipe: positions snap to 1/256 pixel, halves to even. Then every
+// edge function below is exact in double precision (products stay far under 2^53), so the tie
+// rule decides exactly the centres that lie on an edge.
+inline float snap_to_subpixel(float v) { return float(std::nearbyint(double(v) * 256.0) / 256.0); }
+
 template <class V, class Plot>
 void fill_triangle_pixel_centres(V v0, V v1, V v2, int width, int height, Plot&& plot) {
   using namespace pixel_centres_detail;
+  for (V* v : {&v0, &v1, &v2}) {
+    v->pixel = {snap_to_subpixel(v->pixel.x), snap_to_subpixel(v->pixel.y)};
+  }
   double area = edge(v0.pixel, v1.pixel, v2.pixel.x, v2.pixel.y);
   if (area == 0.0 || !std::isfinite(area)) return;  // zero-area triangles cover nothing
   if (area < 0.0) {

@@ -1,0 +1,94 @@
+// Conformance: cpu-raster with the `gl` rules against the GL pipelines with the `gl` rules on
+// Mesa's llvmpipe, scene by scene and shading by shading. Each case prints its figures. The
+// target (issue 5): no coverage difference, no channel off by more than one step, at most
+// 0.1% of pixels differing. Cases not there yet hold a measured bound and say why, so that
+// they fail on any regression. The figures belong to one Mesa version: a different one fails
+// loudly, naming itself, so the bounds get looked at again rather than drift.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "compare.h"
+#include "fixed/gl_fixed.h"
+#include "raster/cpu_raster.h"
+#include "scene_file.h"
+#include "shader/gl_shader.h"
+
+using namespace pipediff;
+
+namespace {
+
+constexpr const char* expected_mesa = "Mesa 22.3.6";
+
+struct ConformanceCase {
+  const char* scene;
+  const char* pipeline;
+  Shading shading;
+  // The bounds this case holds today: the target, or a measured gap with its reason.
+  int max_abs = 1;
+  double max_fraction = 0.001;
+  std::size_t max_visibility = 0;
+  const char* gap = nullptr;
+};
+
+std::string case_name(const ConformanceCase& c) {
+  const char* shading[] = {"flat", "gouraud", "phong"};
+  return std::string(c.scene) + "/" + c.pipeline + "/" + shading[int(c.shading)];
+}
+
+const ConformanceCase cases[] = {
+    {"cornell", "gl-shader", Shading::flat},
+    {"cornell", "gl-shader", Shading::gouraud},
+    {"cornell", "gl-shader", Shading::phong},
+    {"cornell", "gl-fixed", Shading::flat},
+    {"cornell", "gl-fixed", Shading::gouraud},
+    {"cornell-textured", "gl-shader", Shading::flat},
+    {"cornell-textured", "gl-shader", Shading::gouraud},
+    {"cornell-textured", "gl-shader", Shading::phong},
+    {"cornell-textured", "gl-fixed", Shading::flat, 80, 0.001, 0,
+     "fixed function's texture coordinates land in the next texel at texel edges"},
+    {"cornell-textured", "gl-fixed", Shading::gouraud, 80, 0.001, 0,
+     "fixed function's texture coordinates land in the next texel at texel edges"},
+    {"sphere", "gl-shader", Shading::flat, 20, 0.001, 8,
+     "4 pixels where neighbouring faces meet on the silhouette go to the other face (not yet "
+     "explained)"},
+    {"sphere", "gl-shader", Shading::gouraud},
+    {"sphere", "gl-shader", Shading::phong},
+    {"sphere", "gl-fixed", Shading::flat, 20, 0.001, 8,
+     "4 pixels where neighbouring faces meet on the silhouette go to the other face (not yet "
+     "explained)"},
+    {"sphere", "gl-fixed", Shading::gouraud},
+};
+
+}  // namespace
+
+TEST(Conformance, CpuRasterWithGlRulesAgainstLlvmpipe) {
+  ComparePolicy policy;
+  for (const ConformanceCase& c : cases) {
+    const Scene scene = load_scene(c.scene);
+    RenderRequest request = request_from_scene(scene);
+    request.shading = c.shading;
+    const bool fixed = std::string(c.pipeline) == "gl-fixed";
+    request.rules =
+        resolve_rules("gl", fixed ? gl_fixed_supports : gl_shader_supports, c.pipeline).rules;
+    const Frame gl = fixed ? render_gl_fixed(scene, request) : render_gl_shader(scene, request);
+    request.rules = resolve_rules("gl", cpu_raster_supports, "cpu-raster").rules;
+    const Frame cpu = render_cpu_raster(scene, request);
+    ASSERT_NE(gl.device.version.find(expected_mesa), std::string::npos)
+        << "these figures were measured on " << expected_mesa << "; this is " << gl.device.version
+        << " (" << gl.device.renderer << "): rerun the conformance cases and update their bounds";
+
+    const CompareResult r = compare(cpu, gl, policy);
+    const double fraction = double(r.pixels_differing) / double(r.width * r.height);
+    std::printf(
+        "%-34s max_abs %3d  differing %6zu (%.4f%%)  coverage %zu  visibility %zu  shading "
+        "%zu%s%s\n",
+        case_name(c).c_str(), r.max_abs_overall, r.pixels_differing, 100.0 * fraction,
+        r.causes->coverage, r.causes->visibility, r.causes->shading, c.gap ? "  gap: " : "",
+        c.gap ? c.gap : "");
+    EXPECT_EQ(r.causes->coverage, 0u) << case_name(c);
+    EXPECT_LE(r.causes->visibility, c.max_visibility) << case_name(c);
+    EXPECT_LE(r.max_abs_overall, c.max_abs) << case_name(c);
+    EXPECT_LE(fraction, c.max_fraction) << case_name(c);
+  }
+}
