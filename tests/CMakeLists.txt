@@ -37,7 +37,8 @@ target_link_libraries(pipediff_unit_tests PRIVATE pipediff_reference pipediff_gl
   tinyobjloader::tinyobjloader)
 target_compile_definitions(pipediff_unit_tests PRIVATE
   PIPEDIFF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  PIPEDIFF_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images")
+  PIPEDIFF_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images"
+  PIPEDIFF_MODELS_DIR="${PROJECT_SOURCE_DIR}/third_party/models")
 gtest_discover_tests(pipediff_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Command-line tests: real models from Debian's assimp-testmodels and our own hostile inputs.

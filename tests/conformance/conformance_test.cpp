@@ -33,7 +33,8 @@ struct ConformanceCase {
 
 std::string case_name(const ConformanceCase& c) {
   const char* shading[] = {"flat", "gouraud", "phong"};
-  return std::string(c.scene) + "/" + c.pipeline + "/" + shading[int(c.shading)];
+  const std::string scene = c.scene;
+  return scene.substr(scene.rfind('/') + 1) + "/" + c.pipeline + "/" + shading[int(c.shading)];
 }
 
 const ConformanceCase cases[] = {
@@ -58,6 +59,14 @@ const ConformanceCase cases[] = {
      "4 pixels where neighbouring faces meet on the silhouette go to the other face (not yet "
      "explained)"},
     {"sphere", "gl-fixed", Shading::gouraud},
+    // The Stanford bunny subdivided to 58,784 triangles (scripts/setup.sh makes it), framed.
+    {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-shader", Shading::flat, 4, 0.001, 2,
+     "1 pixel goes to a neighbouring face (a depth difference, not yet explained)"},
+    {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-shader", Shading::gouraud},
+    {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-shader", Shading::phong},
+    {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-fixed", Shading::flat, 4, 0.001, 2,
+     "1 pixel goes to a neighbouring face (a depth difference, not yet explained)"},
+    {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-fixed", Shading::gouraud},
 };
 
 }  // namespace
