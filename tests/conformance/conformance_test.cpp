@@ -51,13 +51,11 @@ const ConformanceCase cases[] = {
     {"cornell-textured", "gl-fixed", Shading::gouraud, 80, 0.001, 0,
      "fixed function's texture coordinates land in the next texel at texel edges"},
     {"sphere", "gl-shader", Shading::flat, 20, 0.001, 8,
-     "4 pixels where neighbouring faces meet on the silhouette go to the other face (not yet "
-     "explained)"},
+     "4 pixels go to a neighbouring face (a depth difference, not yet explained)"},
     {"sphere", "gl-shader", Shading::gouraud},
     {"sphere", "gl-shader", Shading::phong},
     {"sphere", "gl-fixed", Shading::flat, 20, 0.001, 8,
-     "4 pixels where neighbouring faces meet on the silhouette go to the other face (not yet "
-     "explained)"},
+     "4 pixels go to a neighbouring face (a depth difference, not yet explained)"},
     {"sphere", "gl-fixed", Shading::gouraud},
     // The Stanford bunny subdivided to 58,784 triangles (scripts/setup.sh makes it), framed.
     {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-shader", Shading::flat, 4, 0.001, 2,
