@@ -101,6 +101,7 @@ add_executable(pipediff
   src/app/main.cpp
   src/app/compare_command.cpp
   src/app/diff_command.cpp
+  src/app/explain_command.cpp
   src/app/info_command.cpp
   src/app/policy_options.cpp
   src/app/pipelines.cpp

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
       pipediff::add_render_command(app),
       pipediff::add_compare_command(app),
       pipediff::add_diff_command(app),
+      pipediff::add_explain_command(app),
       pipediff::add_info_command(app),
   };
 

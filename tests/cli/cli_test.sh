@@ -276,6 +276,19 @@ PY
     else
       fail "chromium is not installed (scripts/setup.sh installs it)"
     fi
+    run explain --scene cornell --size 128x128 --out "$work/explain"
+    if [ "$rc" -eq 0 ] && python3 -c '
+import json, os, sys
+d = json.load(open(sys.argv[1]))
+steps = [s for s in d["steps"] if "picture" in s]
+assert d["telescopes"] is True
+assert d["start"]["pixels_differing"] + sum(s["change_in_differing"] for s in steps) == d["final"]["pixels_differing"]
+assert steps[0]["rule"] == "coverage=pixel-centre" and len(steps) >= 8, [s["rule"] for s in d["steps"]]
+assert d["final"]["causes"]["coverage"] == 0 and d["final"]["pixels_differing"] < 0.001 * 128 * 128 * 10
+for s in steps:
+    assert os.path.getsize(os.path.join(os.path.dirname(sys.argv[1]), s["picture"])) > 0
+assert "coverage=pixel-centre (gl-shader cannot do rakes)" in d["notes_view"]["rules_only_the_cpu_side_follows"]
+' "$work/explain/report.json"; then pass "explain: the steps telescope to the final figures"; else fail "explain: exit $rc $(tail -3 "$work/out")"; fi
     expect_error "diff: unknown pipeline" "gl-banana" diff --scene cornell --a cpu-raster --b gl-banana --out "$work/d2"
     ;;
   *)

@@ -1,0 +1,229 @@
+// pipediff explain: from cpu-raster with the notes' rules against gl-shader with GL's, switch
+// the CPU side one rule at a time from the notes' value to GL's and measure what each step
+// changes. The steps telescope: the first comparison's figures plus every step's change are
+// the last comparison's. Also each rule's effect alone, and a second view with both sides on
+// the notes' values wherever the GL side can follow them.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "commands.h"
+#include "diff_pictures.h"
+#include "error.h"
+#include "output_file.h"
+#include "policy_options.h"
+#include "render_options.h"
+#include "report.h"
+
+namespace pipediff {
+namespace {
+
+struct ExplainOptions {
+  RenderOptions render;
+  std::string a = "cpu-raster", b = "gl-shader";
+  std::string out;
+};
+
+nlohmann::json figures(const CompareResult& r) {
+  return {{"pixels_differing", r.pixels_differing},
+          {"max_abs", r.max_abs_overall},
+          {"mean_abs", r.mean_abs},
+          {"causes",
+           {{"coverage", r.causes->coverage},
+            {"visibility", r.causes->visibility},
+            {"shading", r.causes->shading}}}};
+}
+
+long long signed_change(std::size_t after, std::size_t before) {
+  return (long long)after - (long long)before;
+}
+
+std::string rule_setting(std::size_t rule, int value) {
+  return std::string(rule_table()[rule].name) + "=" + std::string(rule_table()[rule].values[value]);
+}
+
+}  // namespace
+
+Command add_explain_command(CLI::App& app) {
+  CLI::App* command = app.add_subcommand(
+      "explain",
+      "Switch cpu-raster from the notes' rules to GL's one rule at a time and measure "
+      "each rule's share of the difference from gl-shader");
+  auto o = std::make_shared<ExplainOptions>();
+  add_render_options(*command, o->render, false);
+  command->add_option("--a", o->a, "the pipeline whose rules are switched")->capture_default_str();
+  command->add_option("--b", o->b, "the GL pipeline it is measured against")->capture_default_str();
+  command->add_option("--out", o->out, "folder for the step pictures, report.json and report.html")
+      ->required();
+
+  return {
+      command, [o]() {
+        const ComparePolicy policy;  // exact: every differing pixel counts
+        RenderOptions a_options = o->render, b_options = o->render;
+        a_options.pipeline = o->a;
+        b_options.pipeline = o->b;
+        b_options.rules = "gl";
+        const Pipeline& a_pipeline = find_pipeline(o->a);
+        find_pipeline(o->b);
+        const Scene scene = load_render_scene(o->render);
+        const PreparedSide b = prepare_side(b_options, scene);
+        const Frame gl = b.pipeline->render(scene, b.request);
+
+        std::error_code ec;
+        std::filesystem::create_directories(o->out, ec);
+        if (!std::filesystem::is_directory(o->out)) {
+          throw InputError(o->out, 0, "cannot create the output folder");
+        }
+        const Image gl_image = gl.image();
+        auto render_a = [&](const PipelineRules& rules) {
+          a_options.rules = describe_rules(rules);
+          PreparedSide side = prepare_side(a_options, scene);
+          return side.pipeline->render(scene, side.request);
+        };
+
+        // The steps, in the rule table's order.
+        PipelineRules rules = notes_rules();
+        Frame previous = render_a(rules);
+        CompareResult before = compare(previous, gl, policy);
+        const CompareResult start = before;
+        nlohmann::json steps = nlohmann::json::array(), solo = nlohmann::json::array();
+        const std::string heading = "step (A: " + o->a + ")";
+        std::printf("%-28s %10s %10s %10s %10s %10s\n", heading.c_str(), "changed", "differing",
+                    "coverage", "visibility", "shading");
+        std::printf("%-28s %10s %10zu %10zu %10zu %10zu\n", "start: notes", "",
+                    start.pixels_differing, start.causes->coverage, start.causes->visibility,
+                    start.causes->shading);
+        int step_number = 0;
+        for (std::size_t rule = 0; rule < rule_table().size(); ++rule) {
+          const RuleInfo& info = rule_table()[rule];
+          if (info.notes_value == info.gl_value) continue;
+          const std::string setting = rule_setting(rule, info.gl_value);
+          if (!a_pipeline.supports(rule, info.gl_value)) {
+            steps.push_back({{"rule", setting}, {"skipped", o->a + " cannot follow it yet"}});
+            std::printf("%-28s %s cannot follow it yet\n", setting.c_str(), o->a.c_str());
+            continue;
+          }
+          set_rule_value(rules, rule, info.gl_value);
+          const Frame frame = render_a(rules);
+          const CompareResult after = compare(frame, gl, policy);
+          const CompareResult change = compare(previous, frame, policy);
+          char name[64];
+          std::snprintf(name, sizeof name, "step-%02d-%s.png", ++step_number,
+                        std::string(info.name).c_str());
+          const Image before_image = previous.image(), after_image = frame.image();
+          const Image heat = error_heatmap(after);
+          save_png(o->out + "/" + name,
+                   composite({{&before_image, "before " + setting},
+                              {&after_image, "after"},
+                              {&heat, "after against " + o->b}},
+                             "changed " + std::to_string(change.pixels_differing) +
+                                 " pixels; differing from " + o->b + ": " +
+                                 std::to_string(before.pixels_differing) + " -> " +
+                                 std::to_string(after.pixels_differing)));
+          steps.push_back({{"rule", setting},
+                           {"pixels_changed", change.pixels_differing},
+                           {"before", figures(before)},
+                           {"after", figures(after)},
+                           {"change_in_differing",
+                            signed_change(after.pixels_differing, before.pixels_differing)},
+                           {"picture", name}});
+          std::printf("%-28s %10zu %10zu %10zu %10zu %10zu\n", setting.c_str(),
+                      change.pixels_differing, after.pixels_differing, after.causes->coverage,
+                      after.causes->visibility, after.causes->shading);
+          previous = frame;
+          before = after;
+        }
+        const CompareResult& final_result = before;
+
+        // Each rule alone, from the notes' values.
+        for (std::size_t rule = 0; rule < rule_table().size(); ++rule) {
+          const RuleInfo& info = rule_table()[rule];
+          if (info.notes_value == info.gl_value || !a_pipeline.supports(rule, info.gl_value))
+            continue;
+          PipelineRules alone = notes_rules();
+          set_rule_value(alone, rule, info.gl_value);
+          const CompareResult r = compare(render_a(alone), gl, policy);
+          solo.push_back(
+              {{"rule", rule_setting(rule, info.gl_value)},
+               {"differing", r.pixels_differing},
+               {"change_in_differing", signed_change(r.pixels_differing, start.pixels_differing)}});
+        }
+
+        // The second view: both sides on the notes' values wherever the GL side can follow.
+        RenderOptions b_notes = b_options;
+        b_notes.rules = "notes";
+        const PreparedSide b_side = prepare_side(b_notes, scene);
+        const CompareResult notes_view = compare(
+            render_a(notes_rules()), b_side.pipeline->render(scene, b_side.request), policy);
+
+        long long sum = 0;
+        for (const auto& step : steps) {
+          if (step.contains("change_in_differing"))
+            sum += step["change_in_differing"].get<long long>();
+        }
+        const nlohmann::json report = {{"scene", o->render.scene},
+                                       {"a", o->a},
+                                       {"b",
+                                        {{"pipeline", o->b},
+                                         {"rules", describe_rules(b.request.rules)},
+                                         {"gl_renderer", gl.device.renderer},
+                                         {"gl_version", gl.device.version}}},
+                                       {"start", figures(start)},
+                                       {"steps", steps},
+                                       {"final", figures(final_result)},
+                                       {"residual", final_result.pixels_differing},
+                                       {"telescopes", (long long)start.pixels_differing + sum ==
+                                                          (long long)final_result.pixels_differing},
+                                       {"solo", solo},
+                                       {"notes_view",
+                                        {{"b_rules", describe_rules(b_side.request.rules)},
+                                         {"rules_only_the_cpu_side_follows", b_side.kept_rules},
+                                         {"figures", figures(notes_view)}}}};
+        write_json(o->out + "/report.json", report);
+
+        std::string html =
+            "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+            "<title>pipediff explain</title><style>body{font-family:sans-serif;"
+            "background:#18181c;color:#eee;margin:2em}img{max-width:100%}"
+            "td,th{padding:.2em .8em;text-align:right}</style></head><body>\n"
+            "<h1>pipediff explain: " +
+            o->render.scene + "</h1>\n<p>" + o->a +
+            " from the notes' rules to GL's, one rule at a time, against " + o->b +
+            " with GL's rules (" + gl.device.renderer +
+            ").</p>\n<table><tr><th>step"
+            "</th><th>pixels changed</th><th>differing after</th><th>change</th></tr>\n";
+        html += "<tr><td>start</td><td></td><td>" + std::to_string(start.pixels_differing) +
+                "</td><td></td></tr>\n";
+        for (const auto& step : steps) {
+          if (!step.contains("picture")) {
+            html += "<tr><td>" + step["rule"].get<std::string>() + "</td><td colspan=3>" +
+                    step["skipped"].get<std::string>() + "</td></tr>\n";
+            continue;
+          }
+          html += "<tr><td>" + step["rule"].get<std::string>() + "</td><td>" +
+                  step["pixels_changed"].dump() + "</td><td>" +
+                  step["after"]["pixels_differing"].dump() + "</td><td>" +
+                  step["change_in_differing"].dump() + "</td></tr>\n";
+        }
+        html += "</table>\n";
+        for (const auto& step : steps) {
+          if (!step.contains("picture")) continue;
+          html += "<h2>" + step["rule"].get<std::string>() + "</h2>\n<img alt=\"step\" src=\"" +
+                  step["picture"].get<std::string>() + "\">\n";
+        }
+        html += "<h2>report.json</h2><pre>" + report.dump(2) + "</pre></body></html>\n";
+        write_file_atomically(o->out + "/report.html", html);
+
+        std::printf("%-28s %10s %10zu   (start %zu %+lld over the steps; %s)\n", "final: gl", "",
+                    final_result.pixels_differing, start.pixels_differing, sum,
+                    report["telescopes"].get<bool>() ? "telescopes" : "DOES NOT TELESCOPE");
+        std::printf(
+            "notes view: %s on the notes' rules where it can: %zu pixels differ; rules only "
+            "%s follows: %zu\nwrote %s/report.html\n",
+            o->b.c_str(), notes_view.pixels_differing, o->a.c_str(), b_side.kept_rules.size(),
+            o->out.c_str());
+        return 0;
+      }};
+}
+
+}  // namespace pipediff
