@@ -157,11 +157,7 @@ Frame render_gl_fixed(const Scene& scene, const RenderRequest& request) {
     gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
   }
   check_gl(gl, "glDrawArrays (colour pass)");
-  Frame frame;
-  frame.width = request.width;
-  frame.height = request.height;
-  frame.colour = target.read_colour();
-  frame.depth = target.read_depth();
+  Frame frame = target.read_frame();  // colour and depth; ids come from the second pass
 
   // Pass 2: each triangle in a colour that encodes its id + 1 (0 is the background).
   std::vector<Rgba8> id_colours(geometry.vertices.size());
@@ -189,8 +185,7 @@ Frame render_gl_fixed(const Scene& scene, const RenderRequest& request) {
                             std::uint32_t(ids[i].b) << 16 | std::uint32_t(ids[i].a) << 24;
     frame.primitive[i] = c == 0 ? Frame::no_primitive : c - 1;
   }
-  const GlInfo& info = context->info();
-  frame.device = {info.platform, info.vendor, info.renderer, info.version};
+  frame.device = context->device();
   return frame;
 }
 

@@ -9,7 +9,7 @@ namespace pipediff {
 
 Framebuffer::Framebuffer(const GlFunctions& gl, int width, int height, GLenum colour_format,
                          bool with_ids)
-    : gl_(gl), width_(width), height_(height), colour_format_(colour_format) {
+    : gl_(gl), width_(width), height_(height), colour_format_(colour_format), with_ids_(with_ids) {
   gl.GenFramebuffers(1, &framebuffer_);
   gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
   gl.GenRenderbuffers(3, renderbuffers_);
@@ -72,6 +72,16 @@ std::vector<Rgba8> Framebuffer::read_colour() const {
 
 std::vector<std::uint32_t> Framebuffer::read_primitive_ids() const {
   return read_rows<std::uint32_t>(GL_COLOR_ATTACHMENT1, GL_RED_INTEGER, GL_UNSIGNED_INT, 1);
+}
+
+Frame Framebuffer::read_frame() const {
+  Frame frame;
+  frame.width = width_;
+  frame.height = height_;
+  frame.colour = read_colour();
+  frame.depth = read_depth();
+  if (with_ids_) frame.primitive = read_primitive_ids();
+  return frame;
 }
 
 std::vector<float> Framebuffer::read_depth() const {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "colour.h"
+#include "frame.h"
 #include "platform/gl_functions.h"
 
 namespace pipediff {
@@ -23,6 +24,9 @@ class Framebuffer {
   std::vector<std::uint32_t> read_primitive_ids() const;  // attachment 1
   std::vector<float> read_depth() const;                  // window z in [0, 1]
 
+  // Colour, depth and (when the framebuffer has them) primitive ids, as a Frame.
+  Frame read_frame() const;
+
  private:
   template <class T>
   std::vector<T> read_rows(GLenum attachment, GLenum format, GLenum type, int channels) const;
@@ -30,6 +34,7 @@ class Framebuffer {
   const GlFunctions& gl_;
   int width_, height_;
   GLenum colour_format_;
+  bool with_ids_;
   GLuint framebuffer_ = 0;
   GLuint renderbuffers_[3] = {0, 0, 0};  // colour, ids, depth
   int depth_bits_ = 0;

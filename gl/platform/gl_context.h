@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "frame.h"
 #include "platform/gl_functions.h"
 
 namespace pipediff {
@@ -30,6 +31,9 @@ class GlContext {
 
   const GlFunctions& gl() const { return gl_; }
   const GlInfo& info() const { return info_; }
+  DeviceInfo device() const {
+    return {info_.platform, info_.vendor, info_.renderer, info_.version};
+  }
 
  protected:
   GlContext() = default;

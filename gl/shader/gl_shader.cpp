@@ -119,14 +119,8 @@ Frame render_gl_shader(const Scene& scene, const RenderRequest& request) {
   }
   check_gl(gl, "glDrawArrays");
 
-  Frame frame;
-  frame.width = request.width;
-  frame.height = request.height;
-  frame.colour = target.read_colour();
-  frame.primitive = target.read_primitive_ids();
-  frame.depth = target.read_depth();
-  const GlInfo& info = context->info();
-  frame.device = {info.platform, info.vendor, info.renderer, info.version};
+  Frame frame = target.read_frame();
+  frame.device = context->device();
   return frame;
 }
 
