@@ -1,8 +1,12 @@
 // cpu-raster: from scene to Frame by the notes' rasteriser.
 #include "raster/cpu_raster.h"
 
+#include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -100,7 +104,7 @@ struct RasterContext {
 
 // How the pixels of one primitive get their colour.
 struct Surface {
-  const Material& material;
+  const Material* material;
   bool lit_per_pixel;  // Phong; otherwise the light was worked out at the vertices (or is 1)
   // colour=round-even: the vertices carry clamp(base * light) and clamp(Ks * specular), as GL
   // clamps each vertex's colour before interpolating it.
@@ -109,7 +113,7 @@ struct Surface {
 
 // The fragment stage: the colour of one pixel of a surface.
 glm::vec3 shade_pixel(const RasterContext& context, const Surface& surface, const Varyings& v) {
-  const Material& material = surface.material;
+  const Material& material = *surface.material;
   const PipelineRules& rules = context.request.rules;
   glm::vec3 texel(1.0f);
   if (material.diffuse_texture >= 0) {
@@ -206,8 +210,20 @@ RasterVertex to_raster(const RasterContext& context, const ClipVertex& c) {
   return r;
 }
 
-void rasterise(const RasterContext& context, const std::array<RasterVertex, 3>& corners,
-               const Surface& surface, std::uint32_t primitive) {
+// A primitive in pixel space, ready to be drawn into any band of rows.
+struct ScreenPrimitive {
+  enum class Kind : std::uint8_t { triangle, line, point };
+  Kind kind = Kind::triangle;
+  std::array<RasterVertex, 3> corners;  // a line uses two, a point one
+  Surface surface;
+  std::uint32_t id = 0;
+};
+
+// Everything the vertex stage produced, in scene order: the order the depth test sees.
+using ScreenPrimitives = std::vector<ScreenPrimitive>;
+
+void emit_triangle(const RasterContext& context, const std::array<RasterVertex, 3>& corners,
+                   const Surface& surface, std::uint32_t primitive, ScreenPrimitives& out) {
   for (const RasterVertex& c : corners) {
     if (!std::isfinite(c.pixel.x) || !std::isfinite(c.pixel.y)) return;
   }
@@ -217,22 +233,40 @@ void rasterise(const RasterContext& context, const std::array<RasterVertex, 3>& 
                   e2 = corners[2].pixel - corners[0].pixel;
   const float pixel_area = e1.x * e2.y - e1.y * e2.x;
   if (context.request.rules.faces == Faces::cull_back && !(pixel_area < 0.0f)) return;
+  out.push_back({ScreenPrimitive::Kind::triangle, corners, surface, primitive});
+}
 
+// The raster stage for rows [row_begin, row_end): rakes (3.3), pixel centres, or lines (3.2).
+void draw_primitive(const RasterContext& context, const ScreenPrimitive& p, int row_begin,
+                    int row_end) {
   const int width = context.frame.width, height = context.frame.height;
   auto plot = [&](int x, int y, const RasterVertex& r) {
-    write_pixel(context, x, y, primitive, surface, r.v);
+    if (y >= row_begin && y < row_end) write_pixel(context, x, y, p.id, p.surface, r.v);
   };
-  if (context.request.wireframe) {
-    for (int k = 0; k < 3; ++k) draw_line(corners[k], corners[(k + 1) % 3], width, height, plot);
-  } else if (context.request.rules.coverage == Coverage::pixel_centre) {
-    fill_triangle_pixel_centres(corners[0], corners[1], corners[2], width, height, plot);
-  } else {
-    fill_triangle_rakes(corners[0], corners[1], corners[2], width, height, plot);
+  const auto& c = p.corners;
+  switch (p.kind) {
+    case ScreenPrimitive::Kind::point: {
+      const long long x = round_to_pixel(c[0].pixel.x), y = round_to_pixel(c[0].pixel.y);
+      if (x >= 0 && x < width && y >= row_begin && y < row_end) plot(int(x), int(y), c[0]);
+      return;
+    }
+    case ScreenPrimitive::Kind::line: draw_line(c[0], c[1], width, height, plot); return;
+    case ScreenPrimitive::Kind::triangle:
+      if (context.request.wireframe) {
+        for (int k = 0; k < 3; ++k) draw_line(c[k], c[(k + 1) % 3], width, height, plot);
+      } else if (context.request.rules.coverage == Coverage::pixel_centre) {
+        fill_triangle_pixel_centres(c[0], c[1], c[2], width, height, plot, row_begin, row_end);
+      } else {
+        fill_triangle_rakes(c[0], c[1], c[2], width, height, plot, row_begin, row_end);
+      }
+      return;
   }
 }
 
-void draw_triangle(const RasterContext& context, const Mesh& mesh, const WorldMesh& world,
-                   const Triangle& triangle, std::uint32_t primitive) {
+// The vertex stage of one triangle: camera space, culling or clipping, lighting at the
+// vertices, projection.
+void process_triangle(const RasterContext& context, const Mesh& mesh, const WorldMesh& world,
+                      const Triangle& triangle, std::uint32_t primitive, ScreenPrimitives& out) {
   const Material& material = material_of(context.scene, triangle.material);
   const PipelineRules& rules = context.request.rules;
   std::array<ClipVertex, 3> corners;
@@ -288,55 +322,48 @@ void draw_triangle(const RasterContext& context, const Mesh& mesh, const WorldMe
       c.v.specular_light = glm::clamp(material.specular * c.v.specular_light, 0.0f, 1.0f);
     }
   }
-  const Surface surface{material, shading == Shading::phong, clamp_vertices};
+  const Surface surface{&material, shading == Shading::phong, clamp_vertices};
 
   if (rules.near_plane == NearPlane::clip && any_near) {
     // GL's near plane: cut the triangle there and draw what is left as a fan.
     const std::vector<ClipVertex> polygon =
         clip_near({corners.begin(), corners.end()}, context.near_distance);
     for (std::size_t i = 1; i + 1 < polygon.size(); ++i) {
-      rasterise(context,
-                {to_raster(context, polygon[0]), to_raster(context, polygon[i]),
-                 to_raster(context, polygon[i + 1])},
-                surface, primitive);
+      emit_triangle(context,
+                    {to_raster(context, polygon[0]), to_raster(context, polygon[i]),
+                     to_raster(context, polygon[i + 1])},
+                    surface, primitive, out);
     }
     return;
   }
-  rasterise(context,
-            {to_raster(context, corners[0]), to_raster(context, corners[1]),
-             to_raster(context, corners[2])},
-            surface, primitive);
+  emit_triangle(context,
+                {to_raster(context, corners[0]), to_raster(context, corners[1]),
+                 to_raster(context, corners[2])},
+                surface, primitive, out);
 }
 
 // OBJ `l` and `p` elements: drawn in the material's colour, unlit (they have no normal).
-void draw_lines_and_points(const RasterContext& context, const Mesh& mesh, const WorldMesh& world,
-                           std::uint32_t& primitive) {
+void process_lines_and_points(const RasterContext& context, const Mesh& mesh,
+                              const WorldMesh& world, std::uint32_t& primitive,
+                              ScreenPrimitives& out) {
   const Material& material = default_material();
-  const int width = context.frame.width, height = context.frame.height;
-  auto unlit = [&](glm::vec3 p, int position, RasterVertex& out) {
-    if (!project(context, p, out)) return false;
-    out.v.base = material.diffuse * vertex_colour(mesh, position);
-    out.v.diffuse_light = glm::vec3(1.0f);
+  auto unlit = [&](glm::vec3 p, int position, RasterVertex& vertex) {
+    if (!project(context, p, vertex)) return false;
+    vertex.v.base = material.diffuse * vertex_colour(mesh, position);
+    vertex.v.diffuse_light = glm::vec3(1.0f);
     return true;
   };
-  const Surface unlit_surface{material, false};
+  const Surface unlit_surface{&material, false};
   for (const auto& segment : mesh.lines) {
-    RasterVertex a, b;
-    const std::uint32_t id = primitive++;
-    if (!unlit(world.positions[segment[0]], segment[0], a) ||
-        !unlit(world.positions[segment[1]], segment[1], b))
-      continue;
-    draw_line(a, b, width, height, [&](int x, int y, const RasterVertex& r) {
-      write_pixel(context, x, y, id, unlit_surface, r.v);
-    });
+    ScreenPrimitive line{ScreenPrimitive::Kind::line, {}, unlit_surface, primitive++};
+    if (unlit(world.positions[segment[0]], segment[0], line.corners[0]) &&
+        unlit(world.positions[segment[1]], segment[1], line.corners[1])) {
+      out.push_back(line);
+    }
   }
   for (int position : mesh.points) {
-    RasterVertex p;
-    const std::uint32_t id = primitive++;
-    if (!unlit(world.positions[position], position, p)) continue;
-    const long long x = round_to_pixel(p.pixel.x), y = round_to_pixel(p.pixel.y);
-    if (x >= 0 && x < width && y >= 0 && y < height)
-      write_pixel(context, int(x), int(y), id, unlit_surface, p.v);
+    ScreenPrimitive point{ScreenPrimitive::Kind::point, {}, unlit_surface, primitive++};
+    if (unlit(world.positions[position], position, point.corners[0])) out.push_back(point);
   }
 }
 
@@ -377,14 +404,35 @@ Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
   for (const Instance& instance : scene.instances)
     other_id += scene.meshes[instance.mesh].triangles.size();
 
+  // The vertex stage, once for every primitive, in scene order.
+  ScreenPrimitives primitives;
   const bool need_normals = request.shading != Shading::flat;
   for (const Instance& instance : scene.instances) {
     const Mesh& mesh = scene.meshes[instance.mesh];
     const WorldMesh world = to_world(mesh, instance.model_to_world, need_normals);
-    for (const Triangle& triangle : mesh.triangles)
-      draw_triangle(context, mesh, world, triangle, triangle_id++);
-    draw_lines_and_points(context, mesh, world, other_id);
+    for (const Triangle& triangle : mesh.triangles) {
+      process_triangle(context, mesh, world, triangle, triangle_id++, primitives);
+    }
+    process_lines_and_points(context, mesh, world, other_id, primitives);
   }
+
+  // The raster stage in bands of rows, one thread a band at a time. Each band sees every
+  // primitive in scene order and owns its pixels, so the picture is the same on any number
+  // of threads, bit for bit.
+  constexpr int band_rows = 32;
+  const int bands = (request.height + band_rows - 1) / band_rows;
+  std::atomic<int> next_band{0};
+  auto work = [&] {
+    for (int band; (band = next_band++) < bands;) {
+      const int begin = band * band_rows, end = std::min(request.height, begin + band_rows);
+      for (const ScreenPrimitive& p : primitives) draw_primitive(context, p, begin, end);
+    }
+  };
+  const int threads = std::clamp(int(std::thread::hardware_concurrency()), 1, std::min(bands, 16));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
   return frame;
 }
 

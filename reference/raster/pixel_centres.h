@@ -41,8 +41,12 @@ inline bool owns_ties(glm::vec2 a, glm::vec2 b) {
 // rule decides exactly the centres that lie on an edge.
 inline float snap_to_subpixel(float v) { return float(std::nearbyint(double(v) * 256.0) / 256.0); }
 
+// plot(x, y, attributes) for every covered pixel inside a width x height image, in rows
+// [row_begin, row_end) only (the default: all).
 template <class V, class Plot>
-void fill_triangle_pixel_centres(V v0, V v1, V v2, int width, int height, Plot&& plot) {
+void fill_triangle_pixel_centres(V v0, V v1, V v2, int width, int height, Plot&& plot,
+                                 int row_begin = 0, int row_end = -1) {
+  if (row_end < 0) row_end = height;
   using namespace pixel_centres_detail;
   for (V* v : {&v0, &v1, &v2}) {
     v->pixel = {snap_to_subpixel(v->pixel.x), snap_to_subpixel(v->pixel.y)};
@@ -57,10 +61,11 @@ void fill_triangle_pixel_centres(V v0, V v1, V v2, int width, int height, Plot&&
   const double max_x = std::max({v0.pixel.x, v1.pixel.x, v2.pixel.x});
   const double min_y = std::min({v0.pixel.y, v1.pixel.y, v2.pixel.y});
   const double max_y = std::max({v0.pixel.y, v1.pixel.y, v2.pixel.y});
-  const int x0 = int(std::max(0.0, std::ceil(min_x))),
-            x1 = int(std::min(width - 1.0, std::floor(max_x)));
-  const int y0 = int(std::max(0.0, std::ceil(min_y))),
-            y1 = int(std::min(height - 1.0, std::floor(max_y)));
+  // Clamped before the conversion: a corner projected absurdly far must not overflow an int.
+  const int x0 = int(std::clamp(std::ceil(min_x), 0.0, double(width)));
+  const int x1 = int(std::clamp(std::floor(max_x), -1.0, width - 1.0));
+  const int y0 = int(std::clamp(std::ceil(min_y), double(row_begin), double(row_end)));
+  const int y1 = int(std::clamp(std::floor(max_y), row_begin - 1.0, row_end - 1.0));
   const bool ties[3] = {owns_ties(v1.pixel, v2.pixel), owns_ties(v2.pixel, v0.pixel),
                         owns_ties(v0.pixel, v1.pixel)};
   for (int y = y0; y <= y1; ++y) {

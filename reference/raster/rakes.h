@@ -36,12 +36,13 @@ void fill_rake(const V& a, const V& b, long long y, int width, Plot& plot) {
   }
 }
 
-// The rakes between the edges (a0 -> a1) and (b0 -> b1), `steps` rows from `first_row`.
+// The rakes between the edges (a0 -> a1) and (b0 -> b1), `steps` rows from `first_row`, of
+// which only rows [row_begin, row_end) are visited.
 template <class V, class Plot>
 void fill_section(const V& a0, const V& a1, const V& b0, const V& b1, long long first_row,
-                  long long steps, int width, int height, Plot& plot) {
-  const long long i_first = std::max(1ll, 1 - first_row);
-  const long long i_last = std::min(steps, (long long)height - first_row);
+                  long long steps, int width, int row_begin, int row_end, Plot& plot) {
+  const long long i_first = std::max(1ll, 1 + row_begin - first_row);
+  const long long i_last = std::min(steps, (long long)row_end - first_row);
   for (long long i = i_first; i <= i_last; ++i) {
     fill_rake(interpolation_step(a0, a1, steps, i), interpolation_step(b0, b1, steps, i),
               first_row + i - 1, width, plot);
@@ -50,9 +51,12 @@ void fill_section(const V& a0, const V& a1, const V& b0, const V& b1, long long 
 
 }  // namespace rakes_detail
 
-// plot(x, y, attributes) for every pixel of the triangle inside a width x height image.
+// plot(x, y, attributes) for every pixel of the triangle inside a width x height image, in
+// rows [row_begin, row_end) only (the default: all), so that threads can take bands of rows.
 template <class V, class Plot>
-void fill_triangle_rakes(V v1, V v2, V v3, int width, int height, Plot&& plot) {
+void fill_triangle_rakes(V v1, V v2, V v3, int width, int height, Plot&& plot, int row_begin = 0,
+                         int row_end = -1) {
+  if (row_end < 0) row_end = height;
   auto row = [](const V& v) { return round_to_pixel(v.pixel.y); };
   if (row(v2) < row(v1)) std::swap(v1, v2);
   if (row(v3) < row(v2)) std::swap(v2, v3);
@@ -61,8 +65,8 @@ void fill_triangle_rakes(V v1, V v2, V v3, int width, int height, Plot&& plot) {
   if (y3 == y1) return;  // all three on one row: no rake has any length in y
 
   const V split = lerp(v1, v3, float(double(y2 - y1) / double(y3 - y1)));  // v'
-  rakes_detail::fill_section(v1, split, v1, v2, y1, y2 - y1, width, height, plot);
-  rakes_detail::fill_section(split, v3, v2, v3, y2, y3 - y2, width, height, plot);
+  rakes_detail::fill_section(v1, split, v1, v2, y1, y2 - y1, width, row_begin, row_end, plot);
+  rakes_detail::fill_section(split, v3, v2, v3, y2, y3 - y2, width, row_begin, row_end, plot);
 }
 
 }  // namespace pipediff
