@@ -13,6 +13,7 @@
 
 namespace pipediff {
 
+// clang-format off
 #define PIPEDIFF_GL_FUNCTIONS(X)                                                                   \
   /* state, clearing, reading */                                                                   \
   X(GetError)                                                                                      \

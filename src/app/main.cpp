@@ -13,10 +13,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "pipediff 0.1");
   const pipediff::Command commands[] = {
-      pipediff::add_render_command(app),
-      pipediff::add_compare_command(app),
-      pipediff::add_diff_command(app),
-      pipediff::add_explain_command(app),
+      pipediff::add_render_command(app), pipediff::add_compare_command(app),
+      pipediff::add_diff_command(app),   pipediff::add_explain_command(app),
       pipediff::add_info_command(app),
   };
 
