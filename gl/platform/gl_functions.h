@@ -45,6 +45,7 @@ namespace pipediff {
           X(LightModelfv) X(LightModeli) X(Materialfv) X(Materialf) X(EnableClientState)           \
               X(DisableClientState) X(VertexPointer) X(NormalPointer) X(ColorPointer)              \
                   X(TexCoordPointer) X(TexEnvi) X(ColorMaterial)
+// clang-format on
 
 struct GlFunctions {
 #define PIPEDIFF_GL_MEMBER(name) decltype(&::gl##name) name = nullptr;
