@@ -15,6 +15,7 @@
 #include "camera.h"
 #include "depth_range.h"
 #include "normals.h"
+#include "raster/gl_lines.h"
 #include "raster/line.h"
 #include "raster/pixel_centres.h"
 #include "raster/projection.h"
@@ -244,16 +245,24 @@ void draw_primitive(const RasterContext& context, const ScreenPrimitive& p, int 
     if (y >= row_begin && y < row_end) write_pixel(context, x, y, p.id, p.surface, r.v);
   };
   const auto& c = p.corners;
+  // notes 3.2's DDA, or GL's diamond-exit lines.
+  auto stroke = [&](const RasterVertex& a, const RasterVertex& b) {
+    if (context.request.rules.lines == Lines::gl) {
+      draw_gl_line(a, b, width, height, plot);
+    } else {
+      draw_line(a, b, width, height, plot);
+    }
+  };
   switch (p.kind) {
     case ScreenPrimitive::Kind::point: {
       const long long x = round_to_pixel(c[0].pixel.x), y = round_to_pixel(c[0].pixel.y);
       if (x >= 0 && x < width && y >= row_begin && y < row_end) plot(int(x), int(y), c[0]);
       return;
     }
-    case ScreenPrimitive::Kind::line: draw_line(c[0], c[1], width, height, plot); return;
+    case ScreenPrimitive::Kind::line: stroke(c[0], c[1]); return;
     case ScreenPrimitive::Kind::triangle:
       if (context.request.wireframe) {
-        for (int k = 0; k < 3; ++k) draw_line(c[k], c[(k + 1) % 3], width, height, plot);
+        for (int k = 0; k < 3; ++k) stroke(c[k], c[(k + 1) % 3]);
       } else if (context.request.rules.coverage == Coverage::pixel_centre) {
         fill_triangle_pixel_centres(c[0], c[1], c[2], width, height, plot, row_begin, row_end);
       } else {
@@ -374,7 +383,7 @@ bool cpu_raster_supports(std::size_t rule, int value) {
   // Rules with both values implemented; the rest follow the notes only (for now).
   if (name == "faces" || name == "ambient" || name == "specular" || name == "falloff" ||
       name == "coverage" || name == "flat" || name == "interpolation" || name == "colour" ||
-      name == "texture" || name == "near" || name == "depth") {
+      name == "texture" || name == "near" || name == "depth" || name == "lines") {
     return true;
   }
   return value == rule_table()[rule].notes_value;

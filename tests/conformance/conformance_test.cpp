@@ -29,12 +29,15 @@ struct ConformanceCase {
   double max_fraction = 0.001;
   std::size_t max_visibility = 0;
   const char* gap = nullptr;
+  std::size_t max_coverage = 0;
+  bool wireframe = false;
 };
 
 std::string case_name(const ConformanceCase& c) {
   const char* shading[] = {"flat", "gouraud", "phong"};
   const std::string scene = c.scene;
-  return scene.substr(scene.rfind('/') + 1) + "/" + c.pipeline + "/" + shading[int(c.shading)];
+  return scene.substr(scene.rfind('/') + 1) + "/" + c.pipeline + "/" +
+         (c.wireframe ? "wireframe" : shading[int(c.shading)]);
 }
 
 const ConformanceCase cases[] = {
@@ -65,6 +68,19 @@ const ConformanceCase cases[] = {
     {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-fixed", Shading::flat, 4, 0.001, 2,
      "1 pixel goes to a neighbouring face (a depth difference, not yet explained)"},
     {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-fixed", Shading::gouraud},
+    // Wireframe: the figures are reported and aimed at; these bounds are today's.
+    {"cornell", "gl-shader", Shading::flat, 120, 0.001, 230,
+     "lines: a few pixels drawn on one side only, more won by another edge (not yet explained)", 16,
+     true},
+    {"cornell", "gl-fixed", Shading::flat, 120, 0.001, 200,
+     "lines: a few pixels drawn on one side only, more won by another edge (not yet explained)", 16,
+     true},
+    {"sphere", "gl-shader", Shading::flat, 120, 0.002, 450,
+     "lines: a few pixels drawn on one side only, more won by another edge (not yet explained)", 40,
+     true},
+    {"sphere", "gl-fixed", Shading::flat, 120, 0.0025, 600,
+     "lines: a few pixels drawn on one side only, more won by another edge (not yet explained)", 40,
+     true},
 };
 
 }  // namespace
@@ -75,6 +91,7 @@ TEST(Conformance, CpuRasterWithGlRulesAgainstLlvmpipe) {
     const Scene scene = load_scene(c.scene);
     RenderRequest request = request_from_scene(scene);
     request.shading = c.shading;
+    request.wireframe = c.wireframe;
     const bool fixed = std::string(c.pipeline) == "gl-fixed";
     request.rules =
         resolve_rules("gl", fixed ? gl_fixed_supports : gl_shader_supports, c.pipeline).rules;
@@ -93,7 +110,7 @@ TEST(Conformance, CpuRasterWithGlRulesAgainstLlvmpipe) {
         case_name(c).c_str(), r.max_abs_overall, r.pixels_differing, 100.0 * fraction,
         r.causes->coverage, r.causes->visibility, r.causes->shading, c.gap ? "  gap: " : "",
         c.gap ? c.gap : "");
-    EXPECT_EQ(r.causes->coverage, 0u) << case_name(c);
+    EXPECT_LE(r.causes->coverage, c.max_coverage) << case_name(c);
     EXPECT_LE(r.causes->visibility, c.max_visibility) << case_name(c);
     EXPECT_LE(r.max_abs_overall, c.max_abs) << case_name(c);
     EXPECT_LE(fraction, c.max_fraction) << case_name(c);

@@ -4,6 +4,7 @@
 #include <set>
 #include <utility>
 
+#include "raster/gl_lines.h"
 #include "raster/line.h"
 
 using namespace pipediff;
@@ -76,4 +77,31 @@ TEST(Line, ClippedStepsMatchWalkingEveryStep) {
     if (x >= 0 && x < 100 && y >= 0 && y < 100) expected.push_back({int(x), int(y)});
   }
   EXPECT_EQ(plotted(a, b), expected);
+}
+
+namespace {
+
+std::vector<std::pair<int, int>> gl_plotted(glm::vec2 a, glm::vec2 b) {
+  std::vector<std::pair<int, int>> pixels;
+  draw_gl_line(Point{a}, Point{b}, 100, 100, [&](int x, int y, const Point&) {
+    pixels.push_back({x, y});
+  });
+  return pixels;
+}
+
+}  // namespace
+
+TEST(GlLine, TheDiamondExitRuleLeavesOutTheLastPixel) {
+  // Ten pixels from column 0 to column 9: the line ends inside the diamond of pixel 10 and so
+  // never leaves it. (The notes' DDA fills 0 to 10 and skips 5.)
+  const auto pixels = gl_plotted({0, 5}, {10, 5});
+  ASSERT_EQ(pixels.size(), 10u);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(pixels[i], std::make_pair(i, 5));
+  // A diagonal: one pixel a column, on the diagonal, the last left out.
+  const std::vector<std::pair<int, int>> diagonal = {{0, 0}, {1, 1}, {2, 2}, {3, 3}};
+  EXPECT_EQ(gl_plotted({0, 0}, {4, 4}), diagonal);
+  // y-major, drawn upwards: one pixel a row from row 6 down to row 3, column nearest the line.
+  const std::vector<std::pair<int, int>> steep = {{2, 6}, {2, 5}, {3, 4}, {3, 3}};
+  EXPECT_EQ(gl_plotted({2, 6}, {3, 2}), steep);
+  EXPECT_TRUE(gl_plotted({7, 7}, {7, 7}).empty());  // no length, no diamond left
 }
