@@ -5,10 +5,11 @@
 // one half, with y up. Attributes (V: glm::vec2 pixel plus lerp(V, V, float)) are interpolated with
 // the screen-space barycentric weights: affine, as the notes' rakes.
 //
-// Tie rule: GL leaves it to the implementation. This one is the common top-left rule, top and
-// left as the picture shows them: a centre on an edge counts when the edge is a left edge, or
-// a horizontal edge along the triangle's top. (Which rule llvmpipe follows is for the
-// conformance work to pin down; ties need a centre exactly on an edge, which is rare.)
+// Tie rule: GL leaves it to the implementation. llvmpipe applies the top-left rule with rows
+// counted from GL's window origin, the bottom; found by experiment (GlPipelines.NearFacesAnd
+// ColourRules...: triangles with edges exactly through centres). As the picture shows it, a
+// centre on an edge counts when the edge is a left edge or a horizontal edge along the
+// triangle's bottom.
 #pragma once
 
 #include <algorithm>
@@ -30,8 +31,8 @@ inline double edge(glm::vec2 a, glm::vec2 b, double px, double py) {
 inline bool owns_ties(glm::vec2 a, glm::vec2 b) {
   const double dx = double(b.x) - a.x, dy = double(b.y) - a.y;
   // With the interior on the positive side, a left edge (interior to its right on screen) runs
-  // up the screen (dy < 0), and a top edge (interior below it) runs towards +x.
-  return dy < 0.0 || (dy == 0.0 && dx > 0.0);
+  // up the screen (dy < 0), and a bottom edge (interior above it) runs towards -x.
+  return dy < 0.0 || (dy == 0.0 && dx < 0.0);
 }
 
 }  // namespace pixel_centres_detail

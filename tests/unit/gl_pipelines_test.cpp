@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "compare.h"
 #include "error.h"
 #include "fixed/gl_fixed.h"
 #include "platform/framebuffer.h"
@@ -237,4 +238,90 @@ TEST(GlPipelines, FaultsNameWhatFailedAndWhatToTry) {
     EXPECT_NE(std::string(e.what()).find("try --context egl"), std::string::npos) << e.what();
   }
   unsetenv("PIPEDIFF_OSMESA_LIBRARY");
+}
+
+namespace {
+
+// A camera at the origin looking down -z, one light at the eye, and a triangle from `corners`.
+Scene one_triangle(std::array<glm::vec3, 3> corners) {
+  Scene scene;
+  scene.camera.position = {0, 0, 0};
+  scene.camera.orientation = glm::mat3(1.0f);
+  scene.camera.focal_length = 1.0f;
+  scene.camera.plane_height = 1.0f;
+  scene.settings.ambient = 0.2f;
+  scene.lights.push_back({{0, 0, 0}, glm::vec3(1.0f), 12.0f, gl_attenuation_for(12.0f)});
+  Mesh mesh;
+  mesh.positions = {corners[0], corners[1], corners[2]};
+  mesh.triangles.push_back({{Corner{0}, Corner{1}, Corner{2}}, -1});
+  scene.meshes.push_back(mesh);
+  scene.instances.push_back({0, glm::mat4(1.0f)});
+  return scene;
+}
+
+std::size_t covered(const Frame& f) {
+  std::size_t n = 0;
+  for (std::uint32_t id : f.primitive) n += id != Frame::no_primitive;
+  return n;
+}
+
+}  // namespace
+
+TEST(GlPipelines, NearFacesAndColourRulesHaveTheirEffectOnBothSides) {
+  RenderRequest request;
+  request.width = request.height = 64;
+  request.shading = Shading::gouraud;
+  request.rules = gl_rules();
+  request.rules.lines = Lines::gl;
+
+  // near: a triangle reaching behind the camera is culled by the notes, clipped by GL.
+  const Scene crossing =
+      one_triangle({glm::vec3(-1, -1, -2), glm::vec3(1, -1, -2), glm::vec3(0, 1, 1)});
+  for (NearPlane near : {NearPlane::cull, NearPlane::clip}) {
+    request.rules.near_plane = near;
+    const Frame gl = render_gl_shader(crossing, request),
+                cpu = render_cpu_raster(crossing, request);
+    EXPECT_EQ(covered(gl) > 0, near == NearPlane::clip);
+    EXPECT_GE(fraction_same_primitive(cpu, gl), 0.99) << int(near);
+  }
+  request.rules.near_plane = NearPlane::clip;
+
+  // faces: a triangle wound clockwise as the camera sees it is a back face.
+  const Scene back =
+      one_triangle({glm::vec3(-1, -1, -3), glm::vec3(0, 1, -3), glm::vec3(1, -1, -3)});
+  for (Faces faces : {Faces::all, Faces::cull_back}) {
+    request.rules.faces = faces;
+    const Frame gl = render_gl_shader(back, request), cpu = render_cpu_raster(back, request);
+    EXPECT_EQ(covered(gl) > 0, faces == Faces::all);
+    EXPECT_EQ(covered(cpu) > 0, faces == Faces::all);
+  }
+  request.rules.faces = Faces::all;
+
+  // Ties: edges exactly through pixel centres (the box's 64 pixels per unit at depth 3 put
+  // x = +-1 and y = +-1 on centres 16 and 48, x = 0 on centre 32). Each centre on a shared
+  // edge goes to one triangle, and to the same one as in llvmpipe.
+  for (const auto& corners :
+       {std::array<glm::vec3, 3>{glm::vec3(0, -1, -3), glm::vec3(1, -1, -3), glm::vec3(0, 1, -3)},
+        std::array<glm::vec3, 3>{glm::vec3(-1, -1, -3), glm::vec3(0, -1, -3), glm::vec3(0, 1, -3)},
+        std::array<glm::vec3, 3>{glm::vec3(-1, 1, -3), glm::vec3(-1, -1, -3),
+                                 glm::vec3(1, 1, -3)}}) {
+    const Scene tie = one_triangle(corners);
+    const CompareResult r =
+        compare(render_cpu_raster(tie, request), render_gl_shader(tie, request), ComparePolicy{});
+    EXPECT_EQ(r.causes->coverage, 0u) << corners[0].x << "," << corners[0].y;
+  }
+
+  // colour: truncation against rounding to even moves about half the channels by one step.
+  const Scene front =
+      one_triangle({glm::vec3(-1, -1, -3), glm::vec3(1, -1, -3), glm::vec3(0, 1, -3)});
+  Frame previous_gl;
+  for (ColourOut colour : {ColourOut::clamp_truncate, ColourOut::clamp_round_even}) {
+    request.rules.colour_out = colour;
+    const Frame gl = render_gl_shader(front, request), cpu = render_cpu_raster(front, request);
+    const CompareResult r = compare(cpu, gl, ComparePolicy{});
+    EXPECT_LE(r.max_abs_overall, 1)
+        << int(colour) << " " << r.pixels_differing << " " << r.causes->coverage;
+    if (!previous_gl.colour.empty()) EXPECT_GT(pixels_differing(previous_gl, gl), 50u);
+    previous_gl = gl;
+  }
 }
