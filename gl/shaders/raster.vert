@@ -2,8 +2,9 @@
 // flat and Gouraud shading.
 // Affine interpolation (the notes' rakes) without `noperspective`: each varying goes out times
 // w together with w itself, both interpolated perspective-correctly; their ratio in the
-// fragment stage is linear in screen space. (Mesa 22.3's clipper, in llvmpipe and softpipe
-// alike, garbles `noperspective` varyings of triangles it clips: measured on sphere's floor.)
+// fragment stage is linear in screen space. (On Mesa 22.3, llvmpipe and softpipe alike,
+// `noperspective` varyings came out wrong on triangles reaching off screen: the sphere's
+// floor turned black, and was right with the whole floor in view.)
 in vec3 position;
 in vec3 normal;
 in vec3 face_normal;
