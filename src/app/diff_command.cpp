@@ -136,7 +136,8 @@ Command add_diff_command(CLI::App& app) {
                       result.causes->coverage, result.causes->visibility, result.causes->shading);
         }
         std::printf("%-26s %s\n%-26s %s/composite.png, report.html\n", "result",
-                    result.pass ? "pass" : "differ beyond the policy (exit 1)", "wrote", dir.c_str());
+                    result.pass ? "pass" : "differ beyond the policy (exit 1)", "wrote",
+                    dir.c_str());
         return result.pass ? 0 : 1;
       }};
 }
