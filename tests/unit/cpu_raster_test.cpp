@@ -45,6 +45,17 @@ RenderRequest request(Shading shading = Shading::flat) {
   return r;
 }
 
+// A triangle with one corner behind the camera (z = +1) and two in front of it.
+Scene crossing_the_camera_plane() {
+  Scene scene = empty_scene();
+  Mesh mesh;
+  mesh.positions = {{-1, -1, -2}, {1, -1, -2}, {0, 1, 1}};
+  mesh.triangles.push_back({{Corner{0}, Corner{1}, Corner{2}}, -1});
+  scene.meshes.push_back(mesh);
+  scene.instances.push_back({0, glm::mat4(1.0f)});
+  return scene;
+}
+
 Rgba8 centre(const Frame& f) { return f.colour[f.index(32, 32)]; }
 
 }  // namespace
@@ -67,12 +78,7 @@ TEST(CpuRaster, NearerByInverseDepthWinsInEitherDrawingOrder) {
 
 TEST(CpuRaster, ATriangleWithAVertexBehindTheCameraIsCulled) {
   // notes 3.5: one corner at z = +1 drops the whole triangle, though most of it is in front.
-  Scene scene = empty_scene();
-  Mesh mesh;
-  mesh.positions = {{-1, -1, -2}, {1, -1, -2}, {0, 1, 1}};
-  mesh.triangles.push_back({{Corner{0}, Corner{1}, Corner{2}}, -1});
-  scene.meshes.push_back(mesh);
-  scene.instances.push_back({0, glm::mat4(1.0f)});
+  Scene scene = crossing_the_camera_plane();
   const Frame frame = render_cpu_raster(scene, request());
   for (std::uint32_t id : frame.primitive) EXPECT_EQ(id, Frame::no_primitive);
   // Moved fully in front, it is drawn.
@@ -140,12 +146,7 @@ TEST(CpuRaster, WireframeStrokesOnlyTheEdges) {
 TEST(CpuRaster, ATriangleCrossingTheNearPlaneIsClippedUnderTheGlRule) {
   // One corner behind the camera: the notes cull the triangle; GL's rule cuts it at the near
   // plane and draws the rest, which still covers the middle of the image.
-  Scene scene = empty_scene();
-  Mesh mesh;
-  mesh.positions = {{-1, -1, -2}, {1, -1, -2}, {0, 1, 1}};
-  mesh.triangles.push_back({{Corner{0}, Corner{1}, Corner{2}}, -1});
-  scene.meshes.push_back(mesh);
-  scene.instances.push_back({0, glm::mat4(1.0f)});
+  Scene scene = crossing_the_camera_plane();
   RenderRequest r = request();
   r.rules.near_plane = NearPlane::clip;
   const Frame clipped = render_cpu_raster(scene, r);

@@ -6,17 +6,13 @@
 
 #include "raster/gl_lines.h"
 #include "raster/line.h"
+#include "raster_test_support.h"
 
 using namespace pipediff;
 
 namespace {
 
-struct Point {
-  glm::vec2 pixel;
-};
-Point lerp(const Point& a, const Point& b, float t) {
-  return {pipediff::lerp(a.pixel, b.pixel, t)};
-}
+using test::Point;
 
 std::vector<std::pair<int, int>> plotted(glm::vec2 a, glm::vec2 b, int width = 100,
                                          int height = 100) {

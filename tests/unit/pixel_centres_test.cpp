@@ -8,19 +8,14 @@
 #include <glm/geometric.hpp>
 
 #include "raster/pixel_centres.h"
+#include "raster_test_support.h"
 
 using namespace pipediff;
 
 namespace {
 
-struct Point {
-  glm::vec2 pixel;
-};
-Point lerp(const Point& a, const Point& b, float t) {
-  return {pipediff::lerp(a.pixel, b.pixel, t)};
-}
-
-using Coverage = std::map<std::pair<int, int>, int>;
+using test::Coverage;
+using test::Point;
 
 void fill(Coverage& coverage, glm::vec2 a, glm::vec2 b, glm::vec2 c, int size = 32) {
   fill_triangle_pixel_centres(Point{a}, Point{b}, Point{c}, size, size,
@@ -65,15 +60,11 @@ TEST(PixelCentres, AFanAroundACentreCoversEachPixelOnce) {
 TEST(PixelCentres, CoveredPixelsFollowTheArea) {
   // Centre sampling counts the area to within about half a pixel per unit of perimeter.
   std::mt19937 random(3);
-  std::uniform_real_distribution<float> coordinate(1.0f, 30.0f);
   for (int trial = 0; trial < 200; ++trial) {
-    const glm::vec2 a{coordinate(random), coordinate(random)},
-        b{coordinate(random), coordinate(random)}, c{coordinate(random), coordinate(random)};
+    const test::RandomTriangle t = test::random_triangle(random, 1.0f, 30.0f);
     Coverage coverage;
-    fill(coverage, a, b, c);
-    const float area = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)) / 2.0f;
-    const float perimeter = glm::length(b - a) + glm::length(c - b) + glm::length(a - c);
-    EXPECT_LE(std::abs(float(coverage.size()) - area), 0.5f * perimeter + 2.0f) << trial;
+    fill(coverage, t.a, t.b, t.c);
+    EXPECT_LE(std::abs(float(coverage.size()) - t.area()), 0.5f * t.perimeter() + 2.0f) << trial;
   }
 }
 

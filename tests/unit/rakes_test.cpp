@@ -9,20 +9,14 @@
 #include <glm/geometric.hpp>
 
 #include "raster/rakes.h"
+#include "raster_test_support.h"
 
 using namespace pipediff;
 
 namespace {
 
-struct Point {
-  glm::vec2 pixel;
-  float value = 0.0f;  // an attribute, to watch the interpolation
-};
-Point lerp(const Point& a, const Point& b, float t) {
-  return {pipediff::lerp(a.pixel, b.pixel, t), pipediff::lerp(a.value, b.value, t)};
-}
-
-using Coverage = std::map<std::pair<int, int>, int>;  // (x, y) -> times filled
+using test::Coverage;
+using test::Point;
 
 void fill(Coverage& coverage, glm::vec2 a, glm::vec2 b, glm::vec2 c, int size = 64) {
   fill_triangle_rakes(Point{a}, Point{b}, Point{c}, size, size, [&](int x, int y, const Point&) {
@@ -83,16 +77,13 @@ TEST(Rakes, CoveredPixelsFollowTheArea) {
   // Each row is filled once, whole pixels from end to end: the count can differ from the area
   // by about one pixel per unit of perimeter, no more.
   std::mt19937 random(7);
-  std::uniform_real_distribution<float> coordinate(2.0f, 60.0f);
   for (int trial = 0; trial < 200; ++trial) {
-    const glm::vec2 a{coordinate(random), coordinate(random)},
-        b{coordinate(random), coordinate(random)}, c{coordinate(random), coordinate(random)};
+    const test::RandomTriangle t = test::random_triangle(random, 2.0f, 60.0f);
     Coverage coverage;
-    fill(coverage, a, b, c);
-    const float area = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)) / 2.0f;
-    const float perimeter = glm::length(b - a) + glm::length(c - b) + glm::length(a - c);
+    fill(coverage, t.a, t.b, t.c);
     for (const auto& [pixel, times] : coverage) EXPECT_EQ(times, 1);
-    EXPECT_LE(std::abs(float(coverage.size()) - area), perimeter + 4.0f) << "trial " << trial;
+    EXPECT_LE(std::abs(float(coverage.size()) - t.area()), t.perimeter() + 4.0f)
+        << "trial " << trial;
   }
 }
 
