@@ -162,16 +162,6 @@ glm::vec3 vertex_colour(const Mesh& mesh, int position) {
   return mesh.colours.empty() ? glm::vec3(1.0f) : mesh.colours[position];
 }
 
-// Projects a world-space point; false when it is behind the camera (notes 3.5).
-bool project(const RasterContext& context, glm::vec3 world, RasterVertex& out) {
-  const glm::vec3 camera_space = world_to_camera(context.scene.camera, world);
-  if (behind_camera(camera_space)) return false;
-  out.pixel = project_to_pixel(camera_space, context.plane);
-  out.v.inverse_depth = inverse_depth(camera_space);
-  out.v.world = world;
-  return std::isfinite(out.pixel.x) && std::isfinite(out.pixel.y);
-}
-
 // A corner before projection: its camera-space position and its attributes.
 struct ClipVertex {
   glm::vec3 camera{0.0f};
@@ -356,23 +346,28 @@ void process_lines_and_points(const RasterContext& context, const Mesh& mesh,
                               const WorldMesh& world, std::uint32_t& primitive,
                               ScreenPrimitives& out) {
   const Material& material = default_material();
-  auto unlit = [&](glm::vec3 p, int position, RasterVertex& vertex) {
-    if (!project(context, p, vertex)) return false;
-    vertex.v.base = material.diffuse * vertex_colour(mesh, position);
-    vertex.v.diffuse_light = glm::vec3(1.0f);
-    return true;
+  // Projected like triangle corners (to_raster), so depth follows the same rule; one behind
+  // the camera drops its element (notes 3.5).
+  auto unlit = [&](int position, RasterVertex& vertex) {
+    ClipVertex c;
+    c.camera = world_to_camera(context.scene.camera, world.positions[position]);
+    if (behind_camera(c.camera)) return false;
+    c.v.world = world.positions[position];
+    c.v.base = material.diffuse * vertex_colour(mesh, position);
+    c.v.diffuse_light = glm::vec3(1.0f);
+    vertex = to_raster(context, c);
+    return std::isfinite(vertex.pixel.x) && std::isfinite(vertex.pixel.y);
   };
   const Surface unlit_surface{&material, false};
   for (const auto& segment : mesh.lines) {
     ScreenPrimitive line{ScreenPrimitive::Kind::line, {}, unlit_surface, primitive++};
-    if (unlit(world.positions[segment[0]], segment[0], line.corners[0]) &&
-        unlit(world.positions[segment[1]], segment[1], line.corners[1])) {
+    if (unlit(segment[0], line.corners[0]) && unlit(segment[1], line.corners[1])) {
       out.push_back(line);
     }
   }
   for (int position : mesh.points) {
     ScreenPrimitive point{ScreenPrimitive::Kind::point, {}, unlit_surface, primitive++};
-    if (unlit(world.positions[position], position, point.corners[0])) out.push_back(point);
+    if (unlit(position, point.corners[0])) out.push_back(point);
   }
 }
 
