@@ -22,6 +22,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # Debian builds the stb imp
 # core: scene model and loaders, camera, images, pipeline rules. No GL, no renderer.
 add_library(pipediff_core STATIC
   src/camera.cpp
+  src/clip_space.cpp
   src/colour.cpp
   src/colour_map.cpp
   src/depth_range.cpp

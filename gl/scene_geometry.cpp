@@ -63,11 +63,4 @@ SceneGeometry build_scene_geometry(const Scene& scene, NearPlane near_plane) {
   return geometry;
 }
 
-ClipMapping clip_mapping(const Scene& scene, int width, int height) {
-  const Camera& camera = scene.camera;
-  const float f = camera.focal_length;
-  const DepthMapping depth = depth_mapping(scene_depth_range(scene), f);
-  return {f, f * pixels_per_unit(camera, height), glm::vec2(width, height), depth.a, depth.b};
-}
-
 }  // namespace pipediff

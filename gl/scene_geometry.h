@@ -9,6 +9,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "clip_space.h"
 #include "pipeline_rules.h"
 #include "scene.h"
 
@@ -36,18 +37,5 @@ struct SceneGeometry {
 };
 
 SceneGeometry build_scene_geometry(const Scene& scene, NearPlane near_plane);
-
-// The notes' projection (3.4) as clip coordinates: for camera-space (x, y, z),
-//   w = f - z (f + |z| in front of the camera), clip x = 2 k x / W + w / W,
-//   clip y = 2 k y / H - w / H with k = f * pixels_per_unit,
-// which puts the notes' pixel coordinate (an integer at a pixel's centre) on GL's pixel
-// centre (half-integers). Depth: clip z = a z + b of depth_range.h, the same range cpu-raster's
-// window-z rule uses.
-struct ClipMapping {
-  float focal_length, k;
-  glm::vec2 viewport;
-  float depth_a, depth_b;
-};
-ClipMapping clip_mapping(const Scene& scene, int width, int height);
 
 }  // namespace pipediff

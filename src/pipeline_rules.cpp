@@ -32,6 +32,7 @@ void with_rule(Rules& r, std::size_t index, F&& f) {
     case 9: return f(r.texture);
     case 10: return f(r.lines);
     case 11: return f(r.flat);
+    case 12: return f(r.transform);
   }
 }
 
@@ -81,6 +82,8 @@ const std::vector<RuleInfo>& rule_table() {
        "wireframe lines: the DDA of 3.2 with max(2, |dx|, |dy|) steps, or GL's rasterisation"},
       {"flat", {"centroid", "provoking-vertex"}, 0, 1,
        "flat shading lights a face once: at its centroid, or at its last vertex as GL_FLAT"},
+      {"transform", {"notes", "matrix"}, 0, 1,
+       "vertex to pixel: camera space (2.3) then 3.4's formula, or GL's one 4x4 matrix, 1/w, viewport"},
   };
   // clang-format on
   return table;

@@ -23,6 +23,7 @@ enum class ColourOut { clamp_truncate, clamp_round_even };
 enum class TextureFilter { notes_nearest, gl_nearest, gl_bilinear };
 enum class Lines { dda, gl };
 enum class FlatPoint { centroid, provoking_vertex };
+enum class Transform { notes, matrix };
 
 struct PipelineRules {
   Coverage coverage = Coverage::rakes;
@@ -37,6 +38,7 @@ struct PipelineRules {
   TextureFilter texture = TextureFilter::notes_nearest;
   Lines lines = Lines::dda;
   FlatPoint flat = FlatPoint::centroid;
+  Transform transform = Transform::notes;
 
   friend bool operator==(const PipelineRules&, const PipelineRules&) = default;
 };

@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(pipediff_unit_tests
   # core
   unit/camera_test.cpp
+  unit/clip_space_test.cpp
   unit/colour_test.cpp
   unit/compare_test.cpp
   unit/diff_pictures_test.cpp

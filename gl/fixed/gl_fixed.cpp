@@ -17,23 +17,6 @@ namespace {
 constexpr float four_pi = 4.0f * 3.14159265358979f;
 constexpr float max_gl_shininess = 128.0f;  // GL 2.1's limit on GL_SHININESS
 
-// The clip mapping of scene_geometry.h written as the matrix GL multiplies camera space by.
-glm::mat4 projection_matrix(const ClipMapping& c) {
-  const float w = c.viewport.x, h = c.viewport.y, f = c.focal_length;
-  glm::mat4 p(0.0f);  // [column][row]
-  p[0][0] = 2.0f * c.k / w;
-  p[2][0] = -1.0f / w;
-  p[3][0] = f / w;  // clip x = 2k x / W + (f - z) / W
-  p[1][1] = 2.0f * c.k / h;
-  p[2][1] = 1.0f / h;
-  p[3][1] = -f / h;  // clip y = 2k y / H - (f - z) / H
-  p[2][2] = c.depth_a;
-  p[3][2] = c.depth_b;
-  p[2][3] = -1.0f;
-  p[3][3] = f;  // w = f - z
-  return p;
-}
-
 void set_lights(const GlFunctions& gl, const Scene& scene, const PipelineRules& rules) {
   GLint max_lights = 8;
   gl.GetIntegerv(GL_MAX_LIGHTS, &max_lights);

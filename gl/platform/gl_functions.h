@@ -33,7 +33,7 @@ namespace pipediff {
   X(CreateProgram) X(AttachShader) X(LinkProgram) X(GetProgramiv) X(GetProgramInfoLog)        \
   X(UseProgram) X(DeleteShader) X(DeleteProgram) X(GetUniformLocation) X(Uniform1i)           \
   X(Uniform1f) X(Uniform2f) X(Uniform3f) X(Uniform1iv) X(Uniform1fv) X(Uniform3fv)            \
-  X(UniformMatrix3fv) X(BindFragDataLocation) X(BindAttribLocation)                           \
+  X(UniformMatrix3fv) X(UniformMatrix4fv) X(BindFragDataLocation) X(BindAttribLocation)                           \
   X(TransformFeedbackVaryings) X(BeginTransformFeedback) X(EndTransformFeedback)              \
   /* textures */                                                                              \
   X(GenTextures) X(BindTexture) X(TexImage2D) X(TexParameteri) X(ActiveTexture)               \

@@ -85,6 +85,9 @@ Frame render_gl_shader(const Scene& scene, const RenderRequest& request) {
   program.set("pixel_scale", clip.k);
   program.set("viewport", clip.viewport);
   program.set("depth_ab", glm::vec2(clip.depth_a, clip.depth_b));
+  program.set("matrix_transform", rules.transform == Transform::matrix ? 1 : 0);
+  const glm::mat4 mvp = model_view_projection(scene, clip);
+  gl.UniformMatrix4fv(program.uniform("model_view_projection"), 1, GL_FALSE, &mvp[0][0]);
   program.set("shading", int(request.shading));
   program.set("affine", rules.interpolation == Interpolation::affine ? 1 : 0);
   program.set("flat_at_vertex", rules.flat == FlatPoint::provoking_vertex ? 1 : 0);

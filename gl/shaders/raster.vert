@@ -19,6 +19,8 @@ uniform float focal_length;
 uniform float pixel_scale;  // f times pixels per unit
 uniform vec2 viewport;
 uniform vec2 depth_ab;
+uniform int matrix_transform;  // transform rule: 1 GL's one matrix, 0 the notes' steps
+uniform mat4 model_view_projection;
 uniform int shading;  // 0 flat, 1 Gouraud, 2 Phong
 uniform float shininess;
 uniform vec3 material_specular;
@@ -40,9 +42,13 @@ out float v_weight;  // w for affine interpolation, else 1
 void main() {
   vec3 c = (position - camera_position) * orientation;  // notes 2.3: (p - position) C
   float w = focal_length - c.z;                          // notes 3.4: f + |z| in front
-  gl_Position = vec4(2.0 * pixel_scale * c.x / viewport.x + w / viewport.x,
-                     2.0 * pixel_scale * c.y / viewport.y - w / viewport.y,
-                     depth_ab.x * c.z + depth_ab.y, w);
+  if (matrix_transform == 1) {
+    gl_Position = model_view_projection * vec4(position, 1.0);
+  } else {
+    gl_Position = vec4(2.0 * pixel_scale * c.x / viewport.x + w / viewport.x,
+                       2.0 * pixel_scale * c.y / viewport.y - w / viewport.y,
+                       depth_ab.x * c.z + depth_ab.y, w);
+  }
   vec3 primary = vec3(0.0), secondary = vec3(0.0);
   if (shading != 2) {
     LightTerms light = shading == 1 ? light_point(position, normal, shininess)  // notes 5.5

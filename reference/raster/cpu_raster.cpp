@@ -13,6 +13,7 @@
 #include <glm/matrix.hpp>
 
 #include "camera.h"
+#include "clip_space.h"
 #include "depth_range.h"
 #include "normals.h"
 #include "raster/gl_lines.h"
@@ -99,8 +100,9 @@ struct RasterContext {
   ImagePlane plane;
   LightingModel lighting;
   Frame& frame;
-  float near_distance;  // GL's near plane (depth_range.h), for the `clip` rule
-  DepthMapping depth;   // GL's window depth, for the `window-z24` rule
+  float near_distance;              // GL's near plane (depth_range.h), for the `clip` rule
+  DepthMapping depth;               // GL's window depth, for the `window-z24` rule
+  glm::mat4 model_view_projection;  // world to clip space, for the `transform=matrix` rule
 };
 
 // How the pixels of one primitive get their colour.
@@ -162,15 +164,25 @@ glm::vec3 vertex_colour(const Mesh& mesh, int position) {
   return mesh.colours.empty() ? glm::vec3(1.0f) : mesh.colours[position];
 }
 
-// A corner before projection: its camera-space position and its attributes.
+// A corner before projection: its camera-space position (notes 2.3), its clip coordinates
+// (GL's one matrix, used under `transform=matrix`) and its attributes.
 struct ClipVertex {
   glm::vec3 camera{0.0f};
+  glm::vec4 clip{0.0f};
   Varyings v;
 };
 
+ClipVertex clip_vertex(const RasterContext& context, glm::vec3 world) {
+  ClipVertex c;
+  c.camera = world_to_camera(context.scene.camera, world);
+  c.clip = context.model_view_projection * glm::vec4(world, 1.0f);
+  c.v.world = world;
+  return c;
+}
+
 ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t) {
   RasterVertex ra{glm::vec2(0.0f), a.v}, rb{glm::vec2(0.0f), b.v};
-  return {pipediff::lerp(a.camera, b.camera, t), lerp(ra, rb, t).v};
+  return {pipediff::lerp(a.camera, b.camera, t), a.clip + t * (b.clip - a.clip), lerp(ra, rb, t).v};
 }
 
 // The `clip` near-plane rule: the part of the polygon at distance >= `near` (Sutherland and
@@ -187,8 +199,30 @@ std::vector<ClipVertex> clip_near(const std::vector<ClipVertex>& polygon, float 
   return out;
 }
 
+// GL's way from clip coordinates to the window: divide by w, then the viewport transform
+// (x_w = x_ndc W/2 + W/2, y up). The notes' pixel coordinate puts integers at pixel centres
+// with y down: x_w - 1/2 and H - y_w - 1/2.
+RasterVertex to_raster_by_matrix(const RasterContext& context, const ClipVertex& c) {
+  const float one_over_w = 1.0f / c.clip.w;
+  const float half_w = 0.5f * float(context.frame.width),
+              half_h = 0.5f * float(context.frame.height);
+  const float x_window = c.clip.x * one_over_w * half_w + half_w;
+  const float y_window = c.clip.y * one_over_w * half_h + half_h;
+  RasterVertex r;
+  r.pixel = {x_window - 0.5f, float(context.frame.height) - y_window - 0.5f};
+  r.v = c.v;
+  if (context.request.rules.interpolation == Interpolation::perspective) {
+    r.v = scaled(r.v, one_over_w);
+  }
+  r.v.inverse_depth = context.request.rules.depth == DepthRule::window_z24
+                          ? c.clip.z * one_over_w * 0.5f + 0.5f
+                          : inverse_depth(c.camera);
+  return r;
+}
+
 // Pixel position, depth (as the depth rule says) and the perspective step of one corner.
 RasterVertex to_raster(const RasterContext& context, const ClipVertex& c) {
+  if (context.request.rules.transform == Transform::matrix) return to_raster_by_matrix(context, c);
   RasterVertex r;
   r.pixel = project_to_pixel(c.camera, context.plane);
   r.v = c.v;
@@ -274,11 +308,10 @@ void process_triangle(const RasterContext& context, const Mesh& mesh, const Worl
   for (int k = 0; k < 3; ++k) {
     const Corner& corner = triangle.corners[k];
     positions[k] = world.positions[corner.position];
-    corners[k].camera = world_to_camera(context.scene.camera, positions[k]);
+    corners[k] = clip_vertex(context, positions[k]);
     any_behind = any_behind || behind_camera(corners[k].camera);
     any_near = any_near || -corners[k].camera.z < context.near_distance;
     Varyings& v = corners[k].v;
-    v.world = positions[k];
     v.uv = corner.uv >= 0 ? mesh.uvs[corner.uv] : glm::vec2(0.0f);
     v.base = material.diffuse * vertex_colour(mesh, corner.position);
   }
@@ -349,10 +382,8 @@ void process_lines_and_points(const RasterContext& context, const Mesh& mesh,
   // Projected like triangle corners (to_raster), so depth follows the same rule; one behind
   // the camera drops its element (notes 3.5).
   auto unlit = [&](int position, RasterVertex& vertex) {
-    ClipVertex c;
-    c.camera = world_to_camera(context.scene.camera, world.positions[position]);
+    ClipVertex c = clip_vertex(context, world.positions[position]);
     if (behind_camera(c.camera)) return false;
-    c.v.world = world.positions[position];
     c.v.base = material.diffuse * vertex_colour(mesh, position);
     c.v.diffuse_light = glm::vec3(1.0f);
     vertex = to_raster(context, c);
@@ -378,7 +409,8 @@ bool cpu_raster_supports(std::size_t rule, int value) {
   // Rules with both values implemented; the rest follow the notes only (for now).
   if (name == "faces" || name == "ambient" || name == "specular" || name == "falloff" ||
       name == "coverage" || name == "flat" || name == "interpolation" || name == "colour" ||
-      name == "texture" || name == "near" || name == "depth" || name == "lines") {
+      name == "texture" || name == "near" || name == "depth" || name == "lines" ||
+      name == "transform") {
     return true;
   }
   return value == rule_table()[rule].notes_value;
@@ -395,13 +427,15 @@ Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
   lighting.falloff = request.rules.falloff;
   lighting.ambient_rule = request.rules.ambient;
   const DepthRange range = scene_depth_range(scene);
-  const RasterContext context{scene,
-                              request,
-                              image_plane(scene.camera, request.width, request.height),
-                              lighting,
-                              frame,
-                              range.near_distance,
-                              depth_mapping(range, scene.camera.focal_length)};
+  const RasterContext context{
+      scene,
+      request,
+      image_plane(scene.camera, request.width, request.height),
+      lighting,
+      frame,
+      range.near_distance,
+      depth_mapping(range, scene.camera.focal_length),
+      model_view_projection(scene, clip_mapping(scene, request.width, request.height))};
 
   // Primitive ids: triangles of every instance in order first, then lines and points.
   std::uint32_t triangle_id = 0, other_id = 0;

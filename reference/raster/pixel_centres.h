@@ -49,6 +49,7 @@ void fill_triangle_pixel_centres(V v0, V v1, V v2, int width, int height, Plot&&
                                  int row_begin = 0, int row_end = -1) {
   if (row_end < 0) row_end = height;
   using namespace pixel_centres_detail;
+  glm::vec2 raw[3] = {v0.pixel, v1.pixel, v2.pixel};  // before snapping
   for (V* v : {&v0, &v1, &v2}) {
     v->pixel = {snap_to_subpixel(v->pixel.x), snap_to_subpixel(v->pixel.y)};
   }
@@ -56,6 +57,7 @@ void fill_triangle_pixel_centres(V v0, V v1, V v2, int width, int height, Plot&&
   if (area == 0.0 || !std::isfinite(area)) return;  // zero-area triangles cover nothing
   if (area < 0.0) {
     std::swap(v1, v2);
+    std::swap(raw[1], raw[2]);
     area = -area;
   }
   const double min_x = std::min({v0.pixel.x, v1.pixel.x, v2.pixel.x});
@@ -67,6 +69,9 @@ void fill_triangle_pixel_centres(V v0, V v1, V v2, int width, int height, Plot&&
   const int x1 = int(std::clamp(std::floor(max_x), -1.0, width - 1.0));
   const int y0 = int(std::clamp(std::ceil(min_y), double(row_begin), double(row_end)));
   const int y1 = int(std::clamp(std::floor(max_y), row_begin - 1.0, row_end - 1.0));
+  // A sliver whose float corners wind the other way than its snapped ones keeps snapped weights.
+  const double raw_area = edge(raw[0], raw[1], raw[2].x, raw[2].y);
+  const bool raw_weights = raw_area > 0.0 && std::isfinite(raw_area);
   const bool ties[3] = {owns_ties(v1.pixel, v2.pixel), owns_ties(v2.pixel, v0.pixel),
                         owns_ties(v0.pixel, v1.pixel)};
   for (int y = y0; y <= y1; ++y) {
@@ -76,8 +81,12 @@ void fill_triangle_pixel_centres(V v0, V v1, V v2, int width, int height, Plot&&
       bool inside = true;
       for (int k = 0; k < 3 && inside; ++k) inside = w[k] > 0.0 || (w[k] == 0.0 && ties[k]);
       if (!inside) continue;
-      // Barycentric weights: w[k] / area belongs to vertex k.
-      const float b1 = float(w[1] / area), b2 = float(w[2] / area);
+      // Barycentric weights from the unsnapped corners, as llvmpipe sets up its attribute
+      // planes from the float positions: snapping decides coverage only.
+      const float b1 =
+          raw_weights ? float(edge(raw[2], raw[0], x, y) / raw_area) : float(w[1] / area);
+      const float b2 =
+          raw_weights ? float(edge(raw[0], raw[1], x, y) / raw_area) : float(w[2] / area);
       const V first = b2 < 1.0f ? lerp(v0, v1, b1 / (1.0f - b2)) : v0;
       plot(x, y, lerp(first, v2, b2));
     }

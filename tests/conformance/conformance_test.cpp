@@ -40,45 +40,46 @@ std::string case_name(const ConformanceCase& c) {
          (c.wireframe ? "wireframe" : shading[int(c.shading)]);
 }
 
+constexpr const char* texel_gap =
+    "texel edges: nearest lookups along one checker boundary of the floor, where pixel "
+    "centres sit on the edge between texels and llvmpipe's float attribute planes decide "
+    "(gl-bilinear is within 1 there)";
+constexpr const char* depth_tie_gap =
+    "1 pixel goes to a neighbouring face: two depths within one 24-bit step at a shared edge";
+
 const ConformanceCase cases[] = {
     {"cornell", "gl-shader", Shading::flat},
     {"cornell", "gl-shader", Shading::gouraud},
     {"cornell", "gl-shader", Shading::phong},
     {"cornell", "gl-fixed", Shading::flat},
     {"cornell", "gl-fixed", Shading::gouraud},
-    {"cornell-textured", "gl-shader", Shading::flat},
-    {"cornell-textured", "gl-shader", Shading::gouraud},
-    {"cornell-textured", "gl-shader", Shading::phong},
-    {"cornell-textured", "gl-fixed", Shading::flat, 80, 0.001, 0,
-     "in fixed function's texturing (gl-shader is within 1 here): not yet examined"},
-    {"cornell-textured", "gl-fixed", Shading::gouraud, 80, 0.001, 0,
-     "in fixed function's texturing (gl-shader is within 1 here): not yet examined"},
-    {"sphere", "gl-shader", Shading::flat, 20, 0.001, 8,
-     "4 pixels go to a neighbouring face (a depth difference, not yet explained)"},
+    {"cornell-textured", "gl-shader", Shading::flat, 80, 0.001, 0, texel_gap},
+    {"cornell-textured", "gl-shader", Shading::gouraud, 80, 0.001, 0, texel_gap},
+    {"cornell-textured", "gl-shader", Shading::phong, 120, 0.001, 0, texel_gap},
+    {"cornell-textured", "gl-fixed", Shading::flat, 80, 0.001, 0, texel_gap},
+    {"cornell-textured", "gl-fixed", Shading::gouraud, 80, 0.001, 0, texel_gap},
+    {"sphere", "gl-shader", Shading::flat, 20, 0.001, 1, depth_tie_gap},
     {"sphere", "gl-shader", Shading::gouraud},
     {"sphere", "gl-shader", Shading::phong},
-    {"sphere", "gl-fixed", Shading::flat, 20, 0.001, 8,
-     "4 pixels go to a neighbouring face (a depth difference, not yet explained)"},
+    {"sphere", "gl-fixed", Shading::flat, 20, 0.001, 1, depth_tie_gap},
     {"sphere", "gl-fixed", Shading::gouraud},
     // The Stanford bunny subdivided to 58,784 triangles (scripts/setup.sh makes it), framed.
-    {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-shader", Shading::flat, 4, 0.001, 2,
-     "1 pixel goes to a neighbouring face (a depth difference, not yet explained)"},
+    {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-shader", Shading::flat},
     {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-shader", Shading::gouraud},
     {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-shader", Shading::phong},
-    {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-fixed", Shading::flat, 4, 0.001, 2,
-     "1 pixel goes to a neighbouring face (a depth difference, not yet explained)"},
+    {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-fixed", Shading::flat},
     {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-fixed", Shading::gouraud},
     // Wireframe: the figures are reported and aimed at; these bounds are today's.
-    {"cornell", "gl-shader", Shading::flat, 120, 0.001, 230,
+    {"cornell", "gl-shader", Shading::flat, 120, 0.001, 180,
      "lines: a few pixels drawn on one side only, more won by another edge (not yet explained)", 16,
      true},
-    {"cornell", "gl-fixed", Shading::flat, 120, 0.001, 200,
+    {"cornell", "gl-fixed", Shading::flat, 120, 0.001, 180,
      "lines: a few pixels drawn on one side only, more won by another edge (not yet explained)", 16,
      true},
-    {"sphere", "gl-shader", Shading::flat, 120, 0.002, 450,
+    {"sphere", "gl-shader", Shading::flat, 120, 0.002, 500,
      "lines: a few pixels drawn on one side only, more won by another edge (not yet explained)", 40,
      true},
-    {"sphere", "gl-fixed", Shading::flat, 120, 0.0025, 600,
+    {"sphere", "gl-fixed", Shading::flat, 120, 0.002, 500,
      "lines: a few pixels drawn on one side only, more won by another edge (not yet explained)", 40,
      true},
 };

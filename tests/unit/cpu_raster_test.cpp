@@ -171,3 +171,24 @@ TEST(CpuRaster, WindowDepthOrdersLikeInverseDepth) {
   EXPECT_LT(z, 1.0f);
   EXPECT_LT(frame.depth[frame.index(2, 2)], z);  // the far square behind, nearer the far plane
 }
+
+TEST(CpuRaster, TheMatrixTransformCoversWhatTheNotesStepsCover) {
+  // The same maths in another order: GL's one matrix moves corners by float rounding only,
+  // far less than the 1/256 pixel grid, so pixel-centre coverage is the same.
+  Scene scene = empty_scene();
+  add_square(scene, -2.0f, 0.3f, {1, 0, 0});
+  add_square(scene, -3.0f, 0.9f, {0, 0, 1});
+  RenderRequest r = request();
+  r.rules = gl_rules();
+  r.rules.transform = Transform::notes;
+  const Frame notes = render_cpu_raster(scene, r);
+  r.rules.transform = Transform::matrix;
+  const Frame matrix = render_cpu_raster(scene, r);
+  EXPECT_EQ(notes.primitive, matrix.primitive);
+  std::size_t covered = 0;
+  for (std::uint32_t id : matrix.primitive) covered += id != Frame::no_primitive;
+  EXPECT_GT(covered, 800u);
+  for (std::size_t i = 0; i < notes.depth.size(); ++i) {
+    ASSERT_NEAR(notes.depth[i], matrix.depth[i], 1e-6f) << i;
+  }
+}

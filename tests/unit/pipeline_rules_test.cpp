@@ -26,6 +26,7 @@ TEST(PipelineRules, PresetsMatchTheDesignTable) {
   EXPECT_EQ(notes.falloff, Falloff::inverse_square);
   EXPECT_EQ(notes.ambient, Ambient::floor);
   EXPECT_EQ(notes.lines, Lines::dda);
+  EXPECT_EQ(notes.transform, Transform::notes);
   EXPECT_EQ(notes, PipelineRules{});
   const PipelineRules gl = gl_rules();
   EXPECT_EQ(gl.coverage, Coverage::pixel_centre);
@@ -37,6 +38,7 @@ TEST(PipelineRules, PresetsMatchTheDesignTable) {
   EXPECT_EQ(gl.ambient, Ambient::add);
   EXPECT_EQ(gl.colour_out, ColourOut::clamp_round_even);
   EXPECT_EQ(gl.flat, FlatPoint::provoking_vertex);
+  EXPECT_EQ(gl.transform, Transform::matrix);
   EXPECT_EQ(gl.faces, Faces::all);  // the same choice on every side
 }
 
@@ -85,5 +87,5 @@ TEST(PipelineRules, DescribeNamesEveryRuleInTableOrder) {
   EXPECT_EQ(describe_rules(notes_rules()),
             "coverage=rakes,interpolation=affine,near=cull,depth=inverse-z,faces=all,"
             "specular=reflected,falloff=inverse-square,ambient=floor,colour=clamp-truncate,"
-            "texture=nearest,lines=dda,flat=centroid");
+            "texture=nearest,lines=dda,flat=centroid,transform=notes");
 }
