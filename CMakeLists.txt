@@ -53,6 +53,8 @@ add_library(pipediff_reference STATIC
   reference/raster/cpu_raster.cpp
   reference/raster/line.cpp
   reference/raster/projection.cpp
+  reference/raytrace/bvh.cpp
+  reference/raytrace/intersect.cpp
   reference/shading/lighting.cpp
   reference/shading/texture_sampling.cpp
 )

@@ -26,6 +26,8 @@ add_executable(pipediff_unit_tests
   unit/lighting_test.cpp
   unit/texture_sampling_test.cpp
   unit/cpu_raster_test.cpp
+  unit/ray_intersect_test.cpp
+  unit/bvh_test.cpp
   # OpenGL (Mesa's llvmpipe here), against the CPU side
   unit/gl_pipelines_test.cpp
   unit/lighting_glsl_test.cpp

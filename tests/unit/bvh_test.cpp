@@ -1,0 +1,213 @@
+// The BVH against brute force: every triangle tested by the same intersection function, the
+// nearest kept. Scenes are random triangle soups and a flat axis-aligned grid (boxes of zero
+// thickness, where a careless slab test loses hits).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <vector>
+
+#include "raytrace/bvh.h"
+
+using namespace pipediff;
+
+namespace {
+
+std::vector<TriangleVertices> random_soup(int count, std::mt19937& rng) {
+  std::uniform_real_distribution<float> centre(-10.0f, 10.0f), offset(-1.0f, 1.0f);
+  std::uniform_real_distribution<float> size(0.05f, 2.0f);
+  std::vector<TriangleVertices> triangles;
+  for (int i = 0; i < count; ++i) {
+    const glm::vec3 c{centre(rng), centre(rng), centre(rng)};
+    const float s = size(rng);
+    TriangleVertices t;
+    for (glm::vec3& p : t) p = c + s * glm::vec3{offset(rng), offset(rng), offset(rng)};
+    triangles.push_back(t);
+  }
+  return triangles;
+}
+
+// Rays from around the scene towards points inside it; a third have a finite t_max.
+struct TestRay {
+  Ray ray;
+  float t_max;
+};
+std::vector<TestRay> random_rays(int count, std::mt19937& rng) {
+  std::uniform_real_distribution<float> from(-16.0f, 16.0f), to(-10.0f, 10.0f), t(0.2f, 1.5f);
+  std::vector<TestRay> rays;
+  for (int i = 0; i < count; ++i) {
+    const glm::vec3 o{from(rng), from(rng), from(rng)}, target{to(rng), to(rng), to(rng)};
+    rays.push_back({{o, target - o}, i % 3 == 0 ? t(rng) : INFINITY});
+  }
+  return rays;
+}
+
+std::optional<Hit> brute_force(std::span<const TriangleVertices> triangles, const Ray& ray,
+                               float t_max, IntersectMethod method) {
+  std::optional<Hit> best;
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    const auto& [a, b, c] = triangles[i];
+    const auto hit = method == IntersectMethod::notes
+                         ? intersect_notes(ray, a, b, c, t_max)
+                         : intersect_moller_trumbore(ray, a, b, c, t_max);
+    if (hit) {
+      best = hit;
+      best->triangle = int(i);
+      t_max = hit->t;
+    }
+  }
+  return best;
+}
+
+void expect_same_as_brute_force(std::span<const TriangleVertices> triangles,
+                                std::span<const TestRay> rays) {
+  const Bvh bvh = build_bvh(triangles);
+  int hits = 0;
+  for (const IntersectMethod method : {IntersectMethod::moller_trumbore, IntersectMethod::notes}) {
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const auto& [ray, t_max] = rays[i];
+      SCOPED_TRACE(testing::Message()
+                   << "ray " << i << (method == IntersectMethod::notes ? " notes" : " mt"));
+      const auto expected = brute_force(triangles, ray, t_max, method);
+      const auto got = bvh.closest_hit(ray, t_max, method);
+      ASSERT_EQ(got.has_value(), expected.has_value());
+      EXPECT_EQ(bvh.any_hit(ray, t_max), expected.has_value());
+      if (!expected) continue;
+      ++hits;
+      // The same function on the same floats: the same numbers, bit for bit.
+      EXPECT_EQ(got->triangle, expected->triangle);
+      EXPECT_EQ(got->t, expected->t);
+      EXPECT_EQ(got->u, expected->u);
+      EXPECT_EQ(got->v, expected->v);
+    }
+  }
+  if (triangles.size() >= 1000) {
+    EXPECT_GT(hits, int(rays.size()) / 2);
+  }
+}
+
+}  // namespace
+
+TEST(Bvh, MatchesBruteForceOnOneTriangle) {
+  std::mt19937 rng(1);
+  const auto triangles = random_soup(1, rng);
+  // Aim half the rays at the triangle itself so that some hit.
+  auto rays = random_rays(500, rng);
+  std::uniform_real_distribution<float> bary(0.0f, 0.5f);
+  for (std::size_t i = 0; i < rays.size(); i += 2) {
+    const auto& [a, b, c] = triangles[0];
+    rays[i].ray.direction = a + bary(rng) * (b - a) + bary(rng) * (c - a) - rays[i].ray.origin;
+  }
+  expect_same_as_brute_force(triangles, rays);
+}
+
+TEST(Bvh, MatchesBruteForceOnTwoTriangles) {
+  std::mt19937 rng(2);
+  std::vector<TriangleVertices> triangles = {{{{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}}},
+                                             {{{-1, -1, 0.5f}, {1, 1, 0.5f}, {-1, 1, 0.5f}}}};
+  std::vector<TestRay> rays;
+  std::uniform_real_distribution<float> xy(-1.5f, 1.5f);
+  for (int i = 0; i < 1000; ++i)
+    rays.push_back({{{xy(rng), xy(rng), i % 2 ? 3.0f : -3.0f},
+                     {xy(rng) * 0.1f, xy(rng) * 0.1f, i % 2 ? -1.0f : 1.0f}},
+                    INFINITY});
+  expect_same_as_brute_force(triangles, rays);
+}
+
+TEST(Bvh, MatchesBruteForceOnAThousandTriangles) {
+  std::mt19937 rng(3);
+  const auto triangles = random_soup(1000, rng);
+  expect_same_as_brute_force(triangles, random_rays(2000, rng));
+}
+
+TEST(Bvh, MatchesBruteForceOnTwentyThousandTriangles) {
+  std::mt19937 rng(4);
+  const auto triangles = random_soup(20000, rng);
+  expect_same_as_brute_force(triangles, random_rays(300, rng));
+}
+
+TEST(Bvh, MatchesBruteForceOnAFlatAxisAlignedGrid) {
+  // 32 x 32 squares in z = 0, two triangles each: every box is flat in z.
+  std::vector<TriangleVertices> triangles;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      const glm::vec3 a(x, y, 0), b(x + 1, y, 0), c(x + 1, y + 1, 0), d(x, y + 1, 0);
+      triangles.push_back({a, b, c});
+      triangles.push_back({a, c, d});
+    }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> xy(0.01f, 31.99f), tilt(-0.5f, 0.5f);
+  std::vector<TestRay> rays;
+  for (int i = 0; i < 1000; ++i) {
+    const glm::vec3 target(xy(rng), xy(rng), 0);
+    const glm::vec3 d(tilt(rng), tilt(rng), -1);
+    rays.push_back({{target - 5.0f * d, d}, INFINITY});
+  }
+  expect_same_as_brute_force(triangles, rays);
+  const Bvh bvh = build_bvh(triangles);
+  for (const TestRay& r : rays) EXPECT_TRUE(bvh.closest_hit(r.ray, INFINITY));
+}
+
+TEST(Bvh, AnEmptySceneHasNothingToHit) {
+  const Bvh bvh = build_bvh({});
+  const Ray ray{{0, 0, 0}, {0, 0, -1}};
+  EXPECT_FALSE(bvh.closest_hit(ray, INFINITY));
+  EXPECT_FALSE(bvh.any_hit(ray, INFINITY));
+  EXPECT_EQ(bvh.stats.leaves, 1);
+}
+
+TEST(Bvh, IdenticalTrianglesStillBuild) {
+  // Every centroid coincides, so no SAH split exists: the set is halved until leaves are small.
+  const std::vector<TriangleVertices> triangles(100, {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}});
+  const Bvh bvh = build_bvh(triangles);
+  EXPECT_LE(bvh.stats.max_leaf_triangles, BvhOptions{}.max_leaf_triangles);
+  const auto hit = bvh.closest_hit({{0.25f, 0.25f, 1}, {0, 0, -1}}, INFINITY);
+  ASSERT_TRUE(hit);
+  EXPECT_FLOAT_EQ(hit->t, 1.0f);
+}
+
+TEST(Bvh, StatsDescribeTheTree) {
+  std::mt19937 rng(6);
+  const auto triangles = random_soup(5000, rng);
+  const Bvh bvh = build_bvh(triangles);
+  const BvhStats& s = bvh.stats;
+  EXPECT_EQ(s.nodes, int(bvh.nodes.size()));
+  EXPECT_EQ(s.nodes, 2 * s.leaves - 1);  // a full binary tree
+  EXPECT_GT(s.max_depth, 0);
+  EXPECT_LT(s.max_depth, 64);
+  EXPECT_GE(s.build_ms, 0.0);
+  EXPECT_GE(s.bytes, bvh.nodes.size() * sizeof(BvhNode) + triangles.size() * sizeof(TriangleEdges));
+  std::size_t in_leaves = 0;
+  int leaves = 0;
+  for (const BvhNode& node : bvh.nodes)
+    if (node.is_leaf()) {
+      in_leaves += node.count;
+      ++leaves;
+      EXPECT_LE(int(node.count), s.max_leaf_triangles);
+      // The leaf's box holds its triangles.
+      for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
+        for (const glm::vec3& p : bvh.vertices[i])
+          for (int a = 0; a < 3; ++a) {
+            EXPECT_LE(node.bounds_min[a], p[a]);
+            EXPECT_GE(node.bounds_max[a], p[a]);
+          }
+    } else {
+      // Inner boxes hold their children's.
+      for (const BvhNode& child : {bvh.nodes[node.first], bvh.nodes[node.first + 1]})
+        for (int a = 0; a < 3; ++a) {
+          EXPECT_LE(node.bounds_min[a], child.bounds_min[a]);
+          EXPECT_GE(node.bounds_max[a], child.bounds_max[a]);
+        }
+    }
+  EXPECT_EQ(in_leaves, triangles.size());
+  EXPECT_EQ(leaves, s.leaves);
+  // Leaf order is a permutation of the caller's triangles, each stored as given.
+  std::vector<int> sorted = bvh.original_index;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<int> identity(triangles.size());
+  std::iota(identity.begin(), identity.end(), 0);
+  EXPECT_EQ(sorted, identity);
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    EXPECT_EQ(bvh.vertices[i], triangles[std::size_t(bvh.original_index[i])]);
+}
