@@ -57,6 +57,7 @@ add_library(pipediff_reference STATIC
   reference/raytrace/bvh.cpp
   reference/raytrace/intersect.cpp
   reference/shading/lighting.cpp
+  reference/shading/surface_shading.cpp
   reference/shading/texture_sampling.cpp
 )
 target_include_directories(pipediff_reference PUBLIC reference)

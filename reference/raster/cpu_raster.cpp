@@ -22,36 +22,11 @@
 #include "raster/projection.h"
 #include "raster/rakes.h"
 #include "shading/lighting.h"
+#include "shading/surface_shading.h"
 #include "shading/texture_sampling.h"
 
 namespace pipediff {
 namespace {
-
-// What travels from the vertices to each pixel, interpolated as the interpolation rule says.
-struct Varyings {
-  float inverse_depth = 0.0f;  // notes 3.4.1
-  glm::vec3 world{0.0f};       // Phong: the point lit
-  glm::vec3 normal{0.0f};      // Phong: the normal lit
-  glm::vec2 uv{0.0f};
-  glm::vec3 base{1.0f};           // Kd times the vertex colour
-  glm::vec3 diffuse_light{0.0f};  // flat and Gouraud: lit at the vertices
-  glm::vec3 specular_light{0.0f};
-  // Perspective-correct interpolation: the attributes above (but depth) travel divided by the
-  // vertex's w = f + |z|, with 1/w here; the pixel divides them back. 1 under affine.
-  float one_over_w = 1.0f;
-};
-
-// Varyings times `k`, all but the depth: the step into and out of perspective-correct form.
-Varyings scaled(Varyings v, float k) {
-  v.world *= k;
-  v.normal *= k;
-  v.uv *= k;
-  v.base *= k;
-  v.diffuse_light *= k;
-  v.specular_light *= k;
-  v.one_over_w *= k;
-  return v;
-}
 
 // A vertex in pixel space with its attributes: what the rakes and lines interpolate.
 struct RasterVertex {
@@ -60,37 +35,7 @@ struct RasterVertex {
 };
 
 RasterVertex lerp(const RasterVertex& a, const RasterVertex& b, float t) {
-  RasterVertex r;
-  r.pixel = pipediff::lerp(a.pixel, b.pixel, t);
-  r.v.inverse_depth = pipediff::lerp(a.v.inverse_depth, b.v.inverse_depth, t);
-  r.v.world = pipediff::lerp(a.v.world, b.v.world, t);
-  r.v.normal = pipediff::lerp(a.v.normal, b.v.normal, t);
-  r.v.uv = pipediff::lerp(a.v.uv, b.v.uv, t);
-  r.v.base = pipediff::lerp(a.v.base, b.v.base, t);
-  r.v.diffuse_light = pipediff::lerp(a.v.diffuse_light, b.v.diffuse_light, t);
-  r.v.specular_light = pipediff::lerp(a.v.specular_light, b.v.specular_light, t);
-  r.v.one_over_w = pipediff::lerp(a.v.one_over_w, b.v.one_over_w, t);
-  return r;
-}
-
-// A mesh's attributes in world space for one instance.
-struct WorldMesh {
-  std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;       // the mesh's own `vn`, transformed
-  std::vector<glm::vec3> mean_normals;  // notes 5.5, per position, for corners without `vn`
-};
-
-WorldMesh to_world(const Mesh& mesh, const glm::mat4& model_to_world, bool need_normals) {
-  WorldMesh world;
-  world.positions.reserve(mesh.positions.size());
-  for (glm::vec3 p : mesh.positions)
-    world.positions.push_back(glm::vec3(model_to_world * glm::vec4(p, 1.0f)));
-  if (!need_normals) return world;
-  // Normals transform by the inverse transpose, so non-uniform scales keep them perpendicular.
-  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model_to_world)));
-  for (glm::vec3 n : mesh.normals) world.normals.push_back(normal_matrix * n);
-  world.mean_normals = mean_vertex_normals(world.positions, mesh.triangles);
-  return world;
+  return {pipediff::lerp(a.pixel, b.pixel, t), lerp(a.v, b.v, t)};
 }
 
 // Everything one render shares.
@@ -104,36 +49,6 @@ struct RasterContext {
   DepthMapping depth;               // GL's window depth, for the `window-z24` rule
   glm::mat4 model_view_projection;  // world to clip space, for the `transform=matrix` rule
 };
-
-// How the pixels of one primitive get their colour.
-struct Surface {
-  const Material* material;
-  bool lit_per_pixel;  // Phong; otherwise the light was worked out at the vertices (or is 1)
-  // colour=round-even: the vertices carry clamp(base * light) and clamp(Ks * specular), as GL
-  // clamps each vertex's colour before interpolating it.
-  bool clamped_at_vertices = false;
-};
-
-// The fragment stage: the colour of one pixel of a surface.
-glm::vec3 shade_pixel(const RasterContext& context, const Surface& surface, const Varyings& v) {
-  const Material& material = *surface.material;
-  const PipelineRules& rules = context.request.rules;
-  glm::vec3 texel(1.0f);
-  if (material.diffuse_texture >= 0) {
-    texel =
-        sample_texture(context.scene.textures[material.diffuse_texture].image, v.uv, rules.texture);
-  }
-  if (surface.lit_per_pixel) {
-    // notes 5.6: light each pixel with the interpolated normal.
-    const LightTerms light = light_point(context.lighting, v.world, v.normal, material.shininess);
-    return surface_colour(light, v.base * texel, material.specular);
-  }
-  if (surface.clamped_at_vertices) {
-    // GL: the vertices' lit colours, clamped there, modulate the texel (specular added after).
-    return texel * v.diffuse_light + v.specular_light;
-  }
-  return surface_colour({v.diffuse_light, v.specular_light}, v.base * texel, material.specular);
-}
 
 // The depth test of notes 3.4.1 (larger 1/|z| is nearer) and the write.
 void write_pixel(const RasterContext& context, int x, int y, std::uint32_t primitive,
@@ -150,18 +65,11 @@ void write_pixel(const RasterContext& context, int x, int y, std::uint32_t primi
   frame.depth[i] = depth;
   frame.primitive[i] = primitive;
   const Varyings pixel = v.one_over_w == 1.0f ? v : scaled(v, 1.0f / v.one_over_w);
-  const glm::vec3 colour = shade_pixel(context, surface, pixel);
+  const glm::vec3 colour =
+      shade_point(context.scene, context.lighting, context.request.rules, surface, pixel);
   frame.colour[i] = context.request.rules.colour_out == ColourOut::clamp_round_even
                         ? to_rgba8_round_even(colour)
                         : to_rgba8_truncate(colour);
-}
-
-const Material& material_of(const Scene& scene, int index) {
-  return index >= 0 ? scene.materials[index] : default_material();
-}
-
-glm::vec3 vertex_colour(const Mesh& mesh, int position) {
-  return mesh.colours.empty() ? glm::vec3(1.0f) : mesh.colours[position];
 }
 
 // A corner before projection: its camera-space position (notes 2.3), its clip coordinates
@@ -300,61 +208,19 @@ void draw_primitive(const RasterContext& context, const ScreenPrimitive& p, int 
 // vertices, projection.
 void process_triangle(const RasterContext& context, const Mesh& mesh, const WorldMesh& world,
                       const Triangle& triangle, std::uint32_t primitive, ScreenPrimitives& out) {
-  const Material& material = material_of(context.scene, triangle.material);
   const PipelineRules& rules = context.request.rules;
+  const ShadedTriangle shaded = shade_triangle(context.scene, context.lighting, rules,
+                                               context.request.shading, mesh, world, triangle);
   std::array<ClipVertex, 3> corners;
-  std::array<glm::vec3, 3> positions;
   bool any_behind = false, any_near = false;
   for (int k = 0; k < 3; ++k) {
-    const Corner& corner = triangle.corners[k];
-    positions[k] = world.positions[corner.position];
-    corners[k] = clip_vertex(context, positions[k]);
+    corners[k] = clip_vertex(context, shaded.positions[k]);
+    corners[k].v = shaded.corners[k];
     any_behind = any_behind || behind_camera(corners[k].camera);
     any_near = any_near || -corners[k].camera.z < context.near_distance;
-    Varyings& v = corners[k].v;
-    v.uv = corner.uv >= 0 ? mesh.uvs[corner.uv] : glm::vec2(0.0f);
-    v.base = material.diffuse * vertex_colour(mesh, corner.position);
   }
   if (any_behind && rules.near_plane == NearPlane::cull) return;  // notes 3.5
-
-  const glm::vec3 face = face_normal(positions[0], positions[1], positions[2]);
-  const Shading shading = context.request.shading;
-  if (shading == Shading::flat) {
-    // Flat: one lighting of the face with the face normal, at its centroid or (as GL_FLAT) at
-    // its last vertex.
-    const glm::vec3 point = rules.flat == FlatPoint::centroid
-                                ? (positions[0] + positions[1] + positions[2]) / 3.0f
-                                : positions[2];
-    const LightTerms light = light_point(context.lighting, point, face, material.shininess);
-    for (ClipVertex& c : corners) {
-      c.v.diffuse_light = light.diffuse;
-      c.v.specular_light = light.specular;
-    }
-  } else {
-    for (int k = 0; k < 3; ++k) {
-      const Corner& corner = triangle.corners[k];
-      glm::vec3 n =
-          corner.normal >= 0 ? world.normals[corner.normal] : world.mean_normals[corner.position];
-      if (glm::dot(n, n) == 0.0f) n = face;  // a position no face voted for a normal
-      corners[k].v.normal = n;
-      if (shading == Shading::gouraud) {
-        // notes 5.5: light the vertices; the rakes interpolate the light.
-        const LightTerms light = light_point(context.lighting, positions[k], n, material.shininess);
-        corners[k].v.diffuse_light = light.diffuse;
-        corners[k].v.specular_light = light.specular;
-      }
-    }
-  }
-
-  const bool clamp_vertices =
-      shading != Shading::phong && rules.colour_out == ColourOut::clamp_round_even;
-  if (clamp_vertices) {
-    for (ClipVertex& c : corners) {
-      c.v.diffuse_light = glm::clamp(c.v.base * c.v.diffuse_light, 0.0f, 1.0f);
-      c.v.specular_light = glm::clamp(material.specular * c.v.specular_light, 0.0f, 1.0f);
-    }
-  }
-  const Surface surface{&material, shading == Shading::phong, clamp_vertices};
+  const Surface& surface = shaded.surface;
 
   if (rules.near_plane == NearPlane::clip && any_near) {
     // GL's near plane: cut the triangle there and draw what is left as a fan.

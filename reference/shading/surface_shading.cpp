@@ -1,0 +1,133 @@
+// notes 5.5 and 5.6: lighting at the vertices or at each point, shared by cpu-raster and cpu-ray.
+#include "shading/surface_shading.h"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "normals.h"
+#include "raster/interpolation.h"
+#include "shading/texture_sampling.h"
+
+namespace pipediff {
+
+Varyings scaled(Varyings v, float k) {
+  v.world *= k;
+  v.normal *= k;
+  v.uv *= k;
+  v.base *= k;
+  v.diffuse_light *= k;
+  v.specular_light *= k;
+  v.one_over_w *= k;
+  return v;
+}
+
+Varyings lerp(const Varyings& a, const Varyings& b, float t) {
+  Varyings r;
+  r.inverse_depth = pipediff::lerp(a.inverse_depth, b.inverse_depth, t);
+  r.world = pipediff::lerp(a.world, b.world, t);
+  r.normal = pipediff::lerp(a.normal, b.normal, t);
+  r.uv = pipediff::lerp(a.uv, b.uv, t);
+  r.base = pipediff::lerp(a.base, b.base, t);
+  r.diffuse_light = pipediff::lerp(a.diffuse_light, b.diffuse_light, t);
+  r.specular_light = pipediff::lerp(a.specular_light, b.specular_light, t);
+  r.one_over_w = pipediff::lerp(a.one_over_w, b.one_over_w, t);
+  return r;
+}
+
+WorldMesh to_world(const Mesh& mesh, const glm::mat4& model_to_world, bool need_normals) {
+  WorldMesh world;
+  world.positions.reserve(mesh.positions.size());
+  for (glm::vec3 p : mesh.positions)
+    world.positions.push_back(glm::vec3(model_to_world * glm::vec4(p, 1.0f)));
+  if (!need_normals) return world;
+  // Normals transform by the inverse transpose, so non-uniform scales keep them perpendicular.
+  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model_to_world)));
+  for (glm::vec3 n : mesh.normals) world.normals.push_back(normal_matrix * n);
+  world.mean_normals = mean_vertex_normals(world.positions, mesh.triangles);
+  return world;
+}
+
+const Material& material_of(const Scene& scene, int index) {
+  return index >= 0 ? scene.materials[index] : default_material();
+}
+
+glm::vec3 vertex_colour(const Mesh& mesh, int position) {
+  return mesh.colours.empty() ? glm::vec3(1.0f) : mesh.colours[position];
+}
+
+ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
+                              const PipelineRules& rules, Shading shading, const Mesh& mesh,
+                              const WorldMesh& world, const Triangle& triangle) {
+  const Material& material = material_of(scene, triangle.material);
+  ShadedTriangle out;
+  for (int k = 0; k < 3; ++k) {
+    const Corner& corner = triangle.corners[k];
+    out.positions[k] = world.positions[corner.position];
+    Varyings& v = out.corners[k];
+    v.world = out.positions[k];
+    v.uv = corner.uv >= 0 ? mesh.uvs[corner.uv] : glm::vec2(0.0f);
+    v.base = material.diffuse * vertex_colour(mesh, corner.position);
+  }
+  const auto& positions = out.positions;
+  const glm::vec3 face = face_normal(positions[0], positions[1], positions[2]);
+  if (shading == Shading::flat) {
+    // Flat: one lighting of the face with the face normal, at its centroid or (as GL_FLAT) at
+    // its last vertex.
+    const glm::vec3 point = rules.flat == FlatPoint::centroid
+                                ? (positions[0] + positions[1] + positions[2]) / 3.0f
+                                : positions[2];
+    const LightTerms light = light_point(lighting, point, face, material.shininess);
+    for (Varyings& v : out.corners) {
+      v.diffuse_light = light.diffuse;
+      v.specular_light = light.specular;
+    }
+  } else {
+    for (int k = 0; k < 3; ++k) {
+      const Corner& corner = triangle.corners[k];
+      glm::vec3 n =
+          corner.normal >= 0 ? world.normals[corner.normal] : world.mean_normals[corner.position];
+      if (glm::dot(n, n) == 0.0f) n = face;  // a position no face voted for a normal
+      out.corners[k].normal = n;
+      if (shading == Shading::gouraud) {
+        // notes 5.5: light the vertices; the rakes interpolate the light.
+        const LightTerms light = light_point(lighting, positions[k], n, material.shininess);
+        out.corners[k].diffuse_light = light.diffuse;
+        out.corners[k].specular_light = light.specular;
+      }
+    }
+  }
+
+  const bool clamp_vertices =
+      shading != Shading::phong && rules.colour_out == ColourOut::clamp_round_even;
+  if (clamp_vertices) {
+    for (Varyings& v : out.corners) {
+      v.diffuse_light = glm::clamp(v.base * v.diffuse_light, 0.0f, 1.0f);
+      v.specular_light = glm::clamp(material.specular * v.specular_light, 0.0f, 1.0f);
+    }
+  }
+  out.surface = {&material, shading == Shading::phong, clamp_vertices};
+  return out;
+}
+
+// The fragment stage: the colour of one pixel of a surface.
+glm::vec3 shade_point(const Scene& scene, const LightingModel& lighting, const PipelineRules& rules,
+                      const Surface& surface, const Varyings& v) {
+  const Material& material = *surface.material;
+  glm::vec3 texel(1.0f);
+  if (material.diffuse_texture >= 0) {
+    texel = sample_texture(scene.textures[material.diffuse_texture].image, v.uv, rules.texture);
+  }
+  if (surface.lit_per_pixel) {
+    // notes 5.6: light each pixel with the interpolated normal.
+    const LightTerms light = light_point(lighting, v.world, v.normal, material.shininess);
+    return surface_colour(light, v.base * texel, material.specular);
+  }
+  if (surface.clamped_at_vertices) {
+    // GL: the vertices' lit colours, clamped there, modulate the texel (specular added after).
+    return texel * v.diffuse_light + v.specular_light;
+  }
+  return surface_colour({v.diffuse_light, v.specular_light}, v.base * texel, material.specular);
+}
+
+}  // namespace pipediff
