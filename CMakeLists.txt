@@ -55,6 +55,7 @@ add_library(pipediff_reference STATIC
   reference/raster/line.cpp
   reference/raster/projection.cpp
   reference/raytrace/bvh.cpp
+  reference/raytrace/cpu_ray.cpp
   reference/raytrace/intersect.cpp
   reference/shading/lighting.cpp
   reference/shading/surface_shading.cpp

@@ -33,6 +33,7 @@ void with_rule(Rules& r, std::size_t index, F&& f) {
     case 10: return f(r.lines);
     case 11: return f(r.flat);
     case 12: return f(r.transform);
+    case 13: return f(r.intersect);
   }
 }
 
@@ -84,6 +85,8 @@ const std::vector<RuleInfo>& rule_table() {
        "flat shading lights a face once: at its centroid, or at its last vertex as GL_FLAT"},
       {"transform", {"notes", "matrix"}, 0, 1,
        "vertex to pixel: camera space (2.3) then 3.4's formula, or GL's one 4x4 matrix, 1/w, viewport"},
+      {"intersect", {"notes", "moller-trumbore"}, 0, 1,
+       "cpu-ray's ray/triangle test: the notes' matrix solve (4) or Moller-Trumbore; rasterisers ignore it"},
   };
   // clang-format on
   return table;

@@ -24,6 +24,7 @@ enum class TextureFilter { notes_nearest, gl_nearest, gl_bilinear };
 enum class Lines { dda, gl };
 enum class FlatPoint { centroid, provoking_vertex };
 enum class Transform { notes, matrix };
+enum class Intersect { notes, moller_trumbore };
 
 struct PipelineRules {
   Coverage coverage = Coverage::rakes;
@@ -39,6 +40,7 @@ struct PipelineRules {
   Lines lines = Lines::dda;
   FlatPoint flat = FlatPoint::centroid;
   Transform transform = Transform::notes;
+  Intersect intersect = Intersect::notes;
 
   friend bool operator==(const PipelineRules&, const PipelineRules&) = default;
 };

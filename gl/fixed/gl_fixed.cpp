@@ -78,7 +78,7 @@ bool gl_fixed_supports(std::size_t rule, int value) {
   // Either value: the culling choices, and falloff (the notes' is a special case of GL's).
   // Nearest texturing is the same lookup both ways; bilinear is GL's alone.
   if (info.name == "faces" || info.name == "near" || info.name == "falloff" ||
-      info.name == "texture") {
+      info.name == "texture" || info.name == "intersect") {
     return true;
   }
   return value == info.gl_value;

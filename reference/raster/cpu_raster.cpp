@@ -276,7 +276,7 @@ bool cpu_raster_supports(std::size_t rule, int value) {
   if (name == "faces" || name == "ambient" || name == "specular" || name == "falloff" ||
       name == "coverage" || name == "flat" || name == "interpolation" || name == "colour" ||
       name == "texture" || name == "near" || name == "depth" || name == "lines" ||
-      name == "transform") {
+      name == "transform" || name == "intersect") {
     return true;
   }
   return value == rule_table()[rule].notes_value;

@@ -32,12 +32,15 @@ LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3
   LightTerms terms;
   const glm::vec3 n = glm::normalize(normal);
   const glm::vec3 to_eye = glm::normalize(model.eye - position);
-  for (const Light& light : *model.lights) {
+  for (std::size_t i = 0; i < model.lights->size(); ++i) {
+    const Light& light = (*model.lights)[i];
     const glm::vec3 to_light = light.position - position;
     const float distance = glm::length(to_light);
     if (!(distance > 0.0f)) continue;  // a light inside the surface lights nothing
     const glm::vec3 l = to_light / distance;
-    const float falloff = proximity(light, distance, model.falloff);
+    const float visible = model.visibility ? (*model.visibility)(position, n, i) : 1.0f;
+    if (visible == 0.0f) continue;  // in shadow
+    const float falloff = visible * proximity(light, distance, model.falloff);
     const float n_dot_l = glm::dot(n, l);
 
     // notes 5.2: angle of incidence; none through the surface.

@@ -11,6 +11,7 @@
 // The colour is base * diffuse light + Ks * specular light, with base = Kd (times a texel).
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -20,6 +21,14 @@
 
 namespace pipediff {
 
+// Shadows (cpu-ray): how much of light `light` reaches `point`, from 0 to 1. Ambient light is
+// never shadowed. Rasterisers leave it out: every light reaches every point.
+class LightVisibility {
+ public:
+  virtual ~LightVisibility() = default;
+  virtual float operator()(glm::vec3 point, glm::vec3 normal, std::size_t light) const = 0;
+};
+
 struct LightingModel {
   const std::vector<Light>* lights = nullptr;
   glm::vec3 eye{0.0f};  // the camera position: V points from the surface to it
@@ -27,6 +36,7 @@ struct LightingModel {
   Specular specular = Specular::reflected_ray;
   Falloff falloff = Falloff::inverse_square;
   Ambient ambient_rule = Ambient::floor;
+  const LightVisibility* visibility = nullptr;
 };
 
 // The light arriving at a point, before it meets the material's colours.

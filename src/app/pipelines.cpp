@@ -4,6 +4,7 @@
 #include "error.h"
 #include "fixed/gl_fixed.h"
 #include "raster/cpu_raster.h"
+#include "raytrace/cpu_ray.h"
 #include "shader/gl_shader.h"
 
 namespace pipediff {
@@ -12,6 +13,8 @@ const std::vector<Pipeline>& pipelines() {
   static const std::vector<Pipeline> table = {
       {"cpu-raster", "the notes' rasteriser (sections 2, 3, 5)", cpu_raster_supports,
        [](Shading) { return true; }, "", render_cpu_raster},
+      {"cpu-ray", "the notes' ray caster (section 4) with the same lighting; --shadows",
+       cpu_ray_supports, [](Shading) { return true; }, "", render_cpu_ray},
       {"gl-shader", "OpenGL 3.3 core, GLSL: the notes' projection, Gouraud and Phong",
        gl_shader_supports, [](Shading) { return true; }, "", render_gl_shader},
       {"gl-fixed", "OpenGL 2.1 fixed function: glLight, glMaterial, glShadeModel",

@@ -60,7 +60,8 @@ void add_render_options(CLI::App& command, RenderOptions& options, bool with_pip
                   "built-in name (cornell, cornell-textured, sphere), scene .json or model .obj")
       ->required();
   if (with_pipeline) {
-    command.add_option("--pipeline", options.pipeline, "cpu-raster, gl-shader or gl-fixed")
+    command
+        .add_option("--pipeline", options.pipeline, "cpu-raster, cpu-ray, gl-shader or gl-fixed")
         ->capture_default_str();
   }
   command.add_option("--context", options.context, "GL context for GL pipelines: egl or osmesa")
@@ -70,6 +71,15 @@ void add_render_options(CLI::App& command, RenderOptions& options, bool with_pip
   command.add_option("--size", options.size, "image size WxH (default: the scene's)");
   command.add_flag("--wireframe", options.wireframe, "stroke triangle edges instead of filling");
   command.add_flag("-v,--verbose", options.verbose, "print the scene, the rules and what was kept");
+  command.add_flag("--shadows", options.shadows, "cpu-ray: hard shadows from the point lights");
+  command
+      .add_option("--soft-shadows", options.soft_shadows,
+                  "cpu-ray: soft shadows, N seeded samples of each light grown to a sphere")
+      ->check(CLI::Range(1, 4096));
+  command
+      .add_option("--light-radius", options.light_radius,
+                  "cpu-ray: the lights' radius for --soft-shadows (default: 2% of the scene)")
+      ->check(CLI::PositiveNumber);
 }
 
 Scene load_render_scene(const RenderOptions& options) {
@@ -119,6 +129,14 @@ PreparedSide prepare_side(const RenderOptions& options, const Scene& scene) {
   if (!options.shading.empty()) request.shading = parse_shading(options.shading);
   if (!options.size.empty()) parse_size(options.size, request.width, request.height);
   request.wireframe = request.wireframe || options.wireframe;
+  request.verbose = options.verbose;
+  request.shadows = options.shadows || options.soft_shadows > 0;
+  request.shadow_samples = options.soft_shadows;
+  request.light_radius = options.light_radius;
+  if (request.shadows && side.pipeline->name != "cpu-ray") {
+    throw InputError("--shadows: only cpu-ray casts shadows; " + side.pipeline->name +
+                     " lights every point from every light");
+  }
   if (!side.pipeline->can_shade(request.shading)) {
     throw InputError(side.pipeline->name + " cannot do " + shading_name(request.shading) +
                      " shading; " + side.pipeline->shading_limit);

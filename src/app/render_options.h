@@ -22,6 +22,9 @@ struct RenderOptions {
   std::string size;     // WxH; empty: the scene's own
   bool wireframe = false;
   bool verbose = false;
+  bool shadows = false;
+  int soft_shadows = 0;
+  float light_radius = 0.0f;
 };
 
 // `with_pipeline`: render takes --pipeline; diff takes --a and --b instead.

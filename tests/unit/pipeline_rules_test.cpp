@@ -87,5 +87,5 @@ TEST(PipelineRules, DescribeNamesEveryRuleInTableOrder) {
   EXPECT_EQ(describe_rules(notes_rules()),
             "coverage=rakes,interpolation=affine,near=cull,depth=inverse-z,faces=all,"
             "specular=reflected,falloff=inverse-square,ambient=floor,colour=clamp-truncate,"
-            "texture=nearest,lines=dda,flat=centroid,transform=notes");
+            "texture=nearest,lines=dda,flat=centroid,transform=notes,intersect=notes");
 }

@@ -1,0 +1,272 @@
+// cpu-ray: camera rays, the nearest hit, shading and shadows.
+#include "raytrace/cpu_ray.h"
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <thread>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "camera.h"
+#include "error.h"
+#include "raster/projection.h"
+#include "raytrace/bvh.h"
+#include "scene_info.h"
+#include "shading/surface_shading.h"
+
+namespace pipediff {
+namespace {
+
+// notes 3.4 run backwards. The projection puts camera-space (x, y, z) at u = f x / (f + |z|) on
+// an image plane through the camera position, seen from a centre of projection f behind it.
+// Pixel (x, y), an integer at a pixel's centre with y down, is the plane point
+// u = (x - cx) / ppu, v = (cy - y) / ppu; the ray leaves it pointing away from the centre of
+// projection, so every hit (t > 0) lies in front of the camera (z < 0), where cpu-raster draws.
+Ray camera_ray(const Camera& camera, const ImagePlane& plane, int x, int y) {
+  const float u = (float(x) - plane.centre.x) / plane.pixels_per_unit;
+  const float v = (plane.centre.y - float(y)) / plane.pixels_per_unit;
+  return {camera.position + camera.orientation * glm::vec3(u, v, 0.0f),
+          camera.orientation * glm::vec3(u, v, -plane.focal_length)};
+}
+
+// A 64-bit mix (splitmix64's finaliser): seeds that differ in one bit give unrelated streams.
+std::uint64_t mix(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+// Shadow rays. Hard: is the point light in sight? Soft: the light grown to a sphere, the
+// fraction of `samples` points on it (on the disc it shows the point) in sight. Each point seeds
+// its own samples from its position, so the picture is the same on any number of threads and on
+// every run.
+class RayShadows final : public LightVisibility {
+ public:
+  RayShadows(const Bvh& bvh, const std::vector<Light>& lights, int samples, float radius,
+             float offset)
+      : bvh_(bvh), lights_(lights), samples_(samples), radius_(radius), offset_(offset) {}
+
+  float operator()(glm::vec3 point, glm::vec3 normal, std::size_t light) const override {
+    const glm::vec3 centre = lights_[light].position;
+    // Start just off the surface on the light's side, so the ray cannot hit its own triangle.
+    const float side = glm::dot(normal, centre - point) >= 0.0f ? 1.0f : -1.0f;
+    const glm::vec3 origin = point + normal * (side * offset_);
+    if (samples_ <= 0) return in_sight(origin, centre) ? 1.0f : 0.0f;
+    std::uint64_t state = mix(std::uint64_t(std::bit_cast<std::uint32_t>(point.x)) ^
+                              std::uint64_t(std::bit_cast<std::uint32_t>(point.y)) << 21 ^
+                              std::uint64_t(std::bit_cast<std::uint32_t>(point.z)) << 42 ^ light);
+    auto uniform = [&state] {  // in [0, 1)
+      state = mix(state + 0x9e3779b97f4a7c15ull);
+      return float(state >> 40) * 0x1.0p-24f;
+    };
+    // A sphere seen from the point is a disc facing it: sample that disc uniformly by area.
+    const glm::vec3 axis = glm::normalize(origin - centre);
+    const glm::vec3 helper = std::abs(axis.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    const glm::vec3 across = glm::normalize(glm::cross(axis, helper));
+    const glm::vec3 up = glm::cross(axis, across);
+    int seen = 0;
+    for (int i = 0; i < samples_; ++i) {
+      const float r = radius_ * std::sqrt(uniform()), angle = 6.2831853f * uniform();
+      seen += in_sight(origin, centre + r * (std::cos(angle) * across + std::sin(angle) * up));
+    }
+    return float(seen) / float(samples_);
+  }
+
+ private:
+  bool in_sight(glm::vec3 origin, glm::vec3 target) const {
+    // t runs from 0 at the origin to 1 at the light; anything strictly between blocks it.
+    return !bvh_.any_hit({origin, target - origin}, 1.0f - 1e-4f, 1e-4f);
+  }
+
+  const Bvh& bvh_;
+  const std::vector<Light>& lights_;
+  int samples_;
+  float radius_, offset_;
+};
+
+// What the rays can hit, with where each triangle's attributes live.
+struct TraceScene {
+  std::vector<WorldMesh> worlds;  // per instance
+  struct Source {
+    int instance;
+    const Triangle* triangle;
+    std::uint32_t id;  // scene-wide: triangles of every instance in order, as cpu-raster counts
+  };
+  std::vector<Source> sources;  // by BVH input index
+  Bvh bvh;
+};
+
+TraceScene build_trace_scene(const Scene& scene, const RenderRequest& request) {
+  TraceScene trace;
+  std::vector<TriangleVertices> triangles;
+  const bool need_normals = request.shading != Shading::flat;
+  std::uint32_t id = 0;
+  for (std::size_t i = 0; i < scene.instances.size(); ++i) {
+    const Mesh& mesh = scene.meshes[scene.instances[i].mesh];
+    trace.worlds.push_back(to_world(mesh, scene.instances[i].model_to_world, need_normals));
+    const WorldMesh& world = trace.worlds.back();
+    for (const Triangle& triangle : mesh.triangles) {
+      TriangleVertices corners;
+      bool behind = false;
+      for (int k = 0; k < 3; ++k) {
+        corners[k] = world.positions[triangle.corners[k].position];
+        behind = behind || behind_camera(world_to_camera(scene.camera, corners[k]));
+      }
+      // notes 3.5 (near=cull): a triangle with a vertex behind the camera is not drawn at all.
+      // Under near=clip the rays themselves stop at the image plane, as a clip there would.
+      if (!(behind && request.rules.near_plane == NearPlane::cull)) {
+        triangles.push_back(corners);
+        trace.sources.push_back({int(i), &triangle, id});
+      }
+      ++id;
+    }
+  }
+  trace.bvh = build_bvh(triangles);
+  return trace;
+}
+
+// Screen-space weights of pixel (x, y) for corners k = 1, 2: the notes' affine interpolation,
+// what the rakes would give at that pixel.
+bool screen_weights(const Scene& scene, const ImagePlane& plane, const TriangleVertices& p, int x,
+                    int y, float& b1, float& b2) {
+  glm::vec2 q[3];
+  for (int k = 0; k < 3; ++k) q[k] = project_to_pixel(world_to_camera(scene.camera, p[k]), plane);
+  const glm::vec2 e1 = q[1] - q[0], e2 = q[2] - q[0], d = glm::vec2(x, y) - q[0];
+  const float area = e1.x * e2.y - e1.y * e2.x;
+  if (area == 0.0f) return false;
+  b1 = (d.x * e2.y - d.y * e2.x) / area;
+  b2 = (e1.x * d.y - e1.y * d.x) / area;
+  return true;
+}
+
+}  // namespace
+
+bool cpu_ray_supports(std::size_t rule, int value) {
+  const RuleInfo& info = rule_table()[rule];
+  // A ray through each pixel centre is GL's coverage; the nearest hit is the nearest 1/|z|; rays
+  // start from the notes' camera (2.3, 3.4). Lines are not traced (no wireframe), so either
+  // lines value leaves the picture alone.
+  if (info.name == "coverage") return value == info.gl_value;
+  if (info.name == "depth" || info.name == "transform") return value == info.notes_value;
+  return true;
+}
+
+Frame render_cpu_ray(const Scene& scene, const RenderRequest& request) {
+  if (request.wireframe) {
+    throw InputError("cpu-ray casts rays at triangles and draws no wireframe; use cpu-raster");
+  }
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  const TraceScene trace = build_trace_scene(scene, request);
+  const auto built = clock::now();
+
+  const PipelineRules& rules = request.rules;
+  const ImagePlane plane = image_plane(scene.camera, request.width, request.height);
+  const SceneStats stats = scene_stats(scene);
+  const float scene_size =
+      stats.bounds.empty ? 1.0f : std::max(glm::length(stats.bounds.max - stats.bounds.min), 1e-6f);
+  const float light_radius =
+      request.light_radius > 0.0f ? request.light_radius : 0.02f * scene_size;
+  const RayShadows shadows(trace.bvh, scene.lights, request.shadow_samples, light_radius,
+                           1e-4f * scene_size);
+  LightingModel lighting;
+  lighting.lights = &scene.lights;
+  lighting.eye = scene.camera.position;
+  lighting.ambient = scene.settings.ambient;
+  lighting.specular = rules.specular;
+  lighting.falloff = rules.falloff;
+  lighting.ambient_rule = rules.ambient;
+  if (request.shadows || request.shadow_samples > 0) lighting.visibility = &shadows;
+  const IntersectMethod method = rules.intersect == Intersect::notes
+                                     ? IntersectMethod::notes
+                                     : IntersectMethod::moller_trumbore;
+
+  Frame frame(request.width, request.height, to_rgba8_truncate(scene.settings.background), 0.0f);
+
+  // One pixel: the nearest front-facing hit (back faces are passed through when culled), its
+  // corners lit as cpu-raster lights them, the point between them shaded.
+  auto trace_pixel = [&](int x, int y) {
+    const Ray ray = camera_ray(scene.camera, plane, x, y);
+    float t_min = default_t_min;
+    std::optional<Hit> hit;
+    const TraceScene::Source* source = nullptr;
+    for (int layer = 0; layer < 64; ++layer) {
+      hit = trace.bvh.closest_hit(ray, INFINITY, method, t_min);
+      if (!hit) return;
+      source = &trace.sources[hit->triangle];
+      if (rules.faces != Faces::cull_back) break;
+      const WorldMesh& world = trace.worlds[source->instance];
+      const auto& c = source->triangle->corners;
+      const glm::vec3 n =
+          glm::cross(world.positions[c[1].position] - world.positions[c[0].position],
+                     world.positions[c[2].position] - world.positions[c[0].position]);
+      if (glm::dot(n, ray.direction) < 0.0f) break;  // counter-clockwise as seen: the front
+      t_min = hit->t;
+      hit.reset();
+    }
+    if (!hit) return;
+    const Mesh& mesh = scene.meshes[scene.instances[source->instance].mesh];
+    const WorldMesh& world = trace.worlds[source->instance];
+    const ShadedTriangle shaded =
+        shade_triangle(scene, lighting, rules, request.shading, mesh, world, *source->triangle);
+    // notes 4: the hit is p1 + u e1 + v e2, so (u, v) are the weights of corners 2 and 3; in
+    // world space they are the perspective-correct weights. Affine takes the screen's instead.
+    float b1 = hit->u, b2 = hit->v;
+    if (rules.interpolation == Interpolation::affine) {
+      float s1, s2;
+      if (screen_weights(scene, plane, shaded.positions, x, y, s1, s2)) b1 = s1, b2 = s2;
+    }
+    const Varyings first = b2 < 1.0f ? lerp(shaded.corners[0], shaded.corners[1], b1 / (1.0f - b2))
+                                     : shaded.corners[0];
+    const Varyings v = lerp(first, shaded.corners[2], b2);
+    const glm::vec3 point = ray.origin + hit->t * ray.direction;
+    const glm::vec3 colour = shade_point(scene, lighting, rules, shaded.surface, v);
+    const std::size_t i = frame.index(x, y);
+    frame.colour[i] = rules.colour_out == ColourOut::clamp_round_even ? to_rgba8_round_even(colour)
+                                                                      : to_rgba8_truncate(colour);
+    frame.depth[i] = 1.0f / std::abs(world_to_camera(scene.camera, point).z);
+    frame.primitive[i] = source->id;
+  };
+
+  // Tiles of 16 x 16 pixels handed to the threads in turn: neighbouring rays share BVH nodes.
+  constexpr int tile = 16;
+  const int tiles_x = (request.width + tile - 1) / tile,
+            tiles_y = (request.height + tile - 1) / tile;
+  std::atomic<int> next_tile{0};
+  auto work = [&] {
+    for (int t; (t = next_tile++) < tiles_x * tiles_y;) {
+      const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
+      for (int y = y0; y < std::min(y0 + tile, request.height); ++y)
+        for (int x = x0; x < std::min(x0 + tile, request.width); ++x) trace_pixel(x, y);
+    }
+  };
+  const int threads = std::clamp(int(std::thread::hardware_concurrency()), 1, 64);
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+
+  if (request.verbose) {
+    const double build_ms = std::chrono::duration<double, std::milli>(built - start).count();
+    const double trace_ms = std::chrono::duration<double, std::milli>(clock::now() - built).count();
+    const BvhStats& s = trace.bvh.stats;
+    std::fprintf(stderr,
+                 "cpu-ray: %zu triangles; BVH %d nodes (%d leaves, depth %d), %.1f MiB, built in "
+                 "%.1f ms (scene to BVH %.1f ms); traced %dx%d on %d threads in %.1f ms "
+                 "(%.2f M camera rays/s)%s\n",
+                 trace.sources.size(), s.nodes, s.leaves, s.max_depth,
+                 double(s.bytes) / (1024.0 * 1024.0), s.build_ms, build_ms, request.width,
+                 request.height, threads, trace_ms,
+                 double(request.width) * request.height / (trace_ms * 1e3),
+                 lighting.visibility ? " with shadow rays" : "");
+  }
+  return frame;
+}
+
+}  // namespace pipediff
