@@ -1,145 +1,394 @@
-// Primary-ray throughput of the cpu-ray BVH: closest hits per second for one ray through each
-// pixel centre of a pinhole camera framing an OBJ model, on 1 and 2 threads.
-// Usage: pipediff_ray_bench MODEL.obj [WIDTH HEIGHT]. Environment: TRAV, BINS, LEAF set the
-// BvhOptions; ONLY=1 runs just closest hits by Möller-Trumbore on one thread. Best of 5 frames.
+// Primary-ray throughput of the cpu-ray BVH beside Embree 3 on the same rays, in the same run:
+// one ray through each pixel centre of the scene's camera (notes 3.4 inverted), closest hit,
+// 2 threads taking rows from an atomic counter. Embree is only the reference point here.
+// Then scaling: the bunny subdivided to about 15k, 60k, 235k and 940k triangles.
+//
+// Usage: pipediff_ray_bench [--reps N] [--size W H] [--no-scaling] [SCENE...]
+// SCENE is anything load_scene takes (a built-in name, a .json, a bare .obj); the default is
+// cornell and third_party/models/bunny-58k.obj (scripts/setup.sh makes the models).
+// Every figure is the median of N repetitions (default 7); tracers take turns within each
+// repetition, so drift in the machine's speed falls on all of them alike.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
+#include <functional>
+#include <limits>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include <embree3/rtcore.h>
 #include <glm/geometric.hpp>
 
+#include "error.h"
 #include "raytrace/bvh.h"
+#include "scene_file.h"
 
 using namespace pipediff;
 
 namespace {
 
-// Only `v x y z` and `f i j k ...` (fans; `i/t/n` forms read as i): enough for a benchmark.
-std::vector<TriangleVertices> read_obj(const char* path) {
-  std::ifstream in(path);
-  std::vector<glm::vec3> positions;
-  std::vector<TriangleVertices> triangles;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream s(line);
-    std::string tag;
-    s >> tag;
-    if (tag == "v") {
-      glm::vec3 p;
-      s >> p.x >> p.y >> p.z;
-      positions.push_back(p);
-    } else if (tag == "f") {
-      std::vector<int> corners;
-      std::string word;
-      while (s >> word) corners.push_back(std::stoi(word) - 1);
-      for (std::size_t i = 2; i < corners.size(); ++i)
-        triangles.push_back(
-            {positions[corners[0]], positions[corners[i - 1]], positions[corners[i]]});
+constexpr float infinity = std::numeric_limits<float>::infinity();
+constexpr int threads = 2;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Every instance's triangles in world space: model_to_world applied to each corner.
+std::vector<TriangleVertices> world_triangles(const Scene& scene) {
+  std::vector<TriangleVertices> out;
+  for (const Instance& instance : scene.instances) {
+    const Mesh& mesh = scene.meshes[std::size_t(instance.mesh)];
+    for (const Triangle& t : mesh.triangles) {
+      TriangleVertices p;
+      for (int k = 0; k < 3; ++k)
+        p[k] = glm::vec3(instance.model_to_world *
+                         glm::vec4(mesh.positions[std::size_t(t.corners[k].position)], 1.0f));
+      out.push_back(p);
     }
   }
-  return triangles;
+  return out;
 }
 
-struct Camera {
-  glm::vec3 eye, forward, right, up;
-  float half_height;  // tan(fov / 2)
-};
-
-// Looking down -z at the model's centre, near enough that its bounding box just fills the
-// image (the rays that miss are cheap, so a small model would flatter the rate).
-Camera frame(std::span<const TriangleVertices> triangles, float aspect) {
-  glm::vec3 lo(INFINITY), hi(-INFINITY);
-  for (const auto& t : triangles)
-    for (const glm::vec3& p : t) lo = glm::min(lo, p), hi = glm::max(hi, p);
-  const glm::vec3 centre = (lo + hi) * 0.5f, half = (hi - lo) * 0.5f;
-  const float half_height = std::tan(0.5f * 40.0f * 3.14159265f / 180.0f);
-  const float distance = std::max(half.y, half.x / aspect) / half_height + half.z;
-  return {centre + glm::vec3(0, 0, distance), {0, 0, -1}, {1, 0, 0}, {0, 1, 0}, half_height};
+// Each triangle into four at its edges' midpoints, as scripts/bunny_to_obj.js makes
+// bunny-58k.obj from bunny.obj: the same surface with four times the triangles.
+std::vector<TriangleVertices> subdivide(const std::vector<TriangleVertices>& in) {
+  std::vector<TriangleVertices> out;
+  out.reserve(4 * in.size());
+  for (const auto& [a, b, c] : in) {
+    const glm::vec3 ab = 0.5f * (a + b), bc = 0.5f * (b + c), ca = 0.5f * (c + a);
+    out.push_back({a, ab, ca});
+    out.push_back({ab, b, bc});
+    out.push_back({ca, bc, c});
+    out.push_back({ab, bc, ca});
+  }
+  return out;
 }
 
-struct Result {
-  double seconds = 0.0;
-  long long hits = 0;
+// The notes' projection (3.4, raster/projection.cpp) maps camera-space (x, y, z), z < 0, to
+// image-plane (u, v) = f (x, y) / (f - z) and then to pixel (W/2 + ppu u, H/2 - ppu v), integer
+// pixel coordinates being pixel centres. Every point projecting to (u, v) lies on the line from
+// camera-space (0, 0, f) through (u, v, 0): the ray starts f behind the camera position (along
+// forward, which points from the scene into the camera) with direction (u, v, -f). cpu-ray's
+// renderer has its own copy of this; the bench keeps one so it needs nothing else from it.
+struct PrimaryRays {
+  glm::vec3 origin, right, up, forward;
+  float focal_length, pixels_per_unit, centre_x, centre_y;
+  PrimaryRays(const Camera& camera, int width, int height)
+      : origin(camera.position + camera.focal_length * camera.orientation[2]),
+        right(camera.orientation[0]),
+        up(camera.orientation[1]),
+        forward(camera.orientation[2]),
+        focal_length(camera.focal_length),
+        pixels_per_unit(float(height) / camera.plane_height),  // camera.h: pixels_per_unit
+        centre_x(float(width) / 2.0f),
+        centre_y(float(height) / 2.0f) {}
+  Ray operator()(int px, int py) const {
+    const float u = (float(px) - centre_x) / pixels_per_unit;
+    const float v = -(float(py) - centre_y) / pixels_per_unit;
+    return {origin, u * right + v * up - focal_length * forward};
+  }
 };
 
-template <class Trace>
-Result render(int width, int height, int threads, const Camera& camera, Trace trace) {
-  std::atomic<int> next_row{0};
-  std::atomic<long long> hits{0};
-  const float aspect = float(width) / float(height);
+// A frame's result: t of the closest hit per pixel (infinity for a miss), row-major.
+struct Frame {
+  int width = 0, height = 0;
+  std::vector<float> t;
+};
+
+// Rows `band` at a time from an atomic counter, over `threads` std::threads; trace_band(y0, y1)
+// fills rows [y0, y1).
+double run_threads(int height, int band, const std::function<void(int, int)>& trace_band) {
+  std::atomic<int> next{0};
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::thread> pool;
   for (int k = 0; k < threads; ++k)
     pool.emplace_back([&] {
-      long long local_hits = 0;
-      for (int y; (y = next_row.fetch_add(1)) < height;)
-        for (int x = 0; x < width; ++x) {
-          const float sx = (2.0f * (float(x) + 0.5f) / float(width) - 1.0f) * aspect;
-          const float sy = 1.0f - 2.0f * (float(y) + 0.5f) / float(height);
-          const glm::vec3 d = glm::normalize(
-              camera.forward + camera.half_height * (sx * camera.right + sy * camera.up));
-          local_hits += trace(Ray{camera.eye, d});
-        }
-      hits += local_hits;
+      for (int y; (y = next.fetch_add(band)) < height;) trace_band(y, std::min(height, y + band));
     });
   for (std::thread& t : pool) t.join();
-  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), hits};
+  return seconds_since(start);
+}
+
+struct Tracer {
+  std::string name;
+  std::function<double(const PrimaryRays&, Frame&)> trace_frame;  // returns seconds
+};
+
+Tracer pipediff_tracer(const Bvh& bvh, IntersectMethod method, const char* name) {
+  return {name, [&bvh, method](const PrimaryRays& rays, Frame& f) {
+            return run_threads(f.height, 1, [&](int y0, int y1) {
+              for (int y = y0; y < y1; ++y)
+                for (int x = 0; x < f.width; ++x) {
+                  const auto hit = bvh.closest_hit(rays(x, y), infinity, method, default_t_min);
+                  f.t[std::size_t(y) * f.width + x] = hit ? hit->t : infinity;
+                }
+            });
+          }};
+}
+
+// Embree 3: one triangle geometry with the same world-space triangles, default build quality;
+// its build threads are capped at the bench's two. Bytes come from its memory monitor.
+class EmbreeScene {
+ public:
+  explicit EmbreeScene(const std::vector<TriangleVertices>& triangles) {
+    device_ = rtcNewDevice("threads=2");
+    if (!device_) throw std::runtime_error("rtcNewDevice failed");
+    rtcSetDeviceMemoryMonitorFunction(
+        device_,
+        [](void* user, ssize_t bytes, bool) {
+          *static_cast<std::atomic<long long>*>(user) += bytes;
+          return true;
+        },
+        &bytes_);
+    const auto start = std::chrono::steady_clock::now();
+    scene_ = rtcNewScene(device_);
+    RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    const std::size_t n = triangles.size();
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
+    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) {
+        for (int a = 0; a < 3; ++a) vertices[9 * i + 3 * k + a] = triangles[i][k][a];
+        indices[3 * i + k] = unsigned(3 * i + k);
+      }
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(scene_, geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(scene_);
+    build_ms = 1e3 * seconds_since(start);
+  }
+  ~EmbreeScene() {
+    rtcReleaseScene(scene_);
+    rtcReleaseDevice(device_);
+  }
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+  double build_ms = 0.0;
+  long long bytes() const { return bytes_; }  // everything the device holds, buffers included
+
+  Tracer single() const {
+    return {"embree rtcIntersect1", [this](const PrimaryRays& rays, Frame& f) {
+              return run_threads(f.height, 1, [&](int y0, int y1) {
+                RTCIntersectContext context;
+                rtcInitIntersectContext(&context);
+                for (int y = y0; y < y1; ++y)
+                  for (int x = 0; x < f.width; ++x) {
+                    RTCRayHit rh = embree_ray(rays(x, y));
+                    rtcIntersect1(scene_, &context, &rh);
+                    f.t[std::size_t(y) * f.width + x] =
+                        rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? infinity : rh.ray.tfar;
+                  }
+              });
+            }};
+  }
+
+  // Packets of 4 x 4 pixels, so the rows go out in bands of four.
+  Tracer packets() const {
+    return {"embree rtcIntersect16", [this](const PrimaryRays& rays, Frame& f) {
+              return run_threads(f.height, 4, [&](int y0, int y1) {
+                RTCIntersectContext context;
+                rtcInitIntersectContext(&context);
+                for (int x0 = 0; x0 < f.width; x0 += 4) {
+                  alignas(64) RTCRayHit16 rh;
+                  alignas(64) int valid[16];
+                  for (int k = 0; k < 16; ++k) {
+                    const int x = x0 + k % 4, y = y0 + k / 4;
+                    valid[k] = x < f.width && y < y1 ? -1 : 0;
+                    const Ray r = rays(x, y);
+                    rh.ray.org_x[k] = r.origin.x, rh.ray.org_y[k] = r.origin.y;
+                    rh.ray.org_z[k] = r.origin.z;
+                    rh.ray.dir_x[k] = r.direction.x, rh.ray.dir_y[k] = r.direction.y;
+                    rh.ray.dir_z[k] = r.direction.z;
+                    rh.ray.tnear[k] = default_t_min, rh.ray.tfar[k] = infinity;
+                    rh.ray.time[k] = 0.0f, rh.ray.mask[k] = ~0u, rh.ray.id[k] = 0;
+                    rh.ray.flags[k] = 0;
+                    rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+                    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+                  }
+                  rtcIntersect16(valid, scene_, &context, &rh);
+                  for (int k = 0; k < 16; ++k)
+                    if (valid[k]) {
+                      const int x = x0 + k % 4, y = y0 + k / 4;
+                      f.t[std::size_t(y) * f.width + x] =
+                          rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID ? infinity : rh.ray.tfar[k];
+                    }
+                }
+              });
+            }};
+  }
+
+ private:
+  static RTCRayHit embree_ray(const Ray& r) {
+    RTCRayHit rh{};
+    rh.ray.org_x = r.origin.x, rh.ray.org_y = r.origin.y, rh.ray.org_z = r.origin.z;
+    rh.ray.dir_x = r.direction.x, rh.ray.dir_y = r.direction.y, rh.ray.dir_z = r.direction.z;
+    rh.ray.tnear = default_t_min;
+    rh.ray.tfar = infinity;
+    rh.ray.mask = ~0u;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    return rh;
+  }
+
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+  std::atomic<long long> bytes_{0};
+};
+
+// Hit/miss agreement over all rays, and |t difference| relative to t over the rays both hit.
+void print_agreement(const char* name, const Frame& a, const Frame& b) {
+  std::size_t agree = 0, both = 0;
+  double sum_dt = 0.0, sum_rel = 0.0, max_rel = 0.0;
+  for (std::size_t i = 0; i < a.t.size(); ++i) {
+    const bool ha = a.t[i] != infinity, hb = b.t[i] != infinity;
+    agree += ha == hb;
+    if (ha && hb) {
+      ++both;
+      const double dt = std::abs(double(a.t[i]) - double(b.t[i]));
+      sum_dt += dt;
+      sum_rel += dt / double(b.t[i]);
+      max_rel = std::max(max_rel, dt / double(b.t[i]));
+    }
+  }
+  std::printf(
+      "  %-34s hit/miss agree on %.4f%% of rays (%zu differ); over %zu common hits mean |dt| "
+      "%.3g (relative %.3g, max %.3g)\n",
+      name, 100.0 * double(agree) / double(a.t.size()), a.t.size() - agree, both,
+      both ? sum_dt / double(both) : 0.0, both ? sum_rel / double(both) : 0.0, max_rel);
+}
+
+double hit_fraction(const Frame& f) {
+  return double(std::count_if(f.t.begin(), f.t.end(), [](float t) { return t != infinity; })) /
+         double(f.t.size());
+}
+
+// Runs the tracers in turn `reps` times; returns median seconds per tracer and keeps each
+// tracer's last frame for the agreement check.
+std::vector<double> time_tracers(const std::vector<Tracer>& tracers, const PrimaryRays& rays,
+                                 int width, int height, int reps, std::vector<Frame>& frames) {
+  frames.assign(tracers.size(), Frame{width, height, std::vector<float>(std::size_t(width) *
+                                                                        std::size_t(height))});
+  std::vector<std::vector<double>> seconds(tracers.size());
+  for (int r = 0; r < reps; ++r)
+    for (std::size_t i = 0; i < tracers.size(); ++i)
+      seconds[i].push_back(tracers[i].trace_frame(rays, frames[i]));
+  std::vector<double> medians;
+  for (const auto& s : seconds) medians.push_back(median(s));
+  return medians;
+}
+
+void bench_scene(const std::string& spec, int width, int height, int reps) {
+  const Scene scene = load_scene(spec);
+  const std::vector<TriangleVertices> triangles = world_triangles(scene);
+  const Bvh bvh = build_bvh(triangles);
+  const EmbreeScene embree(triangles);
+  const BvhStats& s = bvh.stats;
+  std::printf(
+      "\n%s: %zu triangles, %dx%d primary rays, %d threads, median of %d\n"
+      "  BVH %d nodes, depth %d, %.2f MiB, built in %.1f ms; Embree built in %.1f ms\n",
+      spec.c_str(), triangles.size(), width, height, threads, reps, s.nodes, s.max_depth,
+      double(s.bytes) / (1 << 20), s.build_ms, embree.build_ms);
+
+  const std::vector<Tracer> tracers = {
+      pipediff_tracer(bvh, IntersectMethod::moller_trumbore, "pipediff closest_hit, M-T"),
+      pipediff_tracer(bvh, IntersectMethod::notes, "pipediff closest_hit, notes"),
+      embree.single(), embree.packets()};
+  std::vector<Frame> frames;
+  const std::vector<double> t = time_tracers(tracers, PrimaryRays(scene.camera, width, height),
+                                             width, height, reps, frames);
+  const double rays = double(width) * double(height);
+  std::printf("  %-28s %9s %9s %7s %14s\n", "tracer", "Mrays/s", "ms/frame", "hit %",
+              "vs Intersect1");
+  for (std::size_t i = 0; i < tracers.size(); ++i)
+    std::printf("  %-28s %9.2f %9.1f %7.2f %14.3f\n", tracers[i].name.c_str(), rays / t[i] * 1e-6,
+                t[i] * 1e3, 100.0 * hit_fraction(frames[i]), t[2] / t[i]);
+  print_agreement("pipediff M-T vs embree Intersect1:", frames[0], frames[2]);
+  print_agreement("pipediff notes vs embree Intersect1:", frames[1], frames[2]);
+  print_agreement("embree Intersect16 vs Intersect1:", frames[3], frames[2]);
+}
+
+// Build and trace time against size: the bunny subdivided 1 to 4 times, seen by the camera
+// load_scene fits to bunny.obj (subdivision keeps the surface, so it frames them all alike).
+void bench_scaling(const std::string& bunny, int width, int height, int reps) {
+  const Scene scene = load_scene(bunny);
+  std::vector<TriangleVertices> triangles = world_triangles(scene);
+  const PrimaryRays rays(scene.camera, width, height);
+  std::printf(
+      "\nscaling: %s subdivided at edge midpoints; %dx%d primary rays, %d threads, median of %d\n"
+      "  %10s | %-31s | %-31s | %s\n  %10s | %9s %9s %11s | %9s %9s %11s |\n",
+      bunny.c_str(), width, height, threads, reps, "", "pipediff (M-T)", "embree rtcIntersect1",
+      "pipediff/embree", "triangles", "build ms", "MiB", "Mrays/s", "build ms", "MiB", "Mrays/s");
+  for (int level = 1; level <= 4; ++level) {
+    triangles = subdivide(triangles);
+    std::vector<double> build_ms, embree_ms;
+    long long embree_bytes = 0;
+    std::size_t bvh_bytes = 0;
+    const int build_reps = std::max(1, std::min(reps, 5));
+    for (int r = 0; r < build_reps; ++r) {
+      build_ms.push_back(build_bvh(triangles).stats.build_ms);
+      const EmbreeScene e(triangles);
+      embree_ms.push_back(e.build_ms);
+      embree_bytes = e.bytes();
+    }
+    const Bvh bvh = build_bvh(triangles);
+    bvh_bytes = bvh.stats.bytes;
+    const EmbreeScene embree(triangles);
+    std::vector<Frame> frames;
+    const std::vector<double> t =
+        time_tracers({pipediff_tracer(bvh, IntersectMethod::moller_trumbore, "pipediff"),
+                      embree.single()},
+                     rays, width, height, reps, frames);
+    const double mrays = double(width) * double(height) * 1e-6;
+    std::printf("  %10zu | %9.1f %9.2f %11.2f | %9.1f %9.2f %11.2f | %.3f\n", triangles.size(),
+                median(build_ms), double(bvh_bytes) / (1 << 20), mrays / t[0], median(embree_ms),
+                double(embree_bytes) / (1 << 20), mrays / t[1], t[1] / t[0]);
+  }
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: %s MODEL.obj [WIDTH HEIGHT]\n", argv[0]);
-    return 2;
-  }
-  const int width = argc >= 4 ? std::atoi(argv[2]) : 1920;
-  const int height = argc >= 4 ? std::atoi(argv[3]) : 1080;
-  const std::vector<TriangleVertices> triangles = read_obj(argv[1]);
-  BvhOptions options;
-  if (const char* e = std::getenv("TRAV")) options.traversal_cost = std::stof(e);
-  if (const char* e = std::getenv("BINS")) options.bins = std::atoi(e);
-  if (const char* e = std::getenv("LEAF")) options.max_leaf_triangles = std::atoi(e);
-  const Bvh bvh = build_bvh(triangles, options);
-  const BvhStats& s = bvh.stats;
-  std::printf(
-      "%zu triangles; BVH: %d nodes, %d leaves (max %d triangles), depth %d, %.1f MiB, "
-      "built in %.1f ms\n",
-      triangles.size(), s.nodes, s.leaves, s.max_leaf_triangles, s.max_depth,
-      double(s.bytes) / (1024.0 * 1024.0), s.build_ms);
-  const Camera camera = frame(triangles, float(width) / float(height));
-  const double rays = double(width) * double(height);
-  struct Variant {
-    const char* name;
-    IntersectMethod method;
-    bool shadow;
-  };
-  for (const Variant v :
-       {Variant{"closest, moller_trumbore", IntersectMethod::moller_trumbore, false},
-        Variant{"closest, notes", IntersectMethod::notes, false},
-        Variant{"any hit", IntersectMethod::moller_trumbore, true}})
-    for (const int threads : {1, 2}) {
-      if (std::getenv("ONLY") &&
-          (threads != 1 || v.method != IntersectMethod::moller_trumbore || v.shadow))
-        continue;
-      Result best{INFINITY, 0};
-      for (int repeat = 0; repeat < 5; ++repeat) {
-        const Result r = render(width, height, threads, camera, [&](const Ray& ray) {
-          return v.shadow ? bvh.any_hit(ray, INFINITY)
-                          : bvh.closest_hit(ray, INFINITY, v.method).has_value();
-        });
-        if (r.seconds < best.seconds) best = r;
-      }
-      std::printf("%-26s %d thread%s: %7.2f Mrays/s (%dx%d in %.3f s, %.1f%% hit)\n", v.name,
-                  threads, threads == 1 ? " " : "s", rays / best.seconds * 1e-6, width, height,
-                  best.seconds, 100.0 * double(best.hits) / rays);
+int main(int argc, char** argv) try {
+  int width = 1920, height = 1080, reps = 7;
+  bool scaling = true;
+  std::vector<std::string> scenes;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--reps" && i + 1 < argc) {
+      reps = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--size" && i + 2 < argc) {
+      width = std::atoi(argv[++i]);
+      height = std::atoi(argv[++i]);
+      check_image_size(width, height, "--size");
+    } else if (a == "--no-scaling") {
+      scaling = false;
+    } else if (a.starts_with("--")) {
+      std::fprintf(stderr, "usage: %s [--reps N] [--size W H] [--no-scaling] [SCENE...]\n",
+                   argv[0]);
+      return 2;
+    } else {
+      scenes.push_back(a);
     }
+  }
+  const std::string models = PIPEDIFF_MODELS_DIR;
+  if (scenes.empty()) scenes = {"cornell", models + "/bunny-58k.obj"};
+  std::printf("Embree %s, pipediff BVH with default BvhOptions\n", RTC_VERSION_STRING);
+  for (const std::string& spec : scenes) bench_scene(spec, width, height, reps);
+  if (scaling) bench_scaling(models + "/bunny.obj", width, height, std::max(1, reps / 2));
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "pipediff_ray_bench: %s\n", e.what());
+  return 2;
 }

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config clang-format bc
   libglm-dev libstb-dev libcli11-dev nlohmann-json3-dev libtinyobjloader-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libembree-dev
   libosmesa6 libosmesa6-dev libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
   libglfw3-dev libimgui-dev xvfb
   assimp-testmodels imagemagick openimageio-tools chromium
