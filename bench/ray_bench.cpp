@@ -249,9 +249,11 @@ class EmbreeScene {
   std::atomic<long long> bytes_{0};
 };
 
-// Hit/miss agreement over all rays, and |t difference| relative to t over the rays both hit.
+// Hit/miss agreement over all rays, and |t difference| over the rays both hit. A ray through a
+// silhouette edge can hit the near surface in one tracer and slip past to the far one in the
+// other: those (relative difference over 1e-3) are counted apart.
 void print_agreement(const char* name, const Frame& a, const Frame& b) {
-  std::size_t agree = 0, both = 0;
+  std::size_t agree = 0, both = 0, other_surface = 0;
   double sum_dt = 0.0, sum_rel = 0.0, max_rel = 0.0;
   for (std::size_t i = 0; i < a.t.size(); ++i) {
     const bool ha = a.t[i] != infinity, hb = b.t[i] != infinity;
@@ -262,13 +264,15 @@ void print_agreement(const char* name, const Frame& a, const Frame& b) {
       sum_dt += dt;
       sum_rel += dt / double(b.t[i]);
       max_rel = std::max(max_rel, dt / double(b.t[i]));
+      other_surface += dt > 1e-3 * double(b.t[i]);
     }
   }
   std::printf(
       "  %-34s hit/miss agree on %.4f%% of rays (%zu differ); over %zu common hits mean |dt| "
-      "%.3g (relative %.3g, max %.3g)\n",
+      "%.3g (relative %.3g, max %.3g; %zu over 1e-3)\n",
       name, 100.0 * double(agree) / double(a.t.size()), a.t.size() - agree, both,
-      both ? sum_dt / double(both) : 0.0, both ? sum_rel / double(both) : 0.0, max_rel);
+      both ? sum_dt / double(both) : 0.0, both ? sum_rel / double(both) : 0.0, max_rel,
+      other_surface);
 }
 
 double hit_fraction(const Frame& f) {
@@ -280,8 +284,8 @@ double hit_fraction(const Frame& f) {
 // tracer's last frame for the agreement check.
 std::vector<double> time_tracers(const std::vector<Tracer>& tracers, const PrimaryRays& rays,
                                  int width, int height, int reps, std::vector<Frame>& frames) {
-  frames.assign(tracers.size(), Frame{width, height, std::vector<float>(std::size_t(width) *
-                                                                        std::size_t(height))});
+  frames.assign(tracers.size(),
+                Frame{width, height, std::vector<float>(std::size_t(width) * std::size_t(height))});
   std::vector<std::vector<double>> seconds(tracers.size());
   for (int r = 0; r < reps; ++r)
     for (std::size_t i = 0; i < tracers.size(); ++i)
@@ -305,11 +309,11 @@ void bench_scene(const std::string& spec, int width, int height, int reps) {
 
   const std::vector<Tracer> tracers = {
       pipediff_tracer(bvh, IntersectMethod::moller_trumbore, "pipediff closest_hit, M-T"),
-      pipediff_tracer(bvh, IntersectMethod::notes, "pipediff closest_hit, notes"),
-      embree.single(), embree.packets()};
+      pipediff_tracer(bvh, IntersectMethod::notes, "pipediff closest_hit, notes"), embree.single(),
+      embree.packets()};
   std::vector<Frame> frames;
-  const std::vector<double> t = time_tracers(tracers, PrimaryRays(scene.camera, width, height),
-                                             width, height, reps, frames);
+  const std::vector<double> t =
+      time_tracers(tracers, PrimaryRays(scene.camera, width, height), width, height, reps, frames);
   const double rays = double(width) * double(height);
   std::printf("  %-28s %9s %9s %7s %14s\n", "tracer", "Mrays/s", "ms/frame", "hit %",
               "vs Intersect1");
@@ -348,10 +352,9 @@ void bench_scaling(const std::string& bunny, int width, int height, int reps) {
     bvh_bytes = bvh.stats.bytes;
     const EmbreeScene embree(triangles);
     std::vector<Frame> frames;
-    const std::vector<double> t =
-        time_tracers({pipediff_tracer(bvh, IntersectMethod::moller_trumbore, "pipediff"),
-                      embree.single()},
-                     rays, width, height, reps, frames);
+    const std::vector<double> t = time_tracers(
+        {pipediff_tracer(bvh, IntersectMethod::moller_trumbore, "pipediff"), embree.single()}, rays,
+        width, height, reps, frames);
     const double mrays = double(width) * double(height) * 1e-6;
     std::printf("  %10zu | %9.1f %9.2f %11.2f | %9.1f %9.2f %11.2f | %.3f\n", triangles.size(),
                 median(build_ms), double(bvh_bytes) / (1 << 20), mrays / t[0], median(embree_ms),
