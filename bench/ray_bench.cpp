@@ -280,19 +280,33 @@ double hit_fraction(const Frame& f) {
          double(f.t.size());
 }
 
-// Runs the tracers in turn `reps` times; returns median seconds per tracer and keeps each
-// tracer's last frame for the agreement check.
-std::vector<double> time_tracers(const std::vector<Tracer>& tracers, const PrimaryRays& rays,
-                                 int width, int height, int reps, std::vector<Frame>& frames) {
+// Seconds per frame, seconds[tracer][repetition]. The tracers take turns within a repetition,
+// so a ratio is taken per repetition (the two frames ran moments apart, under the same load)
+// and its median reported: steadier than a ratio of medians on a shared machine.
+struct Timings {
+  std::vector<std::vector<double>> seconds;
+  double median_seconds(std::size_t i) const { return median(seconds[i]); }
+  // Rate of tracer i over the rate of tracer reference: median, lowest and highest.
+  std::array<double, 3> rate_ratio(std::size_t i, std::size_t reference) const {
+    std::vector<double> r;
+    for (std::size_t k = 0; k < seconds[i].size(); ++k)
+      r.push_back(seconds[reference][k] / seconds[i][k]);
+    return {median(r), *std::min_element(r.begin(), r.end()),
+            *std::max_element(r.begin(), r.end())};
+  }
+};
+
+// Runs the tracers in turn `reps` times, keeping each tracer's last frame for the agreement
+// check.
+Timings time_tracers(const std::vector<Tracer>& tracers, const PrimaryRays& rays, int width,
+                     int height, int reps, std::vector<Frame>& frames) {
   frames.assign(tracers.size(),
                 Frame{width, height, std::vector<float>(std::size_t(width) * std::size_t(height))});
-  std::vector<std::vector<double>> seconds(tracers.size());
+  Timings timings{std::vector<std::vector<double>>(tracers.size())};
   for (int r = 0; r < reps; ++r)
     for (std::size_t i = 0; i < tracers.size(); ++i)
-      seconds[i].push_back(tracers[i].trace_frame(rays, frames[i]));
-  std::vector<double> medians;
-  for (const auto& s : seconds) medians.push_back(median(s));
-  return medians;
+      timings.seconds[i].push_back(tracers[i].trace_frame(rays, frames[i]));
+  return timings;
 }
 
 void bench_scene(const std::string& spec, int width, int height, int reps) {
@@ -312,14 +326,17 @@ void bench_scene(const std::string& spec, int width, int height, int reps) {
       pipediff_tracer(bvh, IntersectMethod::notes, "pipediff closest_hit, notes"), embree.single(),
       embree.packets()};
   std::vector<Frame> frames;
-  const std::vector<double> t =
+  const Timings timings =
       time_tracers(tracers, PrimaryRays(scene.camera, width, height), width, height, reps, frames);
   const double rays = double(width) * double(height);
-  std::printf("  %-28s %9s %9s %7s %14s\n", "tracer", "Mrays/s", "ms/frame", "hit %",
-              "vs Intersect1");
-  for (std::size_t i = 0; i < tracers.size(); ++i)
-    std::printf("  %-28s %9.2f %9.1f %7.2f %14.3f\n", tracers[i].name.c_str(), rays / t[i] * 1e-6,
-                t[i] * 1e3, 100.0 * hit_fraction(frames[i]), t[2] / t[i]);
+  std::printf("  %-28s %9s %9s %7s   %s\n", "tracer", "Mrays/s", "ms/frame", "hit %",
+              "rate / Intersect1 (lowest-highest)");
+  for (std::size_t i = 0; i < tracers.size(); ++i) {
+    const double t = timings.median_seconds(i);
+    const auto [ratio, lowest, highest] = timings.rate_ratio(i, 2);
+    std::printf("  %-28s %9.2f %9.1f %7.2f   %.3f (%.3f-%.3f)\n", tracers[i].name.c_str(),
+                rays / t * 1e-6, t * 1e3, 100.0 * hit_fraction(frames[i]), ratio, lowest, highest);
+  }
   print_agreement("pipediff M-T vs embree Intersect1:", frames[0], frames[2]);
   print_agreement("pipediff notes vs embree Intersect1:", frames[1], frames[2]);
   print_agreement("embree Intersect16 vs Intersect1:", frames[3], frames[2]);
@@ -333,9 +350,10 @@ void bench_scaling(const std::string& bunny, int width, int height, int reps) {
   const PrimaryRays rays(scene.camera, width, height);
   std::printf(
       "\nscaling: %s subdivided at edge midpoints; %dx%d primary rays, %d threads, median of %d\n"
-      "  %10s | %-31s | %-31s | %s\n  %10s | %9s %9s %11s | %9s %9s %11s |\n",
+      "  %10s | %-31s | %-31s | %s\n  %10s | %9s %9s %11s | %9s %9s %11s | (lowest-highest)\n",
       bunny.c_str(), width, height, threads, reps, "", "pipediff (M-T)", "embree rtcIntersect1",
-      "pipediff/embree", "triangles", "build ms", "MiB", "Mrays/s", "build ms", "MiB", "Mrays/s");
+      "pipediff/embree rate", "triangles", "build ms", "MiB", "Mrays/s", "build ms", "MiB",
+      "Mrays/s");
   for (int level = 1; level <= 4; ++level) {
     triangles = subdivide(triangles);
     std::vector<double> build_ms, embree_ms;
@@ -352,13 +370,16 @@ void bench_scaling(const std::string& bunny, int width, int height, int reps) {
     bvh_bytes = bvh.stats.bytes;
     const EmbreeScene embree(triangles);
     std::vector<Frame> frames;
-    const std::vector<double> t = time_tracers(
+    const Timings timings = time_tracers(
         {pipediff_tracer(bvh, IntersectMethod::moller_trumbore, "pipediff"), embree.single()}, rays,
         width, height, reps, frames);
     const double mrays = double(width) * double(height) * 1e-6;
-    std::printf("  %10zu | %9.1f %9.2f %11.2f | %9.1f %9.2f %11.2f | %.3f\n", triangles.size(),
-                median(build_ms), double(bvh_bytes) / (1 << 20), mrays / t[0], median(embree_ms),
-                double(embree_bytes) / (1 << 20), mrays / t[1], t[1] / t[0]);
+    const auto [ratio, lowest, highest] = timings.rate_ratio(0, 1);
+    std::printf("  %10zu | %9.1f %9.2f %11.2f | %9.1f %9.2f %11.2f | %.3f (%.3f-%.3f)\n",
+                triangles.size(), median(build_ms), double(bvh_bytes) / (1 << 20),
+                mrays / timings.median_seconds(0), median(embree_ms),
+                double(embree_bytes) / (1 << 20), mrays / timings.median_seconds(1), ratio, lowest,
+                highest);
   }
 }
 
