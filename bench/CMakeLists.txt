@@ -6,12 +6,9 @@ target_link_libraries(pipediff_bench PRIVATE pipediff_core benchmark::benchmark)
 
 # Primary-ray throughput of the cpu-ray BVH beside Embree 3 (Debian's libembree-dev) on the same
 # rays: Embree is the benchmark's reference point only, so nothing else links it.
-find_package(embree 3 QUIET)
-if(embree_FOUND)
-  add_executable(pipediff_ray_bench ray_bench.cpp)
-  target_link_libraries(pipediff_ray_bench PRIVATE pipediff_reference embree Threads::Threads)
-  target_compile_definitions(pipediff_ray_bench PRIVATE
-    PIPEDIFF_MODELS_DIR="${PROJECT_SOURCE_DIR}/third_party/models")
-else()
-  message(STATUS "Embree 3 not found (apt-get install libembree-dev): pipediff_ray_bench skipped")
-endif()
+# scripts/setup.sh installs it; without it the configure fails rather than drop the benchmark.
+find_package(embree 3 REQUIRED)
+add_executable(pipediff_ray_bench ray_bench.cpp)
+target_link_libraries(pipediff_ray_bench PRIVATE pipediff_reference embree Threads::Threads)
+target_compile_definitions(pipediff_ray_bench PRIVATE
+  PIPEDIFF_MODELS_DIR="${PROJECT_SOURCE_DIR}/third_party/models")
