@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -185,11 +186,13 @@ Scene load_scene_file(const std::string& path) {
   if (!j.contains("models") || !j["models"].is_array() || j["models"].empty()) {
     read.fail("'models' must be a non-empty array of {\"file\": ...}");
   }
+  std::map<std::string, int> loaded;  // a file placed twice is one mesh, instanced twice
   for (const json& model : j["models"]) {
     read.expect_keys(model, "models[]", {"file", "translate", "rotate", "scale"});
     if (!model.contains("file")) read.fail("every model needs a 'file'");
     const std::string file = (base / read.string(model["file"], "file")).string();
-    const int mesh = load_obj(file, scene);
+    const auto found = loaded.find(file);
+    const int mesh = found != loaded.end() ? found->second : loaded[file] = load_obj(file, scene);
     scene.instances.push_back({mesh, model_transform(model, read)});
   }
 
