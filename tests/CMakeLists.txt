@@ -27,6 +27,7 @@ add_executable(pipediff_unit_tests
   unit/lighting_test.cpp
   unit/texture_sampling_test.cpp
   unit/cpu_raster_test.cpp
+  unit/cpu_ray_test.cpp
   unit/ray_intersect_test.cpp
   unit/bvh_test.cpp
   # OpenGL (Mesa's llvmpipe here), against the CPU side
@@ -45,7 +46,7 @@ target_compile_definitions(pipediff_unit_tests PRIVATE
 gtest_discover_tests(pipediff_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Command-line tests: real models from Debian's assimp-testmodels and our own hostile inputs.
-foreach(group help builtin models invalid hostile gl compare)
+foreach(group help builtin ray models invalid hostile gl compare)
   add_test(NAME cli.${group}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:pipediff> ${group})
 endforeach()

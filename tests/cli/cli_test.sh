@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Command-line tests of pipediff: usage: cli_test.sh PIPEDIFF GROUP
-# Groups: help, builtin, models (every OBJ of Debian's assimp-testmodels), invalid (its invalid
+# Groups: help, builtin, ray, models (every OBJ of Debian's assimp-testmodels), invalid (its invalid
 # folder), hostile (our own bad inputs). Each check prints one line; the script fails if any does.
 # Outputs are checked with independent tools (ImageMagick's identify, python3's json).
 set -uo pipefail
@@ -198,6 +198,42 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
     __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json PIPEDIFF_OSMESA_LIBRARY=/nonexistent run \
       render --scene cornell --pipeline cpu-raster -o "$work/cpu.png"
     expect_picture "cpu-raster works without any GL" "$work/cpu.png"
+    ;;
+  ray)
+    # cpu-ray: the notes' ray caster, shadows, and its comparison with the rasterisers.
+    run render --scene cornell --pipeline cpu-ray -o "$work/plain.png"
+    expect_picture "render cornell cpu-ray" "$work/plain.png"
+    run render --scene cornell --pipeline cpu-ray --shadows --verbose -o "$work/shadows.png"
+    expect_picture "render cornell cpu-ray --shadows" "$work/shadows.png"
+    grep -q "cpu-ray: 38 triangles; BVH .* MiB, built in" "$work/err" && pass "render --verbose reports the BVH: $(grep '^cpu-ray:' "$work/err")" || fail "cpu-ray --verbose: $(cat "$work/err")"
+    # The blocks' shadows darken the picture: many pixels change, all of them darker or equal.
+    changed=$(compare -metric AE "$work/plain.png" "$work/shadows.png" null: 2>&1)
+    brighter=$(convert "$work/shadows.png" "$work/plain.png" -compose minus_src -composite -colorspace gray -format '%[fx:maxima]' info:)
+    if [ "${changed%%.*}" -gt 10000 ] && [ "$brighter" = "0" ]; then pass "--shadows darkens $changed pixels and brightens none"; else fail "--shadows: $changed pixels changed, brightest gain $brighter"; fi
+    run render --scene cornell --pipeline cpu-ray --soft-shadows 16 --size 128x128 -o "$work/soft1.png"
+    expect_picture "render cornell cpu-ray --soft-shadows 16" "$work/soft1.png" 128x128
+    run render --scene cornell --pipeline cpu-ray --soft-shadows 16 --size 128x128 -o "$work/soft2.png"
+    cmp -s "$work/soft1.png" "$work/soft2.png" && pass "soft shadows are seeded: two runs, one picture" || fail "soft shadows differ between runs"
+    expect_error "--shadows on a rasteriser" "only cpu-ray casts shadows" render --scene cornell --pipeline gl-shader --shadows -o "$work/x.png"
+    expect_error "cpu-ray wireframe" "draws no wireframe" render --scene cornell --pipeline cpu-ray --wireframe -o "$work/x.png"
+    expect_error "--soft-shadows 0" "soft-shadows" render --scene cornell --pipeline cpu-ray --soft-shadows 0 -o "$work/x.png"
+    for b in cpu-raster gl-shader; do
+      run diff --scene cornell --a cpu-ray --b "$b" --rules gl --out "$work/diff-$b"
+      if [ "$rc" -le 1 ] && python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+pixels = d["width"] * d["height"]
+c = d["causes"]
+assert d["a"]["pipeline"] == "cpu-ray", d["a"]
+assert c["visibility"] + c["coverage"] < 0.001 * pixels and d["pixels_differing"] < 0.001 * pixels, d
+print(c)
+' "$work/diff-$b/report.json" >"$work/py" 2>&1; then pass "diff cpu-ray against $b (gl rules): $(cat "$work/py")"; else fail "diff cpu-ray $b: exit $rc: $(cat "$work/py" "$work/err" | head -c 600)"; fi
+    done
+    # A million triangles at 1920x1080 (set-up makes the bunny the scene instances 18 times).
+    start=$(date +%s.%N)
+    run render --scene bunnies --pipeline cpu-ray --verbose -o "$work/bunnies.png"
+    seconds=$(echo "$(date +%s.%N) - $start" | bc)
+    expect_picture "render bunnies (1,058,112 triangles) with cpu-ray in ${seconds}s: $(grep '^cpu-ray:' "$work/err" | cut -c1-160)" "$work/bunnies.png" 1920x1080
     ;;
   compare)
     run render --scene cornell --size 96x64 -o "$work/a.png"
