@@ -13,6 +13,9 @@ trap 'rm -rf "$out"' EXIT
 "$pipediff" explain --scene sphere --size 256x256 --out "$out/sphere" 2>/dev/null
 "$pipediff" explain --scene cornell --size 256x256 --shading flat --wireframe --out "$out/wireframe" 2>/dev/null
 for run in phong flat textured sphere wireframe; do
-  for picture in "$out/$run"/step-*.png; do cp "$picture" "docs/images/$run-$(basename "$picture")"; done
+  for picture in "$out/$run"/step-*.png; do
+    case "$picture" in *-intersect.png) continue ;; esac  # cpu-ray's rule: no rasteriser pixel moves
+    cp "$picture" "docs/images/$run-$(basename "$picture")"
+  done
   cp "$out/$run/report.json" "docs/images/$run-report.json"
 done
