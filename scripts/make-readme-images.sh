@@ -8,6 +8,15 @@ for pipeline in cpu-raster gl-shader gl-fixed; do
   "$pipediff" render --scene cornell --pipeline "$pipeline" --shading gouraud --size 384x384 \
     -o "images/readme-$pipeline.png" 2>/dev/null
 done
+# cpu-ray: the notes' ray caster, with hard shadows and with seeded soft ones.
+"$pipediff" render --scene cornell --pipeline cpu-ray --size 384x384 -o images/readme-cpu-ray.png 2>/dev/null
+"$pipediff" render --scene cornell --pipeline cpu-ray --shadows --size 384x384 \
+  -o images/readme-cpu-ray-shadows.png 2>/dev/null
+"$pipediff" render --scene cornell --pipeline cpu-ray --soft-shadows 64 --size 384x384 \
+  -o images/readme-cpu-ray-soft.png 2>/dev/null
+# A million triangles (1,058,112), shadowed, at 1920x1080, shown at half size.
+"$pipediff" render --scene bunnies --pipeline cpu-ray --shadows --size 960x540 \
+  -o images/readme-bunnies.png 2>/dev/null
 # The side-by-side view of the main job.
 out=$(mktemp -d)
 "$pipediff" diff --scene cornell --a cpu-raster --b gl-shader --out "$out" >/dev/null 2>&1 || [ $? -eq 1 ]
