@@ -182,6 +182,20 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
         done
       done
     done
+    # softpipe is reported, not tuned to: cpu-raster's gl rules follow llvmpipe. Its figures on the
+    # sphere come from its tie rule (centres on an edge go to the other face than llvmpipe's):
+    # the sphere's meridian on the centre column changes hands, which flat shading shows.
+    for shading in flat gouraud; do
+      GALLIUM_DRIVER=softpipe run diff --scene sphere --a cpu-raster --b gl-shader --rules gl --shading "$shading" --out "$work/softpipe-$shading"
+      if [ "$rc" -le 1 ] && python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert "softpipe" in d["b"]["gl_renderer"], d["b"]
+c = d["causes"]
+assert c["coverage"] <= 8 and d["pixels_differing"] < 0.002 * d["width"] * d["height"], d
+print("%d pixels differ (coverage %d, visibility %d, shading %d)" % (d["pixels_differing"], c["coverage"], c["visibility"], c["shading"]))
+' "$work/softpipe-$shading/report.json" >"$work/py" 2>&1; then pass "softpipe sphere $shading against cpu-raster (gl rules): $(cat "$work/py")"; else fail "softpipe sphere $shading: exit $rc: $(cat "$work/py" | head -c 400)"; fi
+    done
     expect_error "gl-fixed refuses Phong" "cannot do phong shading; fixed-function GL lights vertices" render --scene cornell --pipeline gl-fixed --shading phong -o "$work/x.png"
     expect_error "gl-fixed refuses the reflected ray" "specular=reflected" render --scene cornell --pipeline gl-fixed --rules specular=reflected -o "$work/x.png"
     expect_error "gl-fixed refuses the ambient floor" "ambient=floor" render --scene cornell --pipeline gl-fixed --rules ambient=floor -o "$work/x.png"
