@@ -321,7 +321,9 @@ TEST(GlPipelines, NearFacesAndColourRulesHaveTheirEffectOnBothSides) {
     const CompareResult r = compare(cpu, gl, ComparePolicy{});
     EXPECT_LE(r.max_abs_overall, 1)
         << int(colour) << " " << r.pixels_differing << " " << r.causes->coverage;
-    if (!previous_gl.colour.empty()) EXPECT_GT(pixels_differing(previous_gl, gl), 50u);
+    if (!previous_gl.colour.empty()) {
+      EXPECT_GT(pixels_differing(previous_gl, gl), 50u);
+    }
     previous_gl = gl;
   }
 }
