@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include <glm/common.hpp>
 
@@ -59,7 +60,7 @@ class Builder {
     }
     nodes_.reserve(std::max<std::size_t>(1, 2 * n));
     nodes_.emplace_back();
-    if (n > 0) build(0, 0, std::uint32_t(n), 0);
+    if (n > 0) build(nodes_, max_depth_, 0, 0, std::uint32_t(n), 0);
   }
 
   std::vector<BvhNode> nodes_;
@@ -73,15 +74,16 @@ class Builder {
     return std::min(bins_ - 1, int((c - lo) * scale));
   }
 
-  void build(std::uint32_t node_index, std::uint32_t first, std::uint32_t count, int depth) {
-    max_depth_ = std::max(max_depth_, depth);
+  void build(std::vector<BvhNode>& nodes, int& max_depth, std::uint32_t node_index,
+             std::uint32_t first, std::uint32_t count, int depth) {
+    max_depth = std::max(max_depth, depth);
     Box box, centroid_box;
     for (std::uint32_t i = first; i < first + count; ++i) {
       box.grow(bounds_[order_[i]]);
       centroid_box.grow(centroids_[order_[i]]);
     }
     {
-      BvhNode& node = nodes_[node_index];
+      BvhNode& node = nodes[node_index];
       node.bounds_min = box.lo;
       node.bounds_max = box.hi;
       node.first = first;
@@ -116,13 +118,40 @@ class Builder {
     }
     if (left_count == 0 || left_count == count) return;  // cannot happen; stay a leaf if it does
 
-    const std::uint32_t left = std::uint32_t(nodes_.size());
-    nodes_.emplace_back();
-    nodes_.emplace_back();
-    nodes_[node_index].first = left;
-    nodes_[node_index].count = 0;
-    build(left, first, left_count, depth + 1);
-    build(left + 1, first + left_count, count - left_count, depth + 1);
+    const std::uint32_t left = std::uint32_t(nodes.size());
+    nodes.emplace_back();
+    nodes.emplace_back();
+    nodes[node_index].first = left;
+    nodes[node_index].count = 0;
+    // Large sets build their halves on two threads: each half partitions its own range of
+    // order_ and writes its own node list, merged afterwards, so the tree is the same as a
+    // one-thread build's, node for node, only numbered differently.
+    if (count < options_.parallel_threshold) {
+      build(nodes, max_depth, left, first, left_count, depth + 1);
+      build(nodes, max_depth, left + 1, first + left_count, count - left_count, depth + 1);
+      return;
+    }
+    std::vector<BvhNode> right_nodes(1);
+    int right_depth = 0;
+    std::thread right_half([&] {
+      build(right_nodes, right_depth, 0, first + left_count, count - left_count, depth + 1);
+    });
+    build(nodes, max_depth, left, first, left_count, depth + 1);
+    right_half.join();
+    max_depth = std::max(max_depth, right_depth);
+    // Append the right half's nodes: its root takes the slot reserved for it, node k >= 1
+    // moves to base + k - 1 (sibling pairs stay side by side).
+    const std::uint32_t base = std::uint32_t(nodes.size());
+    auto moved = [&](std::uint32_t k) { return k == 0 ? left + 1 : base + k - 1; };
+    for (std::size_t k = 0; k < right_nodes.size(); ++k) {
+      BvhNode node = right_nodes[k];
+      if (!node.is_leaf()) node.first = moved(node.first);
+      if (k == 0) {
+        nodes[left + 1] = node;
+      } else {
+        nodes.push_back(node);
+      }
+    }
   }
 
   // The binned SAH: cost(split) = traversal + (A_left N_left + A_right N_right) / A, in units of

@@ -36,6 +36,8 @@ struct BvhOptions {
   int bins = 16;                // per axis, over the centroids' bounds
   int max_leaf_triangles = 8;   // a larger set is always split
   float traversal_cost = 1.0f;  // SAH cost of visiting a node, relative to one triangle test
+  // Sets at least this large build their two halves on two threads (the same tree either way).
+  std::uint32_t parallel_threshold = 200000;
 };
 
 struct BvhStats {

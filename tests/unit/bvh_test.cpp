@@ -61,8 +61,8 @@ std::optional<Hit> brute_force(std::span<const TriangleVertices> triangles, cons
 }
 
 void expect_same_as_brute_force(std::span<const TriangleVertices> triangles,
-                                std::span<const TestRay> rays) {
-  const Bvh bvh = build_bvh(triangles);
+                                std::span<const TestRay> rays, const BvhOptions& options = {}) {
+  const Bvh bvh = build_bvh(triangles, options);
   int hits = 0;
   for (const IntersectMethod method : {IntersectMethod::moller_trumbore, IntersectMethod::notes}) {
     for (std::size_t i = 0; i < rays.size(); ++i) {
@@ -125,6 +125,18 @@ TEST(Bvh, MatchesBruteForceOnTwentyThousandTriangles) {
   std::mt19937 rng(4);
   const auto triangles = random_soup(20000, rng);
   expect_same_as_brute_force(triangles, random_rays(300, rng));
+}
+
+TEST(Bvh, TheTwoThreadBuildMatchesBruteForceAndTheOneThreadTree) {
+  std::mt19937 rng(5);
+  const auto triangles = random_soup(20000, rng);
+  BvhOptions parallel;
+  parallel.parallel_threshold = 64;  // threads down to small subtrees
+  expect_same_as_brute_force(triangles, random_rays(300, rng), parallel);
+  const Bvh one = build_bvh(triangles), two = build_bvh(triangles, parallel);
+  EXPECT_EQ(one.original_index, two.original_index);  // the same leaves in the same order
+  EXPECT_EQ(one.stats.nodes, two.stats.nodes);
+  EXPECT_EQ(one.stats.max_depth, two.stats.max_depth);
 }
 
 TEST(Bvh, MatchesBruteForceOnAFlatAxisAlignedGrid) {
