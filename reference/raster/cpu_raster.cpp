@@ -18,6 +18,7 @@
 #include "normals.h"
 #include "raster/gl_lines.h"
 #include "raster/line.h"
+#include "raster/llvmpipe_planes.h"
 #include "raster/pixel_centres.h"
 #include "raster/projection.h"
 #include "raster/rakes.h"
@@ -32,10 +33,12 @@ namespace {
 struct RasterVertex {
   glm::vec2 pixel{0.0f};
   Varyings v;
+  glm::vec2 window{0.0f};  // GL's window coordinates (y up), under `transform=matrix`
 };
 
 RasterVertex lerp(const RasterVertex& a, const RasterVertex& b, float t) {
-  return {pipediff::lerp(a.pixel, b.pixel, t), lerp(a.v, b.v, t)};
+  return {pipediff::lerp(a.pixel, b.pixel, t), lerp(a.v, b.v, t),
+          pipediff::lerp(a.window, b.window, t)};
 }
 
 // Everything one render shares.
@@ -83,7 +86,10 @@ struct ClipVertex {
 ClipVertex clip_vertex(const RasterContext& context, glm::vec3 world) {
   ClipVertex c;
   c.camera = world_to_camera(context.scene.camera, world);
-  c.clip = context.model_view_projection * glm::vec4(world, 1.0f);
+  // Summed column by column from the left, as GLSL's matrix times vector is compiled (Mesa's
+  // NIR, without fused multiply-adds on llvmpipe); glm adds the pairs (0, 1) and (2, 3) first.
+  const glm::mat4& m = context.model_view_projection;
+  c.clip = ((m[0] * world.x + m[1] * world.y) + m[2] * world.z) + m[3];
   c.v.world = world;
   return c;
 }
@@ -114,10 +120,14 @@ RasterVertex to_raster_by_matrix(const RasterContext& context, const ClipVertex&
   const float one_over_w = 1.0f / c.clip.w;
   const float half_w = 0.5f * float(context.frame.width),
               half_h = 0.5f * float(context.frame.height);
-  const float x_window = c.clip.x * one_over_w * half_w + half_w;
-  const float y_window = c.clip.y * one_over_w * half_h + half_h;
+  // One fused multiply-add, as llvmpipe's draw module does it (draw_llvm.c, generate_viewport:
+  // lp_build_fmuladd(x * (1 / w), scale, translate)); the same as two steps when W/2 is a
+  // power of two.
+  const float x_window = std::fma(c.clip.x * one_over_w, half_w, half_w);
+  const float y_window = std::fma(c.clip.y * one_over_w, half_h, half_h);
   RasterVertex r;
   r.pixel = {x_window - 0.5f, float(context.frame.height) - y_window - 0.5f};
+  r.window = {x_window, y_window};
   r.v = c.v;
   if (context.request.rules.interpolation == Interpolation::perspective) {
     r.v = scaled(r.v, one_over_w);
@@ -150,13 +160,17 @@ struct ScreenPrimitive {
   std::array<RasterVertex, 3> corners;  // a line uses two, a point one
   Surface surface;
   std::uint32_t id = 0;
+  // A triangle llvmpipe draws as it is (no corner outside the clip volume, GL's window
+  // coordinates known): its attributes are interpolated as llvmpipe does it.
+  bool llvmpipe_planes = false;
 };
 
 // Everything the vertex stage produced, in scene order: the order the depth test sees.
 using ScreenPrimitives = std::vector<ScreenPrimitive>;
 
 void emit_triangle(const RasterContext& context, const std::array<RasterVertex, 3>& corners,
-                   const Surface& surface, std::uint32_t primitive, ScreenPrimitives& out) {
+                   const Surface& surface, std::uint32_t primitive, ScreenPrimitives& out,
+                   bool llvmpipe_planes = false) {
   for (const RasterVertex& c : corners) {
     if (!std::isfinite(c.pixel.x) || !std::isfinite(c.pixel.y)) return;
   }
@@ -166,8 +180,39 @@ void emit_triangle(const RasterContext& context, const std::array<RasterVertex, 
                   e2 = corners[2].pixel - corners[0].pixel;
   const float pixel_area = e1.x * e2.y - e1.y * e2.x;
   if (context.request.rules.faces == Faces::cull_back && !(pixel_area < 0.0f)) return;
-  out.push_back({ScreenPrimitive::Kind::triangle, corners, surface, primitive});
+  out.push_back({ScreenPrimitive::Kind::triangle, corners, surface, primitive, llvmpipe_planes});
 }
+
+// The varyings of one triangle as llvmpipe interpolates them (llvmpipe_planes.h): a plane per
+// float component, from the corners in llvmpipe's order. The values at a pixel still carry the
+// perspective 1/w (as one_over_w, the w plane's value), divided out by write_pixel as llvmpipe
+// does: times 1 / w.
+class LlvmpipeVaryings {
+ public:
+  LlvmpipeVaryings(const std::array<RasterVertex, 3>& corners, int height) : height_(height) {
+    const RasterVertex *v0 = &corners[0], *v1 = &corners[1], *v2 = &corners[2];
+    if (llvmpipe_swaps_01(v0->window, v1->window, v2->window)) std::swap(v0, v1);
+    const LlvmpipeSetup setup(v0->window, v1->window, v2->window);
+    int k = 0;
+    for_each_component(
+        [&](float a0, float a1, float a2) { planes_[k++] = setup.plane(a0, a1, a2); }, v0->v, v1->v,
+        v2->v);
+  }
+
+  // At pixel (x, y) of pipediff's pixel space (rows from the top); llvmpipe counts rows of a
+  // framebuffer object from GL's window origin, the bottom.
+  Varyings at(int x, int y) const {
+    const float fx = float(x), fy = float(height_ - 1 - y);
+    Varyings out;
+    int k = 0;
+    for_each_component([&](float& c) { c = planes_[k++].at(fx, fy); }, out);
+    return out;
+  }
+
+ private:
+  std::array<AttributePlane, varying_components> planes_;
+  int height_;
+};
 
 // The raster stage for rows [row_begin, row_end): rakes (3.3), pixel centres, or lines (3.2).
 void draw_primitive(const RasterContext& context, const ScreenPrimitive& p, int row_begin,
@@ -195,6 +240,15 @@ void draw_primitive(const RasterContext& context, const ScreenPrimitive& p, int 
     case ScreenPrimitive::Kind::triangle:
       if (context.request.wireframe) {
         for (int k = 0; k < 3; ++k) stroke(c[k], c[(k + 1) % 3]);
+      } else if (context.request.rules.coverage == Coverage::pixel_centre && p.llvmpipe_planes) {
+        const LlvmpipeVaryings varyings(c, height);
+        auto covered = [&](int x, int y) {
+          if (y >= row_begin && y < row_end) {
+            write_pixel(context, x, y, p.id, p.surface, varyings.at(x, y));
+          }
+        };
+        for_each_covered_pixel_centre(c[0].pixel, c[1].pixel, c[2].pixel, width, height, covered,
+                                      row_begin, row_end);
       } else if (context.request.rules.coverage == Coverage::pixel_centre) {
         fill_triangle_pixel_centres(c[0], c[1], c[2], width, height, plot, row_begin, row_end);
       } else {
@@ -234,10 +288,19 @@ void process_triangle(const RasterContext& context, const Mesh& mesh, const Worl
     }
     return;
   }
+  // llvmpipe's draw module clips a triangle with a corner outside the clip volume (draw_llvm.c,
+  // generate_clipmask: x > w, x + w < 0, and so on); the corners it makes there have attributes
+  // of its own arithmetic, so such triangles keep the barycentric weights.
+  bool unclipped = rules.transform == Transform::matrix;
+  for (const ClipVertex& c : corners) {
+    const glm::vec4 q = c.clip;
+    unclipped = unclipped && !(q.x > q.w) && !(q.x + q.w < 0.0f) && !(q.y > q.w) &&
+                !(q.y + q.w < 0.0f) && !(q.z > q.w) && !(q.z + q.w < 0.0f);
+  }
   emit_triangle(context,
                 {to_raster(context, corners[0]), to_raster(context, corners[1]),
                  to_raster(context, corners[2])},
-                surface, primitive, out);
+                surface, primitive, out, unclipped);
 }
 
 // OBJ `l` and `p` elements: drawn in the material's colour, unlit (they have no normal).

@@ -3,7 +3,8 @@
 // so that two triangles sharing that edge cover each such pixel once. In pipediff's pixel space
 // integer coordinates are pixel centres (see projection.h); GL's window coordinates are these plus
 // one half, with y up. Attributes (V: glm::vec2 pixel plus lerp(V, V, float)) are interpolated with
-// the screen-space barycentric weights: affine, as the notes' rakes.
+// the screen-space barycentric weights: affine, as the notes' rakes. (cpu-raster interpolates
+// triangles llvmpipe draws unclipped as llvmpipe does instead: llvmpipe_planes.h.)
 //
 // Tie rule: GL leaves it to the implementation. llvmpipe applies the top-left rule with rows
 // counted from GL's window origin, the bottom; found by experiment (GlPipelines.NearFacesAnd
@@ -42,12 +43,40 @@ inline bool owns_ties(glm::vec2 a, glm::vec2 b) {
 // rule decides exactly the centres that lie on an edge.
 inline float snap_to_subpixel(float v) { return float(std::nearbyint(double(v) * 256.0) / 256.0); }
 
+// visit(x, y) for every pixel centre the triangle (p0, p1, p2), in pixel space, covers inside a
+// width x height image, in rows [row_begin, row_end) only (the default: all). Either winding.
+template <class Visit>
+void for_each_covered_pixel_centre(glm::vec2 p0, glm::vec2 p1, glm::vec2 p2, int width, int height,
+                                   Visit&& visit, int row_begin = 0, int row_end = -1) {
+  if (row_end < 0) row_end = height;
+  using namespace pixel_centres_detail;
+  for (glm::vec2* p : {&p0, &p1, &p2}) *p = {snap_to_subpixel(p->x), snap_to_subpixel(p->y)};
+  const double area = edge(p0, p1, p2.x, p2.y);
+  if (area == 0.0 || !std::isfinite(area)) return;  // zero-area triangles cover nothing
+  if (area < 0.0) std::swap(p1, p2);
+  const double min_x = std::min({p0.x, p1.x, p2.x}), max_x = std::max({p0.x, p1.x, p2.x});
+  const double min_y = std::min({p0.y, p1.y, p2.y}), max_y = std::max({p0.y, p1.y, p2.y});
+  // Clamped before the conversion: a corner projected absurdly far must not overflow an int.
+  const int x0 = int(std::clamp(std::ceil(min_x), 0.0, double(width)));
+  const int x1 = int(std::clamp(std::floor(max_x), -1.0, width - 1.0));
+  const int y0 = int(std::clamp(std::ceil(min_y), double(row_begin), double(row_end)));
+  const int y1 = int(std::clamp(std::floor(max_y), row_begin - 1.0, row_end - 1.0));
+  const bool ties[3] = {owns_ties(p1, p2), owns_ties(p2, p0), owns_ties(p0, p1)};
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const double w[3] = {edge(p1, p2, x, y), edge(p2, p0, x, y), edge(p0, p1, x, y)};
+      bool inside = true;
+      for (int k = 0; k < 3 && inside; ++k) inside = w[k] > 0.0 || (w[k] == 0.0 && ties[k]);
+      if (inside) visit(x, y);
+    }
+  }
+}
+
 // plot(x, y, attributes) for every covered pixel inside a width x height image, in rows
 // [row_begin, row_end) only (the default: all).
 template <class V, class Plot>
 void fill_triangle_pixel_centres(V v0, V v1, V v2, int width, int height, Plot&& plot,
                                  int row_begin = 0, int row_end = -1) {
-  if (row_end < 0) row_end = height;
   using namespace pixel_centres_detail;
   glm::vec2 raw[3] = {v0.pixel, v1.pixel, v2.pixel};  // before snapping
   for (V* v : {&v0, &v1, &v2}) {
@@ -60,37 +89,21 @@ void fill_triangle_pixel_centres(V v0, V v1, V v2, int width, int height, Plot&&
     std::swap(raw[1], raw[2]);
     area = -area;
   }
-  const double min_x = std::min({v0.pixel.x, v1.pixel.x, v2.pixel.x});
-  const double max_x = std::max({v0.pixel.x, v1.pixel.x, v2.pixel.x});
-  const double min_y = std::min({v0.pixel.y, v1.pixel.y, v2.pixel.y});
-  const double max_y = std::max({v0.pixel.y, v1.pixel.y, v2.pixel.y});
-  // Clamped before the conversion: a corner projected absurdly far must not overflow an int.
-  const int x0 = int(std::clamp(std::ceil(min_x), 0.0, double(width)));
-  const int x1 = int(std::clamp(std::floor(max_x), -1.0, width - 1.0));
-  const int y0 = int(std::clamp(std::ceil(min_y), double(row_begin), double(row_end)));
-  const int y1 = int(std::clamp(std::floor(max_y), row_begin - 1.0, row_end - 1.0));
   // A sliver whose float corners wind the other way than its snapped ones keeps snapped weights.
   const double raw_area = edge(raw[0], raw[1], raw[2].x, raw[2].y);
   const bool raw_weights = raw_area > 0.0 && std::isfinite(raw_area);
-  const bool ties[3] = {owns_ties(v1.pixel, v2.pixel), owns_ties(v2.pixel, v0.pixel),
-                        owns_ties(v0.pixel, v1.pixel)};
-  for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
-      const double w[3] = {edge(v1.pixel, v2.pixel, x, y), edge(v2.pixel, v0.pixel, x, y),
-                           edge(v0.pixel, v1.pixel, x, y)};
-      bool inside = true;
-      for (int k = 0; k < 3 && inside; ++k) inside = w[k] > 0.0 || (w[k] == 0.0 && ties[k]);
-      if (!inside) continue;
-      // Barycentric weights from the unsnapped corners, as llvmpipe sets up its attribute
-      // planes from the float positions: snapping decides coverage only.
-      const float b1 =
-          raw_weights ? float(edge(raw[2], raw[0], x, y) / raw_area) : float(w[1] / area);
-      const float b2 =
-          raw_weights ? float(edge(raw[0], raw[1], x, y) / raw_area) : float(w[2] / area);
-      const V first = b2 < 1.0f ? lerp(v0, v1, b1 / (1.0f - b2)) : v0;
-      plot(x, y, lerp(first, v2, b2));
-    }
-  }
+  auto covered = [&](int x, int y) {
+    // Barycentric weights from the unsnapped corners, as llvmpipe sets up its attribute
+    // planes from the float positions: snapping decides coverage only.
+    const float b1 = raw_weights ? float(edge(raw[2], raw[0], x, y) / raw_area)
+                                 : float(edge(v2.pixel, v0.pixel, x, y) / area);
+    const float b2 = raw_weights ? float(edge(raw[0], raw[1], x, y) / raw_area)
+                                 : float(edge(v0.pixel, v1.pixel, x, y) / area);
+    const V first = b2 < 1.0f ? lerp(v0, v1, b1 / (1.0f - b2)) : v0;
+    plot(x, y, lerp(first, v2, b2));
+  };
+  for_each_covered_pixel_centre(v0.pixel, v1.pixel, v2.pixel, width, height, covered, row_begin,
+                                row_end);
 }
 
 }  // namespace pipediff

@@ -30,6 +30,21 @@ struct Varyings {
   float one_over_w = 1.0f;
 };
 
+// f(c...) for each float component of the Varyings given, the same component of each at a time,
+// in declaration order: how a rasteriser that interpolates floats sees them.
+inline constexpr int varying_components = 19;
+template <class F, class... V>
+void for_each_component(F&& f, V&... v) {
+  f(v.inverse_depth...);
+  for (int i = 0; i < 3; ++i) f(v.world[i]...);
+  for (int i = 0; i < 3; ++i) f(v.normal[i]...);
+  for (int i = 0; i < 2; ++i) f(v.uv[i]...);
+  for (int i = 0; i < 3; ++i) f(v.base[i]...);
+  for (int i = 0; i < 3; ++i) f(v.diffuse_light[i]...);
+  for (int i = 0; i < 3; ++i) f(v.specular_light[i]...);
+  f(v.one_over_w...);
+}
+
 // Varyings times `k`, all but the depth: the step into and out of perspective-correct form.
 Varyings scaled(Varyings v, float k);
 

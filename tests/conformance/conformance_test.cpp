@@ -40,10 +40,6 @@ std::string case_name(const ConformanceCase& c) {
          (c.wireframe ? "wireframe" : shading[int(c.shading)]);
 }
 
-constexpr const char* texel_gap =
-    "texel edges: nearest lookups along one checker boundary of the floor, where pixel "
-    "centres sit on the edge between texels and llvmpipe's float attribute planes decide "
-    "(gl-bilinear is within 1 there)";
 constexpr const char* depth_tie_gap =
     "1 pixel goes to a neighbouring face: two depths within one 24-bit step at a shared edge";
 
@@ -53,11 +49,11 @@ const ConformanceCase cases[] = {
     {"cornell", "gl-shader", Shading::phong},
     {"cornell", "gl-fixed", Shading::flat},
     {"cornell", "gl-fixed", Shading::gouraud},
-    {"cornell-textured", "gl-shader", Shading::flat, 80, 0.001, 0, texel_gap},
-    {"cornell-textured", "gl-shader", Shading::gouraud, 80, 0.001, 0, texel_gap},
-    {"cornell-textured", "gl-shader", Shading::phong, 120, 0.001, 0, texel_gap},
-    {"cornell-textured", "gl-fixed", Shading::flat, 80, 0.001, 0, texel_gap},
-    {"cornell-textured", "gl-fixed", Shading::gouraud, 80, 0.001, 0, texel_gap},
+    {"cornell-textured", "gl-shader", Shading::flat},
+    {"cornell-textured", "gl-shader", Shading::gouraud},
+    {"cornell-textured", "gl-shader", Shading::phong},
+    {"cornell-textured", "gl-fixed", Shading::flat},
+    {"cornell-textured", "gl-fixed", Shading::gouraud},
     {"sphere", "gl-shader", Shading::flat, 20, 0.001, 1, depth_tie_gap},
     {"sphere", "gl-shader", Shading::gouraud},
     {"sphere", "gl-shader", Shading::phong},
