@@ -24,6 +24,7 @@ add_executable(pipediff_unit_tests
   unit/projection_test.cpp
   unit/rakes_test.cpp
   unit/pixel_centres_test.cpp
+  unit/llvmpipe_clipper_test.cpp
   unit/lighting_test.cpp
   unit/texture_sampling_test.cpp
   unit/cpu_raster_test.cpp

@@ -18,6 +18,7 @@
 #include "normals.h"
 #include "raster/gl_lines.h"
 #include "raster/line.h"
+#include "raster/llvmpipe_clipper.h"
 #include "raster/llvmpipe_planes.h"
 #include "raster/pixel_centres.h"
 #include "raster/projection.h"
@@ -81,6 +82,7 @@ struct ClipVertex {
   glm::vec3 camera{0.0f};
   glm::vec4 clip{0.0f};
   Varyings v;
+  bool made_by_clipper = false;  // a corner llvmpipe's clipper made (llvmpipe_clipper.h)
 };
 
 ClipVertex clip_vertex(const RasterContext& context, glm::vec3 world) {
@@ -122,9 +124,12 @@ RasterVertex to_raster_by_matrix(const RasterContext& context, const ClipVertex&
               half_h = 0.5f * float(context.frame.height);
   // One fused multiply-add, as llvmpipe's draw module does it (draw_llvm.c, generate_viewport:
   // lp_build_fmuladd(x * (1 / w), scale, translate)); the same as two steps when W/2 is a
-  // power of two.
-  const float x_window = std::fma(c.clip.x * one_over_w, half_w, half_w);
-  const float y_window = std::fma(c.clip.y * one_over_w, half_h, half_h);
+  // power of two. A corner the clipper made gets its window position from draw_pipe_clip.c's
+  // interp instead, in C: x * (1 / w) * scale + translate, unfused.
+  const float x_window = c.made_by_clipper ? c.clip.x * one_over_w * half_w + half_w
+                                           : std::fma(c.clip.x * one_over_w, half_w, half_w);
+  const float y_window = c.made_by_clipper ? c.clip.y * one_over_w * half_h + half_h
+                                           : std::fma(c.clip.y * one_over_w, half_h, half_h);
   RasterVertex r;
   r.pixel = {x_window - 0.5f, float(context.frame.height) - y_window - 0.5f};
   r.window = {x_window, y_window};
@@ -276,6 +281,35 @@ void process_triangle(const RasterContext& context, const Mesh& mesh, const Worl
   if (any_behind && rules.near_plane == NearPlane::cull) return;  // notes 3.5
   const Surface& surface = shaded.surface;
 
+  if (rules.transform == Transform::matrix && !context.request.wireframe) {
+    // As llvmpipe: a triangle with a corner outside the clip volume goes through the draw
+    // module's clipper (llvmpipe_clipper.h), its fan drawn with llvmpipe's planes, one
+    // primitive for the whole fan. GL's near plane is one of the clipper's; under near=cull
+    // (the notes' rule) it is left out, so that only triangles behind the camera are dropped.
+    // (Wireframes keep the whole triangle's edges: llvmpipe's clipper hides the edges it makes.)
+    unsigned clipmask = 0;
+    for (const ClipVertex& c : corners) clipmask |= llvmpipe_clipmask(c.clip);
+    if (rules.near_plane != NearPlane::clip) clipmask &= ~llvmpipe_near_plane_bit;
+    if (clipmask == 0) {
+      emit_triangle(context,
+                    {to_raster(context, corners[0]), to_raster(context, corners[1]),
+                     to_raster(context, corners[2])},
+                    surface, primitive, out, true);
+      return;
+    }
+    const std::vector<ClipVertex> polygon = llvmpipe_clip_triangle(
+        corners, clipmask, [](const ClipVertex& from, const ClipVertex& to, float t) {
+          ClipVertex made = lerp(from, to, t);  // from + t (to - from), as interp's LINTERP
+          made.made_by_clipper = true;
+          return made;
+        });
+    std::vector<RasterVertex> raster;
+    for (const ClipVertex& c : polygon) raster.push_back(to_raster(context, c));
+    for (std::size_t k = 0; k + 2 < raster.size(); ++k) {
+      emit_triangle(context, llvmpipe_fan_triangle(raster, k), surface, primitive, out, true);
+    }
+    return;
+  }
   if (rules.near_plane == NearPlane::clip && any_near) {
     // GL's near plane: cut the triangle there and draw what is left as a fan.
     const std::vector<ClipVertex> polygon =
@@ -288,19 +322,10 @@ void process_triangle(const RasterContext& context, const Mesh& mesh, const Worl
     }
     return;
   }
-  // llvmpipe's draw module clips a triangle with a corner outside the clip volume (draw_llvm.c,
-  // generate_clipmask: x > w, x + w < 0, and so on); the corners it makes there have attributes
-  // of its own arithmetic, so such triangles keep the barycentric weights.
-  bool unclipped = rules.transform == Transform::matrix;
-  for (const ClipVertex& c : corners) {
-    const glm::vec4 q = c.clip;
-    unclipped = unclipped && !(q.x > q.w) && !(q.x + q.w < 0.0f) && !(q.y > q.w) &&
-                !(q.y + q.w < 0.0f) && !(q.z > q.w) && !(q.z + q.w < 0.0f);
-  }
   emit_triangle(context,
                 {to_raster(context, corners[0]), to_raster(context, corners[1]),
                  to_raster(context, corners[2])},
-                surface, primitive, out, unclipped);
+                surface, primitive, out);
 }
 
 // OBJ `l` and `p` elements: drawn in the material's colour, unlit (they have no normal).

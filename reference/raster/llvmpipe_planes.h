@@ -1,7 +1,8 @@
-// Attribute interpolation as Mesa 22.3's llvmpipe does it, bit for bit, for triangles it draws
-// unclipped. Where a pixel centre sits exactly on the edge between two texels, the texel GL_NEAREST
-// picks depends on the last bits of the interpolated coordinate; so do roundings of colours. Any
-// other order of float operations (barycentric weights in double, say) differs there.
+// Attribute interpolation as Mesa 22.3's llvmpipe does it, bit for bit, for the triangles it draws
+// (those its clipper makes too: llvmpipe_clipper.h). Where a pixel centre sits exactly on the edge
+// between two texels, the texel GL_NEAREST picks depends on the last bits of the interpolated
+// coordinate; so do roundings of colours. Any other order of float operations (barycentric weights
+// in double, say) differs there.
 //
 // What llvmpipe does (src/gallium/drivers/llvmpipe):
 //  - lp_setup_tri.c: the triangle's area is taken in fixed point on the snapped positions; when it

@@ -4,7 +4,7 @@
 // integer coordinates are pixel centres (see projection.h); GL's window coordinates are these plus
 // one half, with y up. Attributes (V: glm::vec2 pixel plus lerp(V, V, float)) are interpolated with
 // the screen-space barycentric weights: affine, as the notes' rakes. (cpu-raster interpolates
-// triangles llvmpipe draws unclipped as llvmpipe does instead: llvmpipe_planes.h.)
+// as llvmpipe does instead under `transform=matrix`: llvmpipe_planes.h.)
 //
 // Tie rule: GL leaves it to the implementation. llvmpipe applies the top-left rule with rows
 // counted from GL's window origin, the bottom; found by experiment (GlPipelines.NearFacesAnd

@@ -40,9 +40,6 @@ std::string case_name(const ConformanceCase& c) {
          (c.wireframe ? "wireframe" : shading[int(c.shading)]);
 }
 
-constexpr const char* depth_tie_gap =
-    "1 pixel goes to a neighbouring face: two depths within one 24-bit step at a shared edge";
-
 const ConformanceCase cases[] = {
     {"cornell", "gl-shader", Shading::flat},
     {"cornell", "gl-shader", Shading::gouraud},
@@ -54,10 +51,10 @@ const ConformanceCase cases[] = {
     {"cornell-textured", "gl-shader", Shading::phong},
     {"cornell-textured", "gl-fixed", Shading::flat},
     {"cornell-textured", "gl-fixed", Shading::gouraud},
-    {"sphere", "gl-shader", Shading::flat, 20, 0.001, 1, depth_tie_gap},
+    {"sphere", "gl-shader", Shading::flat},
     {"sphere", "gl-shader", Shading::gouraud},
     {"sphere", "gl-shader", Shading::phong},
-    {"sphere", "gl-fixed", Shading::flat, 20, 0.001, 1, depth_tie_gap},
+    {"sphere", "gl-fixed", Shading::flat},
     {"sphere", "gl-fixed", Shading::gouraud},
     // The Stanford bunny subdivided to 58,784 triangles (scripts/setup.sh makes it), framed.
     {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-shader", Shading::flat},
