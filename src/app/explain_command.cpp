@@ -113,7 +113,7 @@ Command add_explain_command(CLI::App& app) {
           const Image before_image = previous.image(), after_image = frame.image();
           const Image heat = error_heatmap(after);
           save_png(o->out + "/" + name,
-                   composite({{&before_image, "before " + setting},
+                   composite({{&before_image, "before\n" + setting},
                               {&after_image, "after"},
                               {&heat, "after against " + o->b}},
                              "changed " + std::to_string(change.pixels_differing) +
