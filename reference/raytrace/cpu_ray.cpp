@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include "camera.h"
+#include "depth_range.h"
 #include "error.h"
 #include "raster/projection.h"
 #include "raytrace/bvh.h"
@@ -119,7 +120,7 @@ TraceScene build_trace_scene(const Scene& scene, const RenderRequest& request) {
         behind = behind || behind_camera(world_to_camera(scene.camera, corners[k]));
       }
       // notes 3.5 (near=cull): a triangle with a vertex behind the camera is not drawn at all.
-      // Under near=clip the rays themselves stop at the image plane, as a clip there would.
+      // Under near=clip every triangle is kept and the rays start at GL's near plane instead.
       if (!(behind && request.rules.near_plane == NearPlane::cull)) {
         triangles.push_back(corners);
         trace.sources.push_back({int(i), &triangle, id});
@@ -191,9 +192,13 @@ Frame render_cpu_ray(const Scene& scene, const RenderRequest& request) {
 
   // One pixel: the nearest front-facing hit (back faces are passed through when culled), its
   // corners lit as cpu-raster lights them, the point between them shaded.
+  // A camera ray is at z = -t f, so GL's near plane (depth_range.h) is t = near / f.
+  const float t_start = rules.near_plane == NearPlane::clip
+                            ? scene_depth_range(scene).near_distance / scene.camera.focal_length
+                            : default_t_min;
   auto trace_pixel = [&](int x, int y) {
     const Ray ray = camera_ray(scene.camera, plane, x, y);
-    float t_min = default_t_min;
+    float t_min = t_start;
     std::optional<Hit> hit;
     const TraceScene::Source* source = nullptr;
     for (int layer = 0; layer < 64; ++layer) {

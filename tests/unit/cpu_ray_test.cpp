@@ -156,3 +156,41 @@ TEST(CpuRay, RefusesWireframeAndKeepsItsOwnCoverage) {
   ASSERT_FALSE(rules.kept.empty());
   EXPECT_NE(rules.kept[0].find("coverage=pixel-centre"), std::string::npos);
 }
+
+TEST(CpuRay, NearRuleCullsOrClipsATriangleThroughTheCameraPlane) {
+  // One corner behind the camera (z = +1), two in front: the notes cull it, GL clips it at the
+  // near plane and draws the rest; cpu-ray's rays start at that plane and see what cpu-raster
+  // draws, away from the edges.
+  Scene scene;
+  Mesh mesh;
+  mesh.positions = {{-1, -1, -2}, {1, -1, -2}, {0, 1, 1}};
+  mesh.triangles.push_back({{Corner{0}, Corner{1}, Corner{2}}, -1});
+  scene.meshes.push_back(mesh);
+  scene.instances.push_back({0, glm::mat4(1.0f)});
+  scene.lights.push_back({{0, 0, 0}, glm::vec3(1.0f), 1.0f});
+  scene.camera.position = {0, 0, 0};
+  scene.camera.focal_length = 1.0f;
+  scene.camera.plane_height = 1.0f;
+  RenderRequest r;
+  r.shading = Shading::flat;
+  r.width = r.height = 64;
+  r.rules = resolve_rules("gl", cpu_ray_supports, "cpu-ray").rules;
+  r.rules.near_plane = NearPlane::cull;
+  const Frame culled = render_cpu_ray(scene, r);
+  for (std::uint32_t id : culled.primitive) EXPECT_EQ(id, Frame::no_primitive);
+  r.rules.near_plane = NearPlane::clip;
+  const Frame ray = render_cpu_ray(scene, r);
+  RenderRequest raster_request = r;
+  raster_request.rules = resolve_rules("gl", cpu_raster_supports, "cpu-raster").rules;
+  const Frame raster = render_cpu_raster(scene, raster_request);
+  std::size_t drawn = 0, away_from_edges = 0;
+  for (int y = 0; y < ray.height; ++y) {
+    for (int x = 0; x < ray.width; ++x) {
+      const std::size_t i = ray.index(x, y);
+      drawn += ray.primitive[i] == 0u;
+      away_from_edges += ray.primitive[i] != raster.primitive[i] && !on_an_edge(raster, x, y);
+    }
+  }
+  EXPECT_GT(drawn, 200u);
+  EXPECT_EQ(away_from_edges, 0u);
+}
