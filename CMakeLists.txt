@@ -57,6 +57,7 @@ add_library(pipediff_reference STATIC
   reference/raytrace/bvh.cpp
   reference/raytrace/cpu_ray.cpp
   reference/raytrace/intersect.cpp
+  reference/raytrace/ray_packet.cpp
   reference/shading/lighting.cpp
   reference/shading/surface_shading.cpp
   reference/shading/texture_sampling.cpp

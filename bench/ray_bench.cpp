@@ -1,6 +1,7 @@
 // Primary-ray throughput of the cpu-ray BVH beside Embree 3 on the same rays, in the same run:
 // one ray through each pixel centre of the scene's camera (notes 3.4 inverted), closest hit,
-// 2 threads taking rows from an atomic counter. Embree is only the reference point here.
+// 2 threads taking rows from an atomic counter; single rays and 16-ray packets (4 x 4 pixels)
+// on both sides. Embree is only the reference point here.
 // Then scaling: the bunny subdivided to about 15k, 60k, 235k and 940k triangles.
 //
 // Usage: pipediff_ray_bench [--reps N] [--size W H] [--no-scaling] [SCENE...]
@@ -10,8 +11,10 @@
 // repetition, so drift in the machine's speed falls on all of them alike.
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -25,6 +28,7 @@
 
 #include "error.h"
 #include "raytrace/bvh.h"
+#include "raytrace/ray_packet.h"
 #include "scene_file.h"
 
 using namespace pipediff;
@@ -135,6 +139,42 @@ Tracer pipediff_tracer(const Bvh& bvh, IntersectMethod method, const char* name)
                 }
             });
           }};
+}
+
+// closest_hits on packets of 4 x 4 pixels (ray_packet.h), bands of four rows as Embree's
+// rtcIntersect16 gets them.
+Tracer pipediff_packet_tracer(const Bvh& bvh) {
+  return {"pipediff packets (4x4)", [&bvh](const PrimaryRays& rays, Frame& f) {
+            return run_threads(f.height, 4, [&](int y0, int y1) {
+              for (int x0 = 0; x0 < f.width; x0 += 4) {
+                RayPacket packet;
+                int lane_x[RayPacket::size], lane_y[RayPacket::size];
+                for (int y = y0; y < y1; ++y)
+                  for (int x = x0; x < std::min(f.width, x0 + 4); ++x) {
+                    lane_x[packet.count] = x, lane_y[packet.count] = y;
+                    packet.set(packet.count++, rays(x, y));
+                  }
+                const PacketHits hits = closest_hits(bvh, packet, infinity, default_t_min);
+                for (int k = 0; k < packet.count; ++k)
+                  f.t[std::size_t(lane_y[k]) * f.width + lane_x[k]] =
+                      hits[k] ? hits[k]->t : infinity;
+              }
+            });
+          }};
+}
+
+// How often a ray leaves its packet (wants another child order) and is traced alone.
+double packet_split_fraction(const Bvh& bvh, const PrimaryRays& rays, int width, int height) {
+  PacketStats& stats = packet_stats();
+  stats = {};
+  for (int y0 = 0; y0 < height; y0 += 4)
+    for (int x0 = 0; x0 < width; x0 += 4) {
+      RayPacket packet;
+      for (int y = y0; y < std::min(height, y0 + 4); ++y)
+        for (int x = x0; x < std::min(width, x0 + 4); ++x) packet.set(packet.count++, rays(x, y));
+      closest_hits(bvh, packet, infinity, default_t_min);
+    }
+  return double(stats.traced_alone) / double(stats.rays);
 }
 
 // Embree 3: one triangle geometry with the same world-space triangles, default build quality;
@@ -324,19 +364,31 @@ void bench_scene(const std::string& spec, int width, int height, int reps) {
   const std::vector<Tracer> tracers = {
       pipediff_tracer(bvh, IntersectMethod::moller_trumbore, "pipediff closest_hit, M-T"),
       pipediff_tracer(bvh, IntersectMethod::notes, "pipediff closest_hit, notes"), embree.single(),
-      embree.packets()};
+      embree.packets(), pipediff_packet_tracer(bvh)};
   std::vector<Frame> frames;
-  const Timings timings =
-      time_tracers(tracers, PrimaryRays(scene.camera, width, height), width, height, reps, frames);
+  const PrimaryRays primary(scene.camera, width, height);
+  const Timings timings = time_tracers(tracers, primary, width, height, reps, frames);
   const double rays = double(width) * double(height);
-  std::printf("  %-28s %9s %9s %7s   %s\n", "tracer", "Mrays/s", "ms/frame", "hit %",
-              "rate / Intersect1 (lowest-highest)");
+  std::printf("  %-28s %9s %9s %7s   %-28s %s\n", "tracer", "Mrays/s", "ms/frame", "hit %",
+              "rate / Intersect1 (low-high)", "rate / closest_hit M-T (low-high)");
   for (std::size_t i = 0; i < tracers.size(); ++i) {
     const double t = timings.median_seconds(i);
     const auto [ratio, lowest, highest] = timings.rate_ratio(i, 2);
-    std::printf("  %-28s %9.2f %9.1f %7.2f   %.3f (%.3f-%.3f)\n", tracers[i].name.c_str(),
-                rays / t * 1e-6, t * 1e3, 100.0 * hit_fraction(frames[i]), ratio, lowest, highest);
+    const auto [own, own_lowest, own_highest] = timings.rate_ratio(i, 0);
+    char versus_embree[64];
+    std::snprintf(versus_embree, sizeof versus_embree, "%.3f (%.3f-%.3f)", ratio, lowest, highest);
+    std::printf("  %-28s %9.2f %9.1f %7.2f   %-28s %.3f (%.3f-%.3f)\n", tracers[i].name.c_str(),
+                rays / t * 1e-6, t * 1e3, 100.0 * hit_fraction(frames[i]), versus_embree, own,
+                own_lowest, own_highest);
   }
+  std::size_t same_t = 0;
+  for (std::size_t i = 0; i < frames[0].t.size(); ++i)
+    same_t += std::bit_cast<std::uint32_t>(frames[4].t[i]) ==
+              std::bit_cast<std::uint32_t>(frames[0].t[i]);
+  std::printf(
+      "  pipediff packets vs closest_hit M-T: the same t, bit for bit, on %zu of %zu rays; "
+      "%.2f%% of rays left their packet\n",
+      same_t, frames[0].t.size(), 100.0 * packet_split_fraction(bvh, primary, width, height));
   print_agreement("pipediff M-T vs embree Intersect1:", frames[0], frames[2]);
   print_agreement("pipediff notes vs embree Intersect1:", frames[1], frames[2]);
   print_agreement("embree Intersect16 vs Intersect1:", frames[3], frames[2]);

@@ -31,6 +31,7 @@ add_executable(pipediff_unit_tests
   unit/cpu_ray_test.cpp
   unit/ray_intersect_test.cpp
   unit/bvh_test.cpp
+  unit/ray_packet_test.cpp
   # OpenGL (Mesa's llvmpipe here), against the CPU side
   unit/gl_pipelines_test.cpp
   unit/lighting_glsl_test.cpp

@@ -11,14 +11,14 @@
 
 #include <glm/common.hpp>
 
+#include "raytrace/slab_test.h"
+
 namespace pipediff {
 namespace {
 
 constexpr float infinity = std::numeric_limits<float>::infinity();
-// Traversal pushes at most one node per level, so a depth limit bounds the stack; a set still
-// unsplit at the limit becomes one large leaf.
-constexpr int depth_limit = 63;
-constexpr int stack_size = depth_limit + 1;
+constexpr int depth_limit = bvh_depth_limit;
+constexpr int stack_size = bvh_stack_size;
 
 struct Box {
   glm::vec3 lo{infinity}, hi{-infinity};
@@ -206,36 +206,6 @@ class Builder {
   std::vector<Box> bounds_;
   std::vector<glm::vec3> centroids_;
 };
-
-// A ray prepared for slab tests: 1 / d, with zero components nudged so that a ray parallel to
-// a slab gives +-huge, never 0 x inf = NaN.
-struct SlabRay {
-  glm::vec3 origin;
-  glm::vec3 inv_direction;
-  explicit SlabRay(const Ray& ray) : origin(ray.origin) {
-    for (int a = 0; a < 3; ++a) {
-      const float d = ray.direction[a];
-      inv_direction[a] = 1.0f / (std::abs(d) < 1e-30f ? std::copysign(1e-30f, d) : d);
-    }
-  }
-};
-
-// The distance at which the ray enters the node's box within (t_min, t_max), or infinity.
-// The exit distance is widened by 1 + 2 gamma(3) (pbrt-v4, "Robust Ray-Bounds Intersections")
-// so that rounding never loses a box as thin as the flat triangle it holds.
-inline float entry_distance(const BvhNode& node, const SlabRay& r, float t_min, float t_max) {
-  const float tx0 = (node.bounds_min.x - r.origin.x) * r.inv_direction.x;
-  const float tx1 = (node.bounds_max.x - r.origin.x) * r.inv_direction.x;
-  const float ty0 = (node.bounds_min.y - r.origin.y) * r.inv_direction.y;
-  const float ty1 = (node.bounds_max.y - r.origin.y) * r.inv_direction.y;
-  const float tz0 = (node.bounds_min.z - r.origin.z) * r.inv_direction.z;
-  const float tz1 = (node.bounds_max.z - r.origin.z) * r.inv_direction.z;
-  const float near = std::max(std::max(std::min(tx0, tx1), std::min(ty0, ty1)),
-                              std::max(std::min(tz0, tz1), t_min));
-  const float far =
-      std::min(std::min(std::max(tx0, tx1), std::max(ty0, ty1)), std::max(tz0, tz1)) * 1.0000004f;
-  return near <= far && near < t_max ? near : infinity;
-}
 
 template <IntersectMethod method>
 inline std::optional<Hit> intersect_leaf_triangle(const Bvh& bvh, std::uint32_t i, const Ray& ray,

@@ -27,6 +27,11 @@ struct BvhNode {
 };
 static_assert(sizeof(BvhNode) == 32, "two nodes to a 64-byte cache line");
 
+// Traversal pushes at most one node per level, so a depth limit bounds the stack; a set still
+// unsplit at the limit becomes one large leaf.
+inline constexpr int bvh_depth_limit = 63;
+inline constexpr int bvh_stack_size = bvh_depth_limit + 1;
+
 // What Möller-Trumbore reads, precomputed once per triangle (36 bytes).
 struct TriangleEdges {
   glm::vec3 p1, e1, e2;

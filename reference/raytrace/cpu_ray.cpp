@@ -17,6 +17,7 @@
 #include "error.h"
 #include "raster/projection.h"
 #include "raytrace/bvh.h"
+#include "raytrace/ray_packet.h"
 #include "scene_info.h"
 #include "shading/surface_shading.h"
 
@@ -189,15 +190,15 @@ Frame render_cpu_ray(const Scene& scene, const RenderRequest& request) {
 
   Frame frame(request.width, request.height, to_rgba8_truncate(scene.settings.background), 0.0f);
 
-  // One pixel: the nearest front-facing hit (back faces are passed through when culled), its
-  // corners lit as cpu-raster lights them, the point between them shaded.
-  auto trace_pixel = [&](int x, int y) {
-    const Ray ray = camera_ray(scene.camera, plane, x, y);
+  // One pixel, given its camera ray's nearest hit: the nearest front-facing hit (back faces are
+  // passed through when culled), its corners lit as cpu-raster lights them, the point between
+  // them shaded.
+  auto trace_pixel = [&](int x, int y, const Ray& ray, const std::optional<Hit>& first_hit) {
     float t_min = default_t_min;
     std::optional<Hit> hit;
     const TraceScene::Source* source = nullptr;
     for (int layer = 0; layer < 64; ++layer) {
-      hit = trace.bvh.closest_hit(ray, INFINITY, method, t_min);
+      hit = layer == 0 ? first_hit : trace.bvh.closest_hit(ray, INFINITY, method, t_min);
       if (!hit) return;
       source = &trace.sources[hit->triangle];
       if (rules.faces != Faces::cull_back) break;
@@ -234,6 +235,26 @@ Frame render_cpu_ray(const Scene& scene, const RenderRequest& request) {
     frame.primitive[i] = source->id;
   };
 
+  // Pixels [x0, x1) x [y0, y1), at most 4 x 4: their camera rays' first hits go through the BVH
+  // together as one packet (ray_packet.h: the hits closest_hit gives, found for less), for the
+  // notes' method one ray at a time.
+  auto trace_block = [&](int x0, int y0, int x1, int y1) {
+    RayPacket packet;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x)
+        packet.set(packet.count++, camera_ray(scene.camera, plane, x, y));
+    PacketHits hits;
+    if (method == IntersectMethod::moller_trumbore) {
+      hits = closest_hits(trace.bvh, packet, INFINITY, default_t_min);
+    } else {
+      for (int k = 0; k < packet.count; ++k)
+        hits[k] = trace.bvh.closest_hit(packet.ray(k), INFINITY, method, default_t_min);
+    }
+    int k = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x, ++k) trace_pixel(x, y, packet.ray(k), hits[k]);
+  };
+
   // Tiles of 16 x 16 pixels handed to the threads in turn: neighbouring rays share BVH nodes.
   constexpr int tile = 16;
   const int tiles_x = (request.width + tile - 1) / tile,
@@ -242,8 +263,9 @@ Frame render_cpu_ray(const Scene& scene, const RenderRequest& request) {
   auto work = [&] {
     for (int t; (t = next_tile++) < tiles_x * tiles_y;) {
       const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
-      for (int y = y0; y < std::min(y0 + tile, request.height); ++y)
-        for (int x = x0; x < std::min(x0 + tile, request.width); ++x) trace_pixel(x, y);
+      for (int by = y0; by < std::min(y0 + tile, request.height); by += 4)
+        for (int bx = x0; bx < std::min(x0 + tile, request.width); bx += 4)
+          trace_block(bx, by, std::min(bx + 4, request.width), std::min(by + 4, request.height));
     }
   };
   const int threads = std::clamp(int(std::thread::hardware_concurrency()), 1, 64);
