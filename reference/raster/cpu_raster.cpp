@@ -34,7 +34,7 @@ namespace {
 struct RasterVertex {
   glm::vec2 pixel{0.0f};
   Varyings v;
-  glm::vec2 window{0.0f};  // GL's window coordinates (y up), under `transform=matrix`
+  glm::vec2 window{0.0f};  // GL's window coordinates (y up)
 };
 
 RasterVertex lerp(const RasterVertex& a, const RasterVertex& b, float t) {
@@ -61,9 +61,13 @@ void write_pixel(const RasterContext& context, int x, int y, std::uint32_t primi
   const std::size_t i = frame.index(x, y);
   float depth = v.inverse_depth;
   if (context.request.rules.depth == DepthRule::window_z24) {
-    // A 24-bit depth buffer holds round(z (2^24 - 1)); ties then go to the first drawn.
-    constexpr double steps = 16777215.0;
-    depth = float(std::nearbyint(std::clamp(double(depth), 0.0, 1.0) * steps) / steps);
+    // A 24-bit depth buffer holds z (2^24 - 1) rounded; ties then go to the first drawn. As
+    // llvmpipe converts it (lp_bld_conv.c, lp_build_clamped_float_to_unsigned_norm: 24 bits are
+    // the float mantissa's plus one): the product in float, then rounded to nearest even. The
+    // float product is itself rounded (to 1/2 or 1/4 step at the depths of most scenes), which
+    // decides which of two nearly equal depths wins: the edge two triangles share in wireframe.
+    constexpr float steps = 16777215.0f;
+    depth = float(double(std::nearbyint(std::clamp(depth, 0.0f, 1.0f) * steps)) / double(steps));
   }
   if (!(depth > frame.depth[i])) return;
   frame.depth[i] = depth;
@@ -148,6 +152,8 @@ RasterVertex to_raster(const RasterContext& context, const ClipVertex& c) {
   if (context.request.rules.transform == Transform::matrix) return to_raster_by_matrix(context, c);
   RasterVertex r;
   r.pixel = project_to_pixel(c.camera, context.plane);
+  // GL's window coordinates of the notes' projection, for GL's lines (gl_lines.h).
+  r.window = {r.pixel.x + 0.5f, float(context.frame.height) - 0.5f - r.pixel.y};
   r.v = c.v;
   if (context.request.rules.interpolation == Interpolation::perspective) {
     r.v = scaled(r.v, 1.0f / (context.plane.focal_length - c.camera.z));
@@ -173,25 +179,39 @@ struct ScreenPrimitive {
 // Everything the vertex stage produced, in scene order: the order the depth test sees.
 using ScreenPrimitives = std::vector<ScreenPrimitive>;
 
-void emit_triangle(const RasterContext& context, const std::array<RasterVertex, 3>& corners,
-                   const Surface& surface, std::uint32_t primitive, ScreenPrimitives& out,
-                   bool llvmpipe_planes = false) {
-  for (const RasterVertex& c : corners) {
-    if (!std::isfinite(c.pixel.x) || !std::isfinite(c.pixel.y)) return;
-  }
-  // Counter-clockwise as the camera sees it is the front. Pixel y points down, so a front face
-  // has a negative signed area in pixel space.
+bool finite_pixel(const RasterVertex& c) {
+  return std::isfinite(c.pixel.x) && std::isfinite(c.pixel.y);
+}
+
+// Whether the `faces` rule drops the triangle: counter-clockwise as the camera sees it is the
+// front. Pixel y points down, so a front face has a negative signed area in pixel space.
+bool culled(const RasterContext& context, const std::array<RasterVertex, 3>& corners) {
   const glm::vec2 e1 = corners[1].pixel - corners[0].pixel,
                   e2 = corners[2].pixel - corners[0].pixel;
   const float pixel_area = e1.x * e2.y - e1.y * e2.x;
-  if (context.request.rules.faces == Faces::cull_back && !(pixel_area < 0.0f)) return;
+  return context.request.rules.faces == Faces::cull_back && !(pixel_area < 0.0f);
+}
+
+void emit_triangle(const RasterContext& context, const std::array<RasterVertex, 3>& corners,
+                   const Surface& surface, std::uint32_t primitive, ScreenPrimitives& out,
+                   bool llvmpipe_planes = false) {
+  if (!std::all_of(corners.begin(), corners.end(), finite_pixel) || culled(context, corners)) {
+    return;
+  }
   out.push_back({ScreenPrimitive::Kind::triangle, corners, surface, primitive, llvmpipe_planes});
 }
 
-// The varyings of one triangle as llvmpipe interpolates them (llvmpipe_planes.h): a plane per
-// float component, from the corners in llvmpipe's order. The values at a pixel still carry the
-// perspective 1/w (as one_over_w, the w plane's value), divided out by write_pixel as llvmpipe
-// does: times 1 / w.
+void emit_line(const RasterVertex& a, const RasterVertex& b, const Surface& surface,
+               std::uint32_t primitive, ScreenPrimitives& out) {
+  if (finite_pixel(a) && finite_pixel(b)) {
+    out.push_back({ScreenPrimitive::Kind::line, {a, b, RasterVertex{}}, surface, primitive});
+  }
+}
+
+// The varyings of one triangle or line as llvmpipe interpolates them (llvmpipe_planes.h,
+// gl_lines.h): a plane per float component, from the corners in llvmpipe's order. The values at a
+// pixel still carry the perspective 1/w (as one_over_w, the w plane's value), divided out by
+// write_pixel as llvmpipe does: times 1 / w.
 class LlvmpipeVaryings {
  public:
   LlvmpipeVaryings(const std::array<RasterVertex, 3>& corners, int height) : height_(height) {
@@ -202,6 +222,13 @@ class LlvmpipeVaryings {
     for_each_component(
         [&](float a0, float a1, float a2) { planes_[k++] = setup.plane(a0, a1, a2); }, v0->v, v1->v,
         v2->v);
+  }
+
+  // A line's, from its ends as drawn.
+  LlvmpipeVaryings(const GlLine& line, const RasterVertex& v1, const RasterVertex& v2, int height)
+      : height_(height) {
+    int k = 0;
+    for_each_component([&](float a1, float a2) { planes_[k++] = line.plane(a1, a2); }, v1.v, v2.v);
   }
 
   // At pixel (x, y) of pipediff's pixel space (rows from the top); llvmpipe counts rows of a
@@ -227,10 +254,18 @@ void draw_primitive(const RasterContext& context, const ScreenPrimitive& p, int 
     if (y >= row_begin && y < row_end) write_pixel(context, x, y, p.id, p.surface, r.v);
   };
   const auto& c = p.corners;
-  // notes 3.2's DDA, or GL's diamond-exit lines.
+  // notes 3.2's DDA, or GL's lines as llvmpipe draws them (gl_lines.h), in GL's window
+  // coordinates, attributes by llvmpipe's planes.
   auto stroke = [&](const RasterVertex& a, const RasterVertex& b) {
     if (context.request.rules.lines == Lines::gl) {
-      draw_gl_line(a, b, width, height, plot);
+      const GlLine line(a.window, b.window);
+      const LlvmpipeVaryings varyings(line, a, b, height);
+      line.for_each_pixel(width, height, [&](int x, int gl_y) {
+        const int y = height - 1 - gl_y;
+        if (y >= row_begin && y < row_end) {
+          write_pixel(context, x, y, p.id, p.surface, varyings.at(x, y));
+        }
+      });
     } else {
       draw_line(a, b, width, height, plot);
     }
@@ -244,7 +279,9 @@ void draw_primitive(const RasterContext& context, const ScreenPrimitive& p, int 
     case ScreenPrimitive::Kind::line: stroke(c[0], c[1]); return;
     case ScreenPrimitive::Kind::triangle:
       if (context.request.wireframe) {
-        for (int k = 0; k < 3; ++k) stroke(c[k], c[(k + 1) % 3]);
+        // As the draw module's unfilled stage (draw_pipe_unfilled.c, lines) sends a triangle's
+        // edges on: v2 to v0, v0 to v1, v1 to v2.
+        for (int k = 0; k < 3; ++k) stroke(c[(k + 2) % 3], c[k]);
       } else if (context.request.rules.coverage == Coverage::pixel_centre && p.llvmpipe_planes) {
         const LlvmpipeVaryings varyings(c, height);
         auto covered = [&](int x, int y) {
@@ -281,12 +318,11 @@ void process_triangle(const RasterContext& context, const Mesh& mesh, const Worl
   if (any_behind && rules.near_plane == NearPlane::cull) return;  // notes 3.5
   const Surface& surface = shaded.surface;
 
-  if (rules.transform == Transform::matrix && !context.request.wireframe) {
+  if (rules.transform == Transform::matrix) {
     // As llvmpipe: a triangle with a corner outside the clip volume goes through the draw
     // module's clipper (llvmpipe_clipper.h), its fan drawn with llvmpipe's planes, one
     // primitive for the whole fan. GL's near plane is one of the clipper's; under near=cull
     // (the notes' rule) it is left out, so that only triangles behind the camera are dropped.
-    // (Wireframes keep the whole triangle's edges: llvmpipe's clipper hides the edges it makes.)
     unsigned clipmask = 0;
     for (const ClipVertex& c : corners) clipmask |= llvmpipe_clipmask(c.clip);
     if (rules.near_plane != NearPlane::clip) clipmask &= ~llvmpipe_near_plane_bit;
@@ -297,12 +333,31 @@ void process_triangle(const RasterContext& context, const Mesh& mesh, const Worl
                     surface, primitive, out, true);
       return;
     }
-    const std::vector<ClipVertex> polygon = llvmpipe_clip_triangle(
-        corners, clipmask, [](const ClipVertex& from, const ClipVertex& to, float t) {
-          ClipVertex made = lerp(from, to, t);  // from + t (to - from), as interp's LINTERP
-          made.made_by_clipper = true;
-          return made;
-        });
+    auto interp = [](const ClipVertex& from, const ClipVertex& to, float t) {
+      ClipVertex made = lerp(from, to, t);  // from + t (to - from), as interp's LINTERP
+      made.made_by_clipper = true;
+      return made;
+    };
+    if (context.request.wireframe) {
+      // glPolygonMode(GL_LINE): the draw module culls the whole triangle first, then clips it;
+      // its unfilled stage (draw_pipe_unfilled.c) draws the polygon's flagged edges in order,
+      // each as a line, so that the parts of the triangle's edges inside are drawn and the
+      // edges along the clip planes are not.
+      const std::array<RasterVertex, 3> whole = {to_raster(context, corners[0]),
+                                                 to_raster(context, corners[1]),
+                                                 to_raster(context, corners[2])};
+      if (culled(context, whole)) return;
+      const auto polygon = llvmpipe_clip_triangle_with_edges(corners, clipmask, interp);
+      std::vector<RasterVertex> raster;
+      for (const auto& corner : polygon) raster.push_back(to_raster(context, corner.v));
+      for (std::size_t k = 0; k < polygon.size(); ++k) {
+        if (polygon[k].draws_edge()) {
+          emit_line(raster[k], raster[(k + 1) % raster.size()], surface, primitive, out);
+        }
+      }
+      return;
+    }
+    const std::vector<ClipVertex> polygon = llvmpipe_clip_triangle(corners, clipmask, interp);
     std::vector<RasterVertex> raster;
     for (const ClipVertex& c : polygon) raster.push_back(to_raster(context, c));
     for (std::size_t k = 0; k + 2 < raster.size(); ++k) {

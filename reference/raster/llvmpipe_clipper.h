@@ -24,6 +24,9 @@
 //    (LINTERP), `out` the end it starts from; then the new vertex's window position is
 //    pos * (1 / w) * scale + translate in C, unfused (draw_llvm.c's viewport for the original
 //    vertices fuses it: the caller tells them apart).
+//  - Edge flags (for glPolygonMode(GL_LINE), drawn after the clipper by draw_pipe_unfilled.c):
+//    see ClippedCorner. emit_poly's fan sets the header flags so that the unfilled stage draws the
+//    polygon's flagged edges in order, each from corner k to corner k + 1.
 //  - emit_poly: the polygon is drawn as a fan around its first vertex; with GL's last provoking
 //    vertex the triangles are (v[i-1], v[i], v[0]), i = 2 .. n-1, v[0] provoking (its flat
 //    attributes copied from the original provoking vertex).
@@ -59,23 +62,38 @@ inline float llvmpipe_clip_distance(glm::vec4 q, int plane) {
   return q.x * p[0] + q.y * p[1] + q.z * p[2] + q.w * p[3];
 }
 
+// A corner of the clipped polygon with its two edge flags (do_clip_tri's inEdges, and the
+// vertex's edgeflag), which say whether draw_pipe_unfilled.c draws the edge from this corner to the
+// next: only where both are set. A corner made where the polygon leaves a frustum plane has its
+// vertex flag cleared, so that the edge along the plane is not drawn; one made where it comes back
+// in copies the flag of the corner outside; every other flag follows the edge it lies on.
+template <class V>
+struct ClippedCorner {
+  V v;
+  bool edge = true;
+  bool vertex_edgeflag = true;
+  bool draws_edge() const { return edge && vertex_edgeflag; }
+};
+
 // do_clip_tri on the triangle (v0, v1, v2) against the planes in `clipmask`: the polygon left,
-// empty when nothing is. V has a glm::vec4 `clip`; interp(out, in, t) makes the vertex at
-// out + t (in - out), every attribute.
+// with its edge flags, empty when nothing is. V has a glm::vec4 `clip`; interp(out, in, t) makes
+// the vertex at out + t (in - out), every attribute.
 template <class V, class Interp>
-std::vector<V> llvmpipe_clip_triangle(const std::array<V, 3>& triangle, unsigned clipmask,
-                                      Interp&& interp) {
-  std::vector<V> in(triangle.begin(), triangle.end()), out;
+std::vector<ClippedCorner<V>> llvmpipe_clip_triangle_with_edges(const std::array<V, 3>& triangle,
+                                                                unsigned clipmask,
+                                                                Interp&& interp) {
+  std::vector<ClippedCorner<V>> in, out;
+  for (const V& v : triangle) in.push_back({v});
   for (int plane = 0; plane < 6 && in.size() >= 3; ++plane) {
     if (!(clipmask & (1u << plane))) continue;
     out.clear();
     const std::size_t n = in.size();
-    float dp_prev = llvmpipe_clip_distance(in[0].clip, plane);
+    float dp_prev = llvmpipe_clip_distance(in[0].v.clip, plane);
     if (!std::isfinite(dp_prev)) return {};
     for (std::size_t i = 1; i <= n; ++i) {
-      const V& prev = in[i - 1];
-      const V& vert = in[i % n];  // the first again at the end: no rotation of the polygon
-      const float dp = llvmpipe_clip_distance(vert.clip, plane);
+      const ClippedCorner<V>& prev = in[i - 1];
+      const ClippedCorner<V>& vert = in[i % n];  // the first again at the end: no rotation
+      const float dp = llvmpipe_clip_distance(vert.v.clip, plane);
       if (!std::isfinite(dp)) return {};
       bool different_sign;
       if (dp_prev >= 0.0f) {
@@ -86,12 +104,14 @@ std::vector<V> llvmpipe_clip_triangle(const std::array<V, 3>& triangle, unsigned
       }
       if (different_sign) {
         const float denom = dp - dp_prev;
-        if (dp < 0.0f) {  // going out
-          out.push_back(-dp < dp_prev ? interp(vert, prev, dp / denom)
-                                      : interp(prev, vert, -dp_prev / denom));
+        if (dp < 0.0f) {  // going out: no edge along the frustum plane
+          out.push_back({-dp < dp_prev ? interp(vert.v, prev.v, dp / denom)
+                                       : interp(prev.v, vert.v, -dp_prev / denom),
+                         prev.edge, false});
         } else {  // coming back in
-          out.push_back(-dp_prev < dp ? interp(prev, vert, -dp_prev / denom)
-                                      : interp(vert, prev, dp / denom));
+          out.push_back({-dp_prev < dp ? interp(prev.v, vert.v, -dp_prev / denom)
+                                       : interp(vert.v, prev.v, dp / denom),
+                         prev.edge, prev.vertex_edgeflag});
         }
       }
       dp_prev = dp;
@@ -100,6 +120,17 @@ std::vector<V> llvmpipe_clip_triangle(const std::array<V, 3>& triangle, unsigned
   }
   if (in.size() < 3) return {};
   return in;
+}
+
+// The polygon alone, for filled triangles.
+template <class V, class Interp>
+std::vector<V> llvmpipe_clip_triangle(const std::array<V, 3>& triangle, unsigned clipmask,
+                                      Interp&& interp) {
+  std::vector<V> polygon;
+  for (const auto& corner : llvmpipe_clip_triangle_with_edges(triangle, clipmask, interp)) {
+    polygon.push_back(corner.v);
+  }
+  return polygon;
 }
 
 // emit_poly's fan with GL's last provoking vertex: triangle k (k = 0 .. n-3) of an n-gon.

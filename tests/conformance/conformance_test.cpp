@@ -62,19 +62,20 @@ const ConformanceCase cases[] = {
     {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-shader", Shading::phong},
     {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-fixed", Shading::flat},
     {PIPEDIFF_MODELS_DIR "/bunny-58k.obj", "gl-fixed", Shading::gouraud},
-    // Wireframe: the figures are reported and aimed at; these bounds are today's.
-    {"cornell", "gl-shader", Shading::flat, 120, 0.001, 180,
-     "lines: a few pixels drawn on one side only, more won by another edge (not yet explained)", 16,
-     true},
-    {"cornell", "gl-fixed", Shading::flat, 120, 0.001, 180,
-     "lines: a few pixels drawn on one side only, more won by another edge (not yet explained)", 16,
-     true},
-    {"sphere", "gl-shader", Shading::flat, 120, 0.002, 500,
-     "lines: a few pixels drawn on one side only, more won by another edge (not yet explained)", 40,
-     true},
-    {"sphere", "gl-fixed", Shading::flat, 120, 0.002, 500,
-     "lines: a few pixels drawn on one side only, more won by another edge (not yet explained)", 40,
-     true},
+    // Wireframe (glPolygonMode(GL_LINE)): the draw module's clipper and unfilled stage, then
+    // llvmpipe's lines (gl_lines.h). The cornell box matches to the pixel.
+    {"cornell", "gl-shader", Shading::flat, 1, 0.001, 0, nullptr, 0, true},
+    {"cornell", "gl-fixed", Shading::flat, 1, 0.001, 0, nullptr, 0, true},
+    {"sphere", "gl-shader", Shading::flat, 16, 0.001, 0,
+     "lines: 1 pixel drawn by cpu-raster only, one row off: its line's end snaps to exactly half "
+     "a 1/256 step (53975.5), which llvmpipe must see just below (not yet explained; an ulp of "
+     "the vertex's window y would do it)",
+     1, true},
+    {"sphere", "gl-fixed", Shading::flat, 16, 0.001, 0,
+     "lines: 1 pixel drawn by cpu-raster only, one row off: its line's end snaps to exactly half "
+     "a 1/256 step (53975.5), which llvmpipe must see just below (not yet explained; an ulp of "
+     "the vertex's window y would do it)",
+     1, true},
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 // notes 3.2: lines by two interpolations in s = max(2, |dx|, |dy|) steps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <utility>
 
@@ -77,11 +78,15 @@ TEST(Line, ClippedStepsMatchWalkingEveryStep) {
 
 namespace {
 
+// The pixels (pipediff's pixel space, y down, in a 100 x 100 image) of GL's line from a to b,
+// sorted.
 std::vector<std::pair<int, int>> gl_plotted(glm::vec2 a, glm::vec2 b) {
+  auto window = [](glm::vec2 p) { return glm::vec2(p.x + 0.5f, 100.0f - 0.5f - p.y); };
   std::vector<std::pair<int, int>> pixels;
-  draw_gl_line(Point{a}, Point{b}, 100, 100, [&](int x, int y, const Point&) {
-    pixels.push_back({x, y});
+  GlLine(window(a), window(b)).for_each_pixel(100, 100, [&](int x, int gl_y) {
+    pixels.push_back({x, 99 - gl_y});
   });
+  std::sort(pixels.begin(), pixels.end());
   return pixels;
 }
 
@@ -97,7 +102,8 @@ TEST(GlLine, TheDiamondExitRuleLeavesOutTheLastPixel) {
   const std::vector<std::pair<int, int>> diagonal = {{0, 0}, {1, 1}, {2, 2}, {3, 3}};
   EXPECT_EQ(gl_plotted({0, 0}, {4, 4}), diagonal);
   // y-major, drawn upwards: one pixel a row from row 6 down to row 3, column nearest the line.
-  const std::vector<std::pair<int, int>> steep = {{2, 6}, {2, 5}, {3, 4}, {3, 3}};
+  // Row 4 crosses the line at x = 2.5, half way: the parallelogram's left edge owns the tie.
+  const std::vector<std::pair<int, int>> steep = {{2, 4}, {2, 5}, {2, 6}, {3, 3}};
   EXPECT_EQ(gl_plotted({2, 6}, {3, 2}), steep);
   EXPECT_TRUE(gl_plotted({7, 7}, {7, 7}).empty());  // no length, no diamond left
 }
