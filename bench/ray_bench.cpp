@@ -29,6 +29,7 @@
 #include "error.h"
 #include "raytrace/bvh.h"
 #include "raytrace/ray_packet.h"
+#include "raytrace/world_triangles.h"
 #include "scene_file.h"
 
 using namespace pipediff;
@@ -46,22 +47,6 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-// Every instance's triangles in world space: model_to_world applied to each corner.
-std::vector<TriangleVertices> world_triangles(const Scene& scene) {
-  std::vector<TriangleVertices> out;
-  for (const Instance& instance : scene.instances) {
-    const Mesh& mesh = scene.meshes[std::size_t(instance.mesh)];
-    for (const Triangle& t : mesh.triangles) {
-      TriangleVertices p;
-      for (int k = 0; k < 3; ++k)
-        p[k] = glm::vec3(instance.model_to_world *
-                         glm::vec4(mesh.positions[std::size_t(t.corners[k].position)], 1.0f));
-      out.push_back(p);
-    }
-  }
-  return out;
 }
 
 // Each triangle into four at its edges' midpoints, as scripts/bunny_to_obj.js makes

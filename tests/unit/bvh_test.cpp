@@ -8,25 +8,13 @@
 #include <random>
 #include <vector>
 
+#include "ray_test_support.h"
 #include "raytrace/bvh.h"
 
 using namespace pipediff;
+using pipediff::test::random_soup;
 
 namespace {
-
-std::vector<TriangleVertices> random_soup(int count, std::mt19937& rng) {
-  std::uniform_real_distribution<float> centre(-10.0f, 10.0f), offset(-1.0f, 1.0f);
-  std::uniform_real_distribution<float> size(0.05f, 2.0f);
-  std::vector<TriangleVertices> triangles;
-  for (int i = 0; i < count; ++i) {
-    const glm::vec3 c{centre(rng), centre(rng), centre(rng)};
-    const float s = size(rng);
-    TriangleVertices t;
-    for (glm::vec3& p : t) p = c + s * glm::vec3{offset(rng), offset(rng), offset(rng)};
-    triangles.push_back(t);
-  }
-  return triangles;
-}
 
 // Rays from around the scene towards points inside it; a third have a finite t_max.
 struct TestRay {
@@ -141,13 +129,7 @@ TEST(Bvh, TheTwoThreadBuildMatchesBruteForceAndTheOneThreadTree) {
 
 TEST(Bvh, MatchesBruteForceOnAFlatAxisAlignedGrid) {
   // 32 x 32 squares in z = 0, two triangles each: every box is flat in z.
-  std::vector<TriangleVertices> triangles;
-  for (int y = 0; y < 32; ++y)
-    for (int x = 0; x < 32; ++x) {
-      const glm::vec3 a(x, y, 0), b(x + 1, y, 0), c(x + 1, y + 1, 0), d(x, y + 1, 0);
-      triangles.push_back({a, b, c});
-      triangles.push_back({a, c, d});
-    }
+  const std::vector<TriangleVertices> triangles = test::flat_grid(32);
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> xy(0.01f, 31.99f), tilt(-0.5f, 0.5f);
   std::vector<TestRay> rays;

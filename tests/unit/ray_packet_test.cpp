@@ -10,26 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "ray_test_support.h"
 #include "raytrace/ray_packet.h"
+#include "raytrace/world_triangles.h"
 #include "scene_file.h"
 
 using namespace pipediff;
+using pipediff::test::random_soup;
 
 namespace {
-
-std::vector<TriangleVertices> random_soup(int count, std::mt19937& rng) {
-  std::uniform_real_distribution<float> centre(-10.0f, 10.0f), offset(-1.0f, 1.0f);
-  std::uniform_real_distribution<float> size(0.05f, 2.0f);
-  std::vector<TriangleVertices> triangles;
-  for (int i = 0; i < count; ++i) {
-    const glm::vec3 c{centre(rng), centre(rng), centre(rng)};
-    const float s = size(rng);
-    TriangleVertices t;
-    for (glm::vec3& p : t) p = c + s * glm::vec3{offset(rng), offset(rng), offset(rng)};
-    triangles.push_back(t);
-  }
-  return triangles;
-}
 
 // Packs the rays 16 at a time (the last packet partly filled) and checks every lane; returns
 // how many hit.
@@ -104,17 +93,7 @@ TEST(RayPacket, CameraBlocksOnTheBunnyMatchSingleRaysAndMostlyStayTogether) {
   const std::string bunny = PIPEDIFF_MODELS_DIR "/bunny-58k.obj";
   ASSERT_TRUE(std::filesystem::exists(bunny)) << bunny << " is missing: run scripts/setup.sh";
   const Scene scene = load_scene(bunny);
-  std::vector<TriangleVertices> triangles;
-  for (const Instance& instance : scene.instances) {
-    const Mesh& mesh = scene.meshes[std::size_t(instance.mesh)];
-    for (const Triangle& t : mesh.triangles) {
-      TriangleVertices p;
-      for (int k = 0; k < 3; ++k)
-        p[k] = glm::vec3(instance.model_to_world *
-                         glm::vec4(mesh.positions[std::size_t(t.corners[k].position)], 1.0f));
-      triangles.push_back(p);
-    }
-  }
+  const std::vector<TriangleVertices> triangles = world_triangles(scene);
   const Bvh bvh = build_bvh(triangles);
   // The scene's own camera: rays from points on the image plane (as cpu-ray casts them).
   const Camera& c = scene.camera;
@@ -139,13 +118,7 @@ TEST(RayPacket, CameraBlocksOnTheBunnyMatchSingleRaysAndMostlyStayTogether) {
 TEST(RayPacket, RaysAcrossTheSharedEdgesOfAFlatGridMatchSingleRays) {
   // 16 x 16 unit squares in z = 0, two triangles each; the rays aim at vertices and edge
   // midpoints, where two or more triangles give the same t and the first one met must win.
-  std::vector<TriangleVertices> triangles;
-  for (int y = 0; y < 16; ++y)
-    for (int x = 0; x < 16; ++x) {
-      const glm::vec3 a(x, y, 0), b(x + 1, y, 0), c(x + 1, y + 1, 0), d(x, y + 1, 0);
-      triangles.push_back({a, b, c});
-      triangles.push_back({a, c, d});
-    }
+  const std::vector<TriangleVertices> triangles = test::flat_grid(16);
   const Bvh bvh = build_bvh(triangles);
   std::vector<Ray> rays;
   for (const glm::vec3& eye : {glm::vec3(8, 8, 10), glm::vec3(3.5f, 12, 4), glm::vec3(8, 8, 0.5f)})
