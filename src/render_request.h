@@ -16,7 +16,7 @@ struct RenderRequest {
   bool wireframe = false;
   PipelineRules rules;
   std::string context = "egl";  // GL pipelines: egl or osmesa
-  bool verbose = false;          // pipelines may report what they built and how long it took
+  bool verbose = false;         // pipelines may report what they built and how long it took
   // cpu-ray only: hard shadows from point lights, or soft ones from lights grown to spheres of
   // light_radius (0: 2% of the scene's size) sampled shadow_samples times (seeded: the same
   // picture every run).

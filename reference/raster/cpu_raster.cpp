@@ -101,8 +101,7 @@ ClipVertex clip_vertex(const RasterContext& context, glm::vec3 world) {
 }
 
 ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t) {
-  RasterVertex ra{glm::vec2(0.0f), a.v}, rb{glm::vec2(0.0f), b.v};
-  return {pipediff::lerp(a.camera, b.camera, t), a.clip + t * (b.clip - a.clip), lerp(ra, rb, t).v};
+  return {pipediff::lerp(a.camera, b.camera, t), a.clip + t * (b.clip - a.clip), lerp(a.v, b.v, t)};
 }
 
 // The `clip` near-plane rule: the part of the polygon at distance >= `near` (Sutherland and

@@ -56,8 +56,9 @@ const char* shading_name(Shading shading) {
 
 void add_render_options(CLI::App& command, RenderOptions& options, bool with_pipeline) {
   command
-      .add_option("--scene", options.scene,
-                  "built-in name (cornell, cornell-textured, sphere, bunnies), scene .json or model .obj")
+      .add_option(
+          "--scene", options.scene,
+          "built-in name (cornell, cornell-textured, sphere, bunnies), scene .json or model .obj")
       ->required();
   if (with_pipeline) {
     command
