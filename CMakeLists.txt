@@ -19,35 +19,54 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # Debian builds the stb implementations into libstb
 
-# core: scene model and loaders, camera, images, pipeline rules. No GL, no renderer.
-add_library(pipediff_core STATIC
-  src/camera.cpp
-  src/clip_space.cpp
-  src/colour.cpp
-  src/colour_map.cpp
-  src/depth_range.cpp
-  src/compare.cpp
-  src/diff_pictures.cpp
-  src/image.cpp
-  src/mtl_loader.cpp
-  src/normals.cpp
-  src/obj_loader.cpp
-  src/output_file.cpp
-  src/pipeline_rules.cpp
-  src/ppm.cpp
-  src/report.cpp
-  src/scene_file.cpp
-  src/scene_info.cpp
-  src/text.cpp
-  src/triangulate.cpp
-  src/warnings.cpp
+# core: src/ by concept, a library each, the arrows between them in their links. No GL, no
+# renderer: nothing here includes reference/ or gl/ (tests/layout checks it).
+#   base: errors, warnings, writing files whole
+add_library(pipediff_base STATIC
+  src/base/output_file.cpp
+  src/base/warnings.cpp
 )
-target_include_directories(pipediff_core PUBLIC src)
-target_link_libraries(pipediff_core PRIVATE PkgConfig::STB)
-target_link_libraries(pipediff_core PUBLIC glm::glm nlohmann_json::nlohmann_json)
-target_compile_definitions(pipediff_core PUBLIC
-  GLM_FORCE_CTOR_INIT
+target_include_directories(pipediff_base PUBLIC src)
+target_compile_definitions(pipediff_base PUBLIC GLM_FORCE_CTOR_INIT)
+#   image: RGBA8 images, PNG and PPM, colours, colour maps, text
+add_library(pipediff_image STATIC
+  src/image/colour.cpp
+  src/image/colour_map.cpp
+  src/image/image.cpp
+  src/image/ppm.cpp
+  src/image/text.cpp
+)
+target_link_libraries(pipediff_image PUBLIC pipediff_base glm::glm PRIVATE PkgConfig::STB)
+#   scene: the scene model, OBJ/MTL and scene files, triangulation, normals, the camera
+add_library(pipediff_scene STATIC
+  src/scene/camera.cpp
+  src/scene/mtl_loader.cpp
+  src/scene/normals.cpp
+  src/scene/obj_loader.cpp
+  src/scene/scene_file.cpp
+  src/scene/scene_info.cpp
+  src/scene/triangulate.cpp
+)
+target_link_libraries(pipediff_scene PUBLIC pipediff_image PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(pipediff_scene PRIVATE
   PIPEDIFF_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+#   pipeline: the rules, the request, the frame, clip space and depth range, the renderer interface
+add_library(pipediff_pipeline STATIC
+  src/pipeline/clip_space.cpp
+  src/pipeline/depth_range.cpp
+  src/pipeline/rules.cpp
+)
+target_link_libraries(pipediff_pipeline PUBLIC pipediff_scene)
+#   compare: metrics, causes, the pictures of a difference, reports
+add_library(pipediff_compare STATIC
+  src/compare/compare.cpp
+  src/compare/diff_pictures.cpp
+  src/compare/report.cpp
+)
+target_link_libraries(pipediff_compare PUBLIC pipediff_pipeline nlohmann_json::nlohmann_json)
+add_library(pipediff_core INTERFACE)
+target_link_libraries(pipediff_core INTERFACE
+  pipediff_base pipediff_image pipediff_scene pipediff_pipeline pipediff_compare)
 
 # reference: the CPU pipelines of the notes. Links core only; never sees GL.
 add_library(pipediff_reference STATIC
@@ -63,7 +82,7 @@ add_library(pipediff_reference STATIC
   reference/shading/texture_sampling.cpp
 )
 target_include_directories(pipediff_reference PUBLIC reference)
-target_link_libraries(pipediff_reference PUBLIC pipediff_core Threads::Threads)
+target_link_libraries(pipediff_reference PUBLIC pipediff_pipeline Threads::Threads)
 
 # gl: the OpenGL pipelines. Links core only; never sees reference. GL entry points come from
 # each context's getProcAddress, so neither libGL nor libOSMesa is linked (libOSMesa is opened
@@ -100,7 +119,12 @@ add_library(pipediff_gl STATIC
 target_include_directories(pipediff_gl PUBLIC gl)
 # Prototypes for decltype in gl_functions.h, whichever header includes GL/gl.h first.
 target_compile_definitions(pipediff_gl PUBLIC GL_GLEXT_PROTOTYPES)
-target_link_libraries(pipediff_gl PUBLIC pipediff_core PRIVATE PkgConfig::EGL ${CMAKE_DL_LIBS})
+target_link_libraries(pipediff_gl PUBLIC pipediff_pipeline PRIVATE PkgConfig::EGL ${CMAKE_DL_LIBS})
+
+# registry: the pipelines by name, with what each can do; the one place that sees both the CPU
+# and the GL pipelines. The CLI, the tests, the window and the benchmarks create renderers here.
+add_library(pipediff_registry STATIC src/registry/registry.cpp)
+target_link_libraries(pipediff_registry PUBLIC pipediff_pipeline PRIVATE pipediff_reference pipediff_gl)
 
 # The command-line tool.
 add_executable(pipediff
@@ -110,11 +134,10 @@ add_executable(pipediff
   src/app/explain_command.cpp
   src/app/info_command.cpp
   src/app/policy_options.cpp
-  src/app/pipelines.cpp
   src/app/render_command.cpp
   src/app/render_options.cpp
 )
-target_link_libraries(pipediff PRIVATE pipediff_reference pipediff_gl CLI11::CLI11)
+target_link_libraries(pipediff PRIVATE pipediff_registry pipediff_compare CLI11::CLI11)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -2,7 +2,7 @@
 find_package(benchmark REQUIRED)
 
 add_executable(pipediff_bench compare_bench.cpp)
-target_link_libraries(pipediff_bench PRIVATE pipediff_core benchmark::benchmark)
+target_link_libraries(pipediff_bench PRIVATE pipediff_compare benchmark::benchmark)
 
 # Primary-ray throughput of the cpu-ray BVH beside Embree 3 (Debian's libembree-dev) on the same
 # rays: Embree is the benchmark's reference point only, so nothing else links it.

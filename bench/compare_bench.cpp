@@ -6,8 +6,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "compare.h"
-#include "image.h"
+#include "compare/compare.h"
+#include "image/image.h"
 
 namespace pipediff {
 namespace {

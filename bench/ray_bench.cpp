@@ -26,11 +26,11 @@
 #include <embree3/rtcore.h>
 #include <glm/geometric.hpp>
 
-#include "error.h"
+#include "base/error.h"
 #include "raytrace/bvh.h"
 #include "raytrace/ray_packet.h"
 #include "raytrace/world_triangles.h"
-#include "scene_file.h"
+#include "scene/scene_file.h"
 
 using namespace pipediff;
 

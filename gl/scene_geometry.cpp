@@ -6,9 +6,9 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "camera.h"
-#include "depth_range.h"
-#include "normals.h"
+#include "pipeline/depth_range.h"
+#include "scene/camera.h"
+#include "scene/normals.h"
 
 namespace pipediff {
 

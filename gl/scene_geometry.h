@@ -9,9 +9,9 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "clip_space.h"
-#include "pipeline_rules.h"
-#include "scene.h"
+#include "pipeline/clip_space.h"
+#include "pipeline/rules.h"
+#include "scene/scene.h"
 
 namespace pipediff {
 

@@ -4,9 +4,9 @@
 
 #include <map>
 
-#include "pipeline_rules.h"
+#include "pipeline/rules.h"
 #include "platform/gl_functions.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 namespace pipediff {
 

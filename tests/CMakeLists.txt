@@ -1,54 +1,73 @@
-# Unit tests (GoogleTest, one binary, each test registered with ctest) and command-line tests.
+# Unit tests (GoogleTest), one binary per layer of the tree so that each links only what its
+# layer may see, every test registered with ctest; conformance cases; command-line tests.
 find_package(GTest REQUIRED)
 find_package(tinyobjloader REQUIRED)  # an independent OBJ reader to check ours against
 include(GoogleTest)
 
-add_executable(pipediff_unit_tests
-  # core
-  unit/camera_test.cpp
-  unit/clip_space_test.cpp
-  unit/colour_test.cpp
-  unit/compare_test.cpp
-  unit/diff_pictures_test.cpp
-  unit/normals_test.cpp
-  unit/pipeline_rules_test.cpp
-  unit/scene_file_test.cpp
-  # loaders (images, PPM, OBJ, MTL)
-  unit/image_test.cpp
-  unit/obj_loader_test.cpp
-  unit/obj_against_tinyobj_test.cpp
-  unit/triangulate_test.cpp
-  # reference
-  unit/interpolation_test.cpp
-  unit/line_test.cpp
-  unit/projection_test.cpp
-  unit/rakes_test.cpp
-  unit/pixel_centres_test.cpp
-  unit/llvmpipe_clipper_test.cpp
-  unit/lighting_test.cpp
-  unit/texture_sampling_test.cpp
-  unit/cpu_raster_test.cpp
-  unit/cpu_ray_test.cpp
-  unit/ray_intersect_test.cpp
-  unit/bvh_test.cpp
-  unit/ray_packet_test.cpp
-  # OpenGL (Mesa's llvmpipe here), against the CPU side
-  unit/gl_pipelines_test.cpp
-  unit/lighting_glsl_test.cpp
-  # conformance: cpu-raster (gl rules) against llvmpipe
-  conformance/conformance_test.cpp
-  unit/golden_test.cpp
-)
-target_link_libraries(pipediff_unit_tests PRIVATE pipediff_reference pipediff_gl GTest::gtest GTest::gtest_main
-  tinyobjloader::tinyobjloader)
-target_compile_definitions(pipediff_unit_tests PRIVATE
-  PIPEDIFF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  PIPEDIFF_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images"
-  PIPEDIFF_MODELS_DIR="${PROJECT_SOURCE_DIR}/third_party/models")
-gtest_discover_tests(pipediff_unit_tests DISCOVERY_TIMEOUT 60)
+function(pipediff_test_binary name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE unit)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    PIPEDIFF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    PIPEDIFF_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images"
+    PIPEDIFF_MODELS_DIR="${PROJECT_SOURCE_DIR}/third_party/models")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# src/: images, scenes and loaders, rules and clip space, the comparer. No renderer.
+pipediff_test_binary(pipediff_core_tests
+  SOURCES
+    unit/image/colour_test.cpp
+    unit/image/image_test.cpp
+    unit/scene/camera_test.cpp
+    unit/scene/normals_test.cpp
+    unit/scene/obj_against_tinyobj_test.cpp
+    unit/scene/obj_loader_test.cpp
+    unit/scene/scene_file_test.cpp
+    unit/scene/triangulate_test.cpp
+    unit/pipeline/clip_space_test.cpp
+    unit/pipeline/rules_test.cpp
+    unit/compare/compare_test.cpp
+    unit/compare/diff_pictures_test.cpp
+  LIBRARIES pipediff_core tinyobjloader::tinyobjloader)
+
+# reference/: the CPU pipelines, without GL.
+pipediff_test_binary(pipediff_reference_tests
+  SOURCES
+    unit/reference/raster/interpolation_test.cpp
+    unit/reference/raster/line_test.cpp
+    unit/reference/raster/projection_test.cpp
+    unit/reference/raster/rakes_test.cpp
+    unit/reference/raster/pixel_centres_test.cpp
+    unit/reference/raster/llvmpipe_clipper_test.cpp
+    unit/reference/raster/cpu_raster_test.cpp
+    unit/reference/raster/golden_test.cpp
+    unit/reference/shading/lighting_test.cpp
+    unit/reference/shading/texture_sampling_test.cpp
+    unit/reference/raytrace/cpu_ray_test.cpp
+    unit/reference/raytrace/ray_intersect_test.cpp
+    unit/reference/raytrace/bvh_test.cpp
+    unit/reference/raytrace/ray_packet_test.cpp
+  LIBRARIES pipediff_reference pipediff_compare)
+
+# The pipelines together, through the registry: OpenGL (Mesa's llvmpipe here) against the CPU
+# side, the GLSL lighting against the C++, and the conformance cases.
+pipediff_test_binary(pipediff_pipeline_tests
+  SOURCES
+    unit/registry/gl_pipelines_test.cpp
+    unit/registry/lighting_glsl_test.cpp
+    conformance/conformance_test.cpp
+  LIBRARIES pipediff_registry pipediff_reference pipediff_gl pipediff_compare)
 
 # Command-line tests: real models from Debian's assimp-testmodels and our own hostile inputs.
 foreach(group help builtin ray models invalid hostile gl compare)
   add_test(NAME cli.${group}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:pipediff> ${group})
 endforeach()
+
+# The layout's arrows (DESIGN.md): which folders may include which.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layout.includes
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_includes.py ${PROJECT_SOURCE_DIR})

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <cstddef>
 
-#include "camera.h"
-#include "error.h"
+#include "base/error.h"
 #include "platform/framebuffer.h"
 #include "platform/gl_context.h"
+#include "scene/camera.h"
 #include "scene_geometry.h"
 #include "scene_textures.h"
 

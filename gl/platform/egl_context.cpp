@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "error.h"
+#include "base/error.h"
 #include "platform/gl_context.h"
 
 namespace pipediff {

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "colour.h"
-#include "frame.h"
+#include "image/colour.h"
+#include "pipeline/frame.h"
 #include "platform/gl_functions.h"
 
 namespace pipediff {

@@ -1,7 +1,7 @@
 // The platform-independent half of GlContext.
 #include "platform/gl_context.h"
 
-#include "error.h"
+#include "base/error.h"
 
 namespace pipediff {
 

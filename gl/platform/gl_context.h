@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "frame.h"
+#include "pipeline/frame.h"
 #include "platform/gl_functions.h"
 
 namespace pipediff {

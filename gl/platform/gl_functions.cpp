@@ -1,7 +1,7 @@
 // Resolving the GL function table and checking GL errors.
 #include "platform/gl_functions.h"
 
-#include "error.h"
+#include "base/error.h"
 
 namespace pipediff {
 

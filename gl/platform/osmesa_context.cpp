@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "error.h"
+#include "base/error.h"
 #include "platform/gl_context.h"
 
 namespace pipediff {

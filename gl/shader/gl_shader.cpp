@@ -3,7 +3,7 @@
 
 #include <cstddef>
 
-#include "colour.h"
+#include "image/colour.h"
 #include "platform/framebuffer.h"
 #include "platform/gl_context.h"
 #include "scene_geometry.h"

@@ -1,7 +1,7 @@
 // Compiling and linking GLSL, and lighting.glsl's uniforms.
 #include "shader/program.h"
 
-#include "error.h"
+#include "base/error.h"
 #include "shader/shader_sources.h"
 
 namespace pipediff {

@@ -8,9 +8,9 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "pipeline_rules.h"
+#include "pipeline/rules.h"
 #include "platform/gl_functions.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 namespace pipediff {
 

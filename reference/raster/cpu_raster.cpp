@@ -12,10 +12,8 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "camera.h"
-#include "clip_space.h"
-#include "depth_range.h"
-#include "normals.h"
+#include "pipeline/clip_space.h"
+#include "pipeline/depth_range.h"
 #include "raster/gl_lines.h"
 #include "raster/line.h"
 #include "raster/llvmpipe_clipper.h"
@@ -23,6 +21,8 @@
 #include "raster/pixel_centres.h"
 #include "raster/projection.h"
 #include "raster/rakes.h"
+#include "scene/camera.h"
+#include "scene/normals.h"
 #include "shading/lighting.h"
 #include "shading/surface_shading.h"
 #include "shading/texture_sampling.h"

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "camera.h"
+#include "scene/camera.h"
 
 namespace pipediff {
 

@@ -13,13 +13,13 @@
 
 #include <glm/geometric.hpp>
 
-#include "camera.h"
-#include "depth_range.h"
-#include "error.h"
+#include "base/error.h"
+#include "pipeline/depth_range.h"
 #include "raster/projection.h"
 #include "raytrace/bvh.h"
 #include "raytrace/ray_packet.h"
-#include "scene_info.h"
+#include "scene/camera.h"
+#include "scene/scene_info.h"
 #include "shading/surface_shading.h"
 
 namespace pipediff {

@@ -6,9 +6,9 @@
 
 #include <cstddef>
 
-#include "frame.h"
-#include "render_request.h"
-#include "scene.h"
+#include "pipeline/frame.h"
+#include "pipeline/render_request.h"
+#include "scene/scene.h"
 
 namespace pipediff {
 

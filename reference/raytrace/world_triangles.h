@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "raytrace/ray.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 namespace pipediff {
 

@@ -16,8 +16,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "pipeline_rules.h"
-#include "scene.h"
+#include "pipeline/rules.h"
+#include "scene/scene.h"
 
 namespace pipediff {
 

@@ -5,8 +5,8 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "normals.h"
 #include "raster/interpolation.h"
+#include "scene/normals.h"
 #include "shading/texture_sampling.h"
 
 namespace pipediff {

@@ -10,8 +10,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "pipeline_rules.h"
-#include "scene.h"
+#include "pipeline/rules.h"
+#include "scene/scene.h"
 #include "shading/lighting.h"
 
 namespace pipediff {

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "colour.h"
+#include "image/colour.h"
 
 namespace pipediff {
 namespace {

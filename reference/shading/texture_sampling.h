@@ -5,8 +5,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "image.h"
-#include "pipeline_rules.h"
+#include "image/image.h"
+#include "pipeline/rules.h"
 
 namespace pipediff {
 

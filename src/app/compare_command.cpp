@@ -2,11 +2,11 @@
 #include <cstdio>
 #include <memory>
 
+#include "base/error.h"
 #include "commands.h"
-#include "diff_pictures.h"
-#include "error.h"
+#include "compare/diff_pictures.h"
+#include "compare/report.h"
 #include "policy_options.h"
-#include "report.h"
 
 namespace pipediff {
 

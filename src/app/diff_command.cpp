@@ -3,13 +3,13 @@
 #include <filesystem>
 #include <memory>
 
+#include "base/error.h"
+#include "base/output_file.h"
 #include "commands.h"
-#include "diff_pictures.h"
-#include "error.h"
-#include "output_file.h"
+#include "compare/diff_pictures.h"
+#include "compare/report.h"
 #include "policy_options.h"
 #include "render_options.h"
-#include "report.h"
 
 namespace pipediff {
 namespace {

@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "scene_file.h"
-#include "scene_info.h"
+#include "scene/scene_file.h"
+#include "scene/scene_info.h"
 
 namespace pipediff {
 

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <new>
 
+#include "base/error.h"
 #include "commands.h"
-#include "error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{

@@ -1,7 +1,7 @@
 // --policy, --tolerance, --max-fraction, --hard-fail, --radius, --alpha.
 #include "policy_options.h"
 
-#include "error.h"
+#include "base/error.h"
 
 namespace pipediff {
 

@@ -5,7 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "compare.h"
+#include "compare/compare.h"
 
 namespace pipediff {
 

@@ -3,11 +3,11 @@
 #include <cstdio>
 #include <memory>
 
+#include "base/error.h"
 #include "commands.h"
-#include "error.h"
-#include "pipelines.h"
+#include "registry/registry.h"
 #include "render_options.h"
-#include "scene_file.h"
+#include "scene/scene_file.h"
 
 namespace pipediff {
 

@@ -4,10 +4,10 @@
 #include <charconv>
 #include <cstdio>
 
-#include "error.h"
-#include "pipeline_rules.h"
-#include "scene_file.h"
-#include "scene_info.h"
+#include "base/error.h"
+#include "pipeline/rules.h"
+#include "scene/scene_file.h"
+#include "scene/scene_info.h"
 
 namespace pipediff {
 namespace {

@@ -7,9 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "pipelines.h"
-#include "render_request.h"
-#include "scene.h"
+#include "pipeline/render_request.h"
+#include "registry/registry.h"
+#include "scene/scene.h"
 
 namespace pipediff {
 

@@ -8,10 +8,10 @@
 
 #include <cstdio>
 
-#include "compare.h"
+#include "compare/compare.h"
 #include "fixed/gl_fixed.h"
 #include "raster/cpu_raster.h"
-#include "scene_file.h"
+#include "scene/scene_file.h"
 #include "shader/gl_shader.h"
 
 using namespace pipediff;

@@ -1,0 +1,35 @@
+// The warning sink behind warn(): stderr unless a sink is installed.
+#include "base/warnings.h"
+
+#include <cstdio>
+#include <mutex>
+
+namespace pipediff {
+namespace {
+
+std::mutex sink_mutex;
+std::function<void(const std::string&)> current_sink;
+
+}  // namespace
+
+void set_warning_sink(std::function<void(const std::string&)> sink) {
+  std::lock_guard lock(sink_mutex);
+  current_sink = std::move(sink);
+}
+
+void warn(const std::string& message) {
+  std::lock_guard lock(sink_mutex);
+  if (current_sink) {
+    current_sink(message);
+  } else {
+    std::fprintf(stderr, "pipediff: warning: %s\n", message.c_str());
+  }
+}
+
+WarningCapture::WarningCapture() {
+  set_warning_sink([this](const std::string& m) { messages.push_back(m); });
+}
+
+WarningCapture::~WarningCapture() { set_warning_sink(nullptr); }
+
+}  // namespace pipediff

@@ -1,0 +1,115 @@
+// Heatmap, cause mask and composite, drawn with text.h's font.
+#include "compare/diff_pictures.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "image/colour_map.h"
+#include "image/text.h"
+
+namespace pipediff {
+namespace {
+
+constexpr Rgba8 background{24, 24, 28, 255};
+constexpr Rgba8 ink{235, 235, 235, 255};
+constexpr Rgba8 cause_colours[4] = {
+    {40, 40, 44, 255},    // none
+    {230, 50, 50, 255},   // coverage
+    {240, 210, 40, 255},  // visibility
+    {60, 200, 230, 255},  // shading
+};
+
+// A copy of `image` with `extra` rows of background added below.
+Image with_band_below(const Image& image, int extra) {
+  Image out(image.width, image.height + extra, background);
+  std::copy(image.pixels.begin(), image.pixels.end(), out.pixels.begin());
+  return out;
+}
+
+}  // namespace
+
+// Errors on a logarithmic scale, log(1 + e) / log(1 + max): one step of 255 stays visible
+// next to an error of 200.
+float heat(int error, int top) {
+  return std::log1p(float(error)) / std::log1p(float(std::max(1, top)));
+}
+
+Image error_heatmap(const CompareResult& result) {
+  const int w = result.width, h = result.height, top = result.max_abs_overall;
+  Image map(w, h);
+  for (std::size_t i = 0; i < result.error.size(); ++i)
+    map.pixels[i] = viridis(heat(result.error[i], top));
+
+  // The scale: a bar from 0 to the largest error, labelled at both ends.
+  const int scale = w >= 256 ? 2 : 1, band = 14 * scale + 12;
+  Image out = with_band_below(map, band);
+  const int bar_x0 = 6, bar_x1 = std::max(bar_x0 + 2, w - 6), bar_y = h + 4;
+  for (int x = bar_x0; x < bar_x1; ++x) {
+    fill_rect(out, x, bar_y, x + 1, bar_y + 6 * scale,
+              viridis(float(x - bar_x0) / float(bar_x1 - bar_x0 - 1)));
+  }
+  // Ticks at 0, 1, 10 and 100 where they fit under the largest error, and the largest.
+  const int tick_y = bar_y + 6 * scale + 2, span = bar_x1 - bar_x0 - 1;
+  const std::string high = std::to_string(top);
+  const int high_x = bar_x1 - text_width(high, scale);
+  for (int tick : {1, 10, 100}) {
+    const int x = bar_x0 + int(heat(tick, top) * float(span));
+    const int label_width = text_width(std::to_string(tick), scale);
+    if (tick >= top || x + label_width / 2 + 4 * scale > high_x) break;
+    fill_rect(out, x, bar_y, x + 1, bar_y + 6 * scale, ink);
+    draw_text(out, x - label_width / 2, tick_y, std::to_string(tick), ink, scale);
+  }
+  draw_text(out, bar_x0, tick_y, "0", ink, scale);
+  draw_text(out, high_x, tick_y, high, ink, scale);
+  return out;
+}
+
+Image cause_mask(const CompareResult& result) {
+  const int w = result.width, h = result.height;
+  Image mask(w, h);
+  const bool with_causes = !result.cause_map.empty();
+  for (std::size_t i = 0; i < mask.pixels.size(); ++i) {
+    if (with_causes) {
+      mask.pixels[i] = cause_colours[int(result.cause_map[i])];
+    } else {
+      mask.pixels[i] = result.error[i] ? ink : cause_colours[0];
+    }
+  }
+  const int scale = w >= 384 ? 2 : 1, band = 10 * scale + 8;
+  Image out = with_band_below(mask, band);
+  int x = 6;
+  const char* names[4] = {"same", "coverage", "visibility", "shading"};
+  for (int c = with_causes ? 1 : 4; c < 4; ++c) {
+    fill_rect(out, x, h + 4, x + 7 * scale, h + 4 + 7 * scale, cause_colours[c]);
+    draw_text(out, x + 9 * scale, h + 4, names[c], ink, scale);
+    x += 9 * scale + text_width(names[c], scale) + 8 * scale;
+  }
+  if (!with_causes) draw_text(out, x, h + 4, "white: differs (no primitive ids)", ink, scale);
+  return out;
+}
+
+Image composite(const std::vector<Panel>& panels, const std::string& figures) {
+  const int gap = 8, scale = 2;
+  int width = gap, height = 0;
+  for (const Panel& p : panels) {
+    width += p.image->width + gap;
+    height = std::max(height, p.image->height);
+  }
+  int label_band = 0;
+  for (const Panel& p : panels) label_band = std::max(label_band, text_height(p.label, scale) + 12);
+  const int figures_band = text_height(figures, scale) + 14;
+  Image out(width, label_band + height + figures_band, background);
+  int x = gap;
+  for (const Panel& p : panels) {
+    draw_text(out, x, 6, p.label, ink, scale);
+    for (int y = 0; y < p.image->height; ++y) {
+      std::copy_n(&p.image->pixels[std::size_t(y) * p.image->width], p.image->width,
+                  &out.pixels[std::size_t(label_band + y) * width + x]);
+    }
+    x += p.image->width + gap;
+  }
+  draw_text(out, gap, label_band + height + 7, figures, ink, scale);
+  return out;
+}
+
+}  // namespace pipediff

@@ -1,0 +1,28 @@
+// Pictures of a comparison: the error heatmap (viridis, with its scale), the cause mask (one
+// colour per cause, with a key), and the composite [A | B | heatmap] with labels and figures.
+#pragma once
+
+#include <string>
+
+#include "compare/compare.h"
+#include "image/image.h"
+
+namespace pipediff {
+
+// Each pixel's largest channel difference on viridis, on a log scale from 0 to the result's
+// largest error, with the scale drawn under the image.
+Image error_heatmap(const CompareResult& result);
+
+// coverage red, visibility yellow, shading cyan, equal pixels dark grey, with a key under it.
+// Without primitive ids every differing pixel is white ("differs").
+Image cause_mask(const CompareResult& result);
+
+struct Panel {
+  const Image* image;
+  std::string label;  // drawn over the panel
+};
+
+// Panels side by side, each label over its panel, `figures` (lines) under all of them.
+Image composite(const std::vector<Panel>& panels, const std::string& figures);
+
+}  // namespace pipediff

@@ -1,0 +1,194 @@
+// report.json and report.html.
+#include "compare/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "base/output_file.h"
+
+namespace pipediff {
+namespace {
+
+nlohmann::json rgba(Rgba8 c) { return {c.r, c.g, c.b, c.a}; }
+
+std::string base64(const std::string& bytes) {
+  static const char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const unsigned a = (unsigned char)bytes[i];
+    const unsigned b = i + 1 < bytes.size() ? (unsigned char)bytes[i + 1] : 0;
+    const unsigned c = i + 2 < bytes.size() ? (unsigned char)bytes[i + 2] : 0;
+    const unsigned n = a << 16 | b << 8 | c;
+    out += digits[n >> 18 & 63];
+    out += digits[n >> 12 & 63];
+    out += i + 1 < bytes.size() ? digits[n >> 6 & 63] : '=';
+    out += i + 2 < bytes.size() ? digits[n & 63] : '=';
+  }
+  return out;
+}
+
+std::string escape_html(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+nlohmann::json side_json(const SideInfo& side) {
+  return {{"pipeline", side.pipeline},
+          {"context", side.context},
+          {"rules", side.rules},
+          {"gl_renderer", side.device.renderer.empty() ? nlohmann::json(nullptr)
+                                                       : nlohmann::json(side.device.renderer)},
+          {"gl_vendor", side.device.vendor.empty() ? nlohmann::json(nullptr)
+                                                   : nlohmann::json(side.device.vendor)},
+          {"gl_version", side.device.version.empty() ? nlohmann::json(nullptr)
+                                                     : nlohmann::json(side.device.version)},
+          {"kept_rules", side.kept_rules}};
+}
+
+}  // namespace
+
+nlohmann::json metrics_json(const CompareResult& r) {
+  nlohmann::json j = {
+      {"identical", r.identical},
+      {"width", r.width},
+      {"height", r.height},
+      {"max_abs", r.max_abs_overall},
+      {"mean_abs", r.mean_abs},
+      {"rmse", r.rmse},
+      {"psnr", r.psnr ? nlohmann::json(*r.psnr) : nlohmann::json(nullptr)},
+      {"pixels_differing", r.pixels_differing},
+      {"pixels_over_tolerance", r.pixels_over_tolerance},
+      {"fraction_over_tolerance", r.fraction_over_tolerance},
+      {"worst",
+       {{"x", r.worst.x}, {"y", r.worst.y}, {"a", rgba(r.worst.a)}, {"b", rgba(r.worst.b)}}},
+      {"pass", r.pass},
+  };
+  if (r.causes) {
+    j["causes"] = {{"coverage", r.causes->coverage},
+                   {"visibility", r.causes->visibility},
+                   {"shading", r.causes->shading}};
+  }
+  return j;
+}
+
+nlohmann::json policy_json(const ComparePolicy& p) {
+  const char* kinds[] = {"exact", "threshold", "position-tolerant"};
+  nlohmann::json j = {
+      {"kind", kinds[int(p.kind)]},
+      {"tolerance", p.tolerance},
+      {"max_fraction", p.max_fraction},
+      {"hard_fail", p.hard_fail > 255 ? nlohmann::json(nullptr) : nlohmann::json(p.hard_fail)},
+      {"alpha", p.include_alpha}};
+  if (p.kind == PolicyKind::position_tolerant) j["radius"] = p.radius;
+  return j;
+}
+
+nlohmann::json diff_report_json(const CompareResult& result, const ComparePolicy& policy,
+                                const SideInfo& a, const SideInfo& b) {
+  nlohmann::json j = metrics_json(result);
+  j["a"] = side_json(a);
+  j["b"] = side_json(b);
+  j["policy"] = policy_json(policy);
+  return j;
+}
+
+void write_json(const std::string& path, const nlohmann::json& json) {
+  write_file_atomically(path, json.dump(2) + "\n");
+}
+
+// The histogram of per-pixel errors as an inline SVG bar chart, bars on a log count scale.
+std::string histogram_svg(const CompareResult& result) {
+  std::size_t most = 1;
+  for (std::size_t i = 1; i < 256; ++i) most = std::max(most, result.histogram[i]);
+  std::string bars;
+  for (std::size_t i = 1; i < 256; ++i) {
+    if (!result.histogram[i]) continue;
+    const double h = 100.0 * std::log1p(double(result.histogram[i])) / std::log1p(double(most));
+    char bar[160];
+    std::snprintf(
+        bar, sizeof bar,
+        "<rect x=\"%zu\" y=\"%.1f\" width=\"2\" height=\"%.1f\"><title>%zu: %zu</title></rect>",
+        i * 2, 100.0 - h, h, i, result.histogram[i]);
+    bars += bar;
+  }
+  return "<svg viewBox=\"0 0 512 100\" width=\"512\" height=\"100\" fill=\"#35b779\" "
+         "style=\"background:#222\">" +
+         bars +
+         "</svg><br><small>pixels by their largest channel "
+         "difference, 1 to 255 left to right (count on a log scale; 0 not drawn: " +
+         std::to_string(result.histogram[0]) + " pixels equal)</small>";
+}
+
+std::string diff_report_html(const nlohmann::json& report, const CompareResult& result,
+                             const std::string& scene, const std::string& dir) {
+  auto image = [&](const char* name, const char* alt) {
+    return "<img alt=\"" + std::string(alt) + "\" src=\"data:image/png;base64," +
+           base64(read_file(dir + "/" + name)) + "\">";
+  };
+  auto side = [&](const char* key) {
+    const auto& s = report[key];
+    std::string text = s["pipeline"].get<std::string>();
+    if (!s["gl_renderer"].is_null())
+      text += " on " + s["gl_renderer"].get<std::string>() + " (" +
+              s["context"].get<std::string>() + ")";
+    return escape_html(text) + "<br><small>" + escape_html(s["rules"].get<std::string>()) +
+           "</small>";
+  };
+  std::string rows;
+  for (const char* key : {"identical", "max_abs", "mean_abs", "rmse", "psnr", "pixels_differing",
+                          "pixels_over_tolerance", "fraction_over_tolerance", "pass"}) {
+    rows += "<tr><th>" + std::string(key) + "</th><td>" + escape_html(report[key].dump()) +
+            "</td></tr>\n";
+  }
+  rows += "<tr><th>worst pixel</th><td>(" + std::to_string(result.worst.x) + ", " +
+          std::to_string(result.worst.y) + "): " + report["worst"]["a"].dump() + " against " +
+          report["worst"]["b"].dump() + "</td></tr>\n";
+  rows += "<tr><th>densest window</th><td>" + std::to_string(result.densest.size) + "x" +
+          std::to_string(result.densest.size) + " at (" + std::to_string(result.densest.x) + ", " +
+          std::to_string(result.densest.y) + "): " + std::to_string(result.densest.count) +
+          " pixels differ</td></tr>\n";
+  if (report.contains("causes")) {
+    for (const char* cause : {"coverage", "visibility", "shading"}) {
+      rows += "<tr><th>cause: " + std::string(cause) + "</th><td>" +
+              report["causes"][cause].dump() + "</td></tr>\n";
+    }
+  }
+  return "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>pipediff: " +
+         escape_html(scene) +
+         "</title>\n<style>\n"
+         "body{font-family:sans-serif;background:#18181c;color:#eee;margin:2em}\n"
+         "img{max-width:100%;image-rendering:pixelated;border:1px solid #444}\n"
+         ".panels{display:grid;grid-template-columns:repeat(auto-fit,minmax(256px,1fr));gap:1em}\n"
+         "pre{white-space:pre-wrap}table{border-collapse:collapse}th,td{padding:.2em "
+         ".8em;text-align:left;border-bottom:1px solid #333}\n"
+         "</style></head><body>\n<h1>pipediff: " +
+         escape_html(scene) +
+         "</h1>\n"
+         "<p><b>A</b>: " +
+         side("a") + "</p>\n<p><b>B</b>: " + side("b") +
+         "</p>\n"
+         "<h2>At a glance</h2>\n" +
+         image("composite.png", "A, B and their difference") + "\n<h2>Figures</h2>\n<table>\n" +
+         rows + "</table>\n<h2>Errors</h2>\n" + histogram_svg(result) +
+         "\n<h2>Pictures</h2>\n<div class=\"panels\">\n<figure>" + image("a.png", "A") +
+         "<figcaption>A</figcaption></figure>\n<figure>" + image("b.png", "B") +
+         "<figcaption>B</figcaption></figure>\n<figure>" + image("heatmap.png", "error heatmap") +
+         "<figcaption>per-pixel error</figcaption></figure>\n<figure>" +
+         image("mask.png", "causes") +
+         "<figcaption>cause of each difference</figcaption></figure>\n</div>\n"
+         "<h2>report.json</h2>\n<pre>" +
+         escape_html(report.dump(2)) + "</pre>\n</body></html>\n";
+}
+
+}  // namespace pipediff

@@ -1,0 +1,40 @@
+// Reports of a comparison: the JSON other tools script against (its keys are a contract, see
+// DESIGN.md) and a self-contained HTML page with every picture embedded.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "compare/compare.h"
+#include "pipeline/frame.h"
+
+namespace pipediff {
+
+// One side of a diff: what drew it.
+struct SideInfo {
+  std::string pipeline, context, rules;
+  DeviceInfo device;
+  std::vector<std::string> kept_rules;
+};
+
+// identical, width, height, max_abs, mean_abs, rmse, psnr, pixels_differing,
+// pixels_over_tolerance, fraction_over_tolerance, worst {x, y, a, b}, causes (when known), pass.
+nlohmann::json metrics_json(const CompareResult& result);
+nlohmann::json policy_json(const ComparePolicy& policy);
+
+// metrics_json plus a, b and policy.
+nlohmann::json diff_report_json(const CompareResult& result, const ComparePolicy& policy,
+                                const SideInfo& a, const SideInfo& b);
+
+// Writes `json` (indented) to `path` whole or not at all.
+void write_json(const std::string& path, const nlohmann::json& json);
+
+// A page that opens from disk: the figures, both sides' descriptions, and the PNGs of `dir`
+// (a.png, b.png, heatmap.png, mask.png, composite.png) embedded as data URIs.
+// `result` adds what report.json leaves out: the densest window and the error histogram.
+std::string diff_report_html(const nlohmann::json& report, const CompareResult& result,
+                             const std::string& scene, const std::string& dir);
+
+}  // namespace pipediff

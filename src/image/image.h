@@ -1,0 +1,30 @@
+// Image: 8-bit RGBA pixels, row-major with a top-left origin (row 0 is the top of the picture).
+// Loading: PNG and JPEG (stb_image), PPM P3 and P6 (our own reader: comments, any maxval).
+// Saving: PNG, written to a temporary name and renamed so no half-written file is left.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "image/colour.h"
+
+namespace pipediff {
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<Rgba8> pixels;  // width * height, row 0 at the top
+
+  Image() = default;
+  Image(int w, int h, Rgba8 fill = {}) : width(w), height(h), pixels(std::size_t(w) * h, fill) {}
+  Rgba8& at(int x, int y) { return pixels[std::size_t(y) * width + x]; }
+  const Rgba8& at(int x, int y) const { return pixels[std::size_t(y) * width + x]; }
+};
+
+// Throws InputError naming the file when it is missing, a directory, unreadable or malformed.
+Image load_image(const std::string& path);
+
+// Throws InputError naming the file when it cannot be written.
+void save_png(const std::string& path, const Image& image);
+
+}  // namespace pipediff

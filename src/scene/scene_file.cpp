@@ -1,0 +1,308 @@
+// Scene files (JSON), built-in scenes and bare models.
+#include "scene/scene_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include "base/error.h"
+#include "scene/camera.h"
+#include "scene/obj_loader.h"
+#include "scene/scene_info.h"
+
+namespace pipediff {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr float pi = 3.14159265358979f;
+constexpr float degrees = pi / 180.0f;
+// Vertical field of view of a fitted camera.
+constexpr float fitted_half_angle = 20.0f * degrees;
+
+// Reads JSON values, turning every type or range problem into an InputError naming the file.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(file_, 0, what); }
+
+  float number(const json& j, const std::string& key) const {
+    if (!j.is_number()) fail("'" + key + "' must be a number");
+    const float v = j.get<float>();
+    if (!std::isfinite(v)) fail("'" + key + "' must be finite");
+    return v;
+  }
+
+  int integer(const json& j, const std::string& key) const {
+    if (!j.is_number_integer()) fail("'" + key + "' must be a whole number");
+    const long long v = j.get<long long>();
+    return int(std::clamp<long long>(v, -(1ll << 30), 1ll << 30));
+  }
+
+  glm::vec3 vec3(const json& j, const std::string& key) const {
+    if (!j.is_array() || j.size() != 3) fail("'" + key + "' must be an array of three numbers");
+    return {number(j[0], key), number(j[1], key), number(j[2], key)};
+  }
+
+  std::string string(const json& j, const std::string& key) const {
+    if (!j.is_string()) fail("'" + key + "' must be a string");
+    return j.get<std::string>();
+  }
+
+  // Unknown keys are most often typos: say so rather than ignore them silently.
+  void expect_keys(const json& object, const std::string& where,
+                   const std::set<std::string>& known) const {
+    if (!object.is_object()) fail("'" + where + "' must be an object");
+    for (const auto& [key, value] : object.items()) {
+      if (!known.count(key)) warn(file_ + ": unknown key '" + key + "' in " + where + " (ignored)");
+    }
+  }
+
+ private:
+  std::string file_;
+};
+
+// notes 1.1.1: scale, then rotate about x, y and z (notes 2.1), then translate.
+glm::mat4 model_transform(const json& model, const Reader& read) {
+  glm::mat4 translate(1.0f), rotate(1.0f), scale(1.0f);
+  if (model.contains("translate")) {
+    translate = glm::translate(glm::mat4(1.0f), read.vec3(model["translate"], "translate"));
+  }
+  if (model.contains("rotate")) {
+    const glm::vec3 r = read.vec3(model["rotate"], "rotate") * degrees;
+    rotate = glm::mat4(rotation_z(r.z) * rotation_y(r.y) * rotation_x(r.x));
+  }
+  if (model.contains("scale")) {
+    const json& s = model["scale"];
+    const glm::vec3 factors =
+        s.is_number() ? glm::vec3(read.number(s, "scale")) : read.vec3(s, "scale");
+    if (factors.x == 0 || factors.y == 0 || factors.z == 0) read.fail("'scale' must not be zero");
+    scale = glm::scale(glm::mat4(1.0f), factors);
+  }
+  return translate * rotate * scale;
+}
+
+void read_camera(const json& j, Scene& scene, const Reader& read) {
+  read.expect_keys(j, "camera",
+                   {"position", "look_at", "orientation", "focal_length", "plane_height"});
+  Camera& camera = scene.camera;
+  if (j.contains("position")) camera.position = read.vec3(j["position"], "camera.position");
+  if (j.contains("look_at") && j.contains("orientation")) {
+    read.fail("camera: give 'look_at' or 'orientation', not both");
+  }
+  if (j.contains("look_at")) {
+    const glm::vec3 target = read.vec3(j["look_at"], "camera.look_at");
+    if (glm::length(target - camera.position) < 1e-6f)
+      read.fail("camera.look_at equals camera.position");
+    look_at(camera, target);
+  } else if (j.contains("orientation")) {
+    const json& o = j["orientation"];
+    if (!o.is_array() || o.size() != 3)
+      read.fail("camera.orientation must be [r, u, f], three vectors");
+    camera.orientation =
+        glm::mat3(read.vec3(o[0], "camera.orientation"), read.vec3(o[1], "camera.orientation"),
+                  read.vec3(o[2], "camera.orientation"));
+  }
+  if (j.contains("focal_length"))
+    camera.focal_length = read.number(j["focal_length"], "focal_length");
+  if (j.contains("plane_height"))
+    camera.plane_height = read.number(j["plane_height"], "plane_height");
+  if (!(camera.focal_length > 0)) read.fail("camera.focal_length must be positive");
+  if (!(camera.plane_height > 0)) read.fail("camera.plane_height must be positive");
+}
+
+void read_lights(const json& j, Scene& scene, const Reader& read) {
+  if (!j.is_array()) read.fail("'lights' must be an array");
+  for (const json& l : j) {
+    read.expect_keys(l, "lights[]", {"position", "colour", "strength", "attenuation"});
+    Light light;
+    if (!l.contains("position")) read.fail("every light needs a 'position'");
+    light.position = read.vec3(l["position"], "light.position");
+    if (l.contains("colour")) light.colour = read.vec3(l["colour"], "light.colour");
+    if (l.contains("strength")) light.strength = read.number(l["strength"], "light.strength");
+    if (light.strength < 0) read.fail("light.strength must not be negative");
+    light.attenuation = gl_attenuation_for(light.strength);
+    if (l.contains("attenuation")) {
+      light.attenuation = read.vec3(l["attenuation"], "light.attenuation");
+      const glm::vec3 k = light.attenuation;
+      if (k.x < 0 || k.y < 0 || k.z < 0 || k.x + k.y + k.z <= 0) {
+        read.fail("light.attenuation [kc, kl, kq] must be non-negative and not all zero");
+      }
+    }
+    scene.lights.push_back(light);
+  }
+}
+
+Shading parse_shading(const std::string& name, const Reader& read) {
+  if (name == "flat") return Shading::flat;
+  if (name == "gouraud") return Shading::gouraud;
+  if (name == "phong") return Shading::phong;
+  read.fail("unknown shading '" + name + "'; use flat, gouraud or phong");
+}
+
+std::string read_text(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path, 0, "is a directory, not a scene file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open the scene file (does it exist?)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Scene load_scene_file(const std::string& path) {
+  const Reader read(path);
+  const std::string text = read_text(path);
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // Point at the line; keep nlohmann's description of what it expected.
+    const std::size_t end = std::min<std::size_t>(e.byte, text.size());
+    const int line = 1 + int(std::count(text.begin(), text.begin() + end, '\n'));
+    const std::string what = e.what();
+    const auto reason = what.find(": ");
+    throw InputError(
+        path, line,
+        "not valid JSON: " + (reason == std::string::npos ? what : what.substr(reason + 2)));
+  }
+  read.expect_keys(j, "the scene",
+                   {"models", "camera", "lights", "shading", "ambient", "width", "height",
+                    "background", "description"});
+
+  Scene scene;
+  const fs::path base = fs::path(path).parent_path();
+  if (!j.contains("models") || !j["models"].is_array() || j["models"].empty()) {
+    read.fail("'models' must be a non-empty array of {\"file\": ...}");
+  }
+  std::map<std::string, int> loaded;  // a file placed twice is one mesh, instanced twice
+  for (const json& model : j["models"]) {
+    read.expect_keys(model, "models[]", {"file", "translate", "rotate", "scale"});
+    if (!model.contains("file")) read.fail("every model needs a 'file'");
+    const std::string file = (base / read.string(model["file"], "file")).string();
+    const auto found = loaded.find(file);
+    const int mesh = found != loaded.end() ? found->second : loaded[file] = load_obj(file, scene);
+    scene.instances.push_back({mesh, model_transform(model, read)});
+  }
+
+  RenderSettings& settings = scene.settings;
+  if (j.contains("shading"))
+    settings.shading = parse_shading(read.string(j["shading"], "shading"), read);
+  if (j.contains("ambient")) settings.ambient = read.number(j["ambient"], "ambient");
+  if (j.contains("background")) settings.background = read.vec3(j["background"], "background");
+  if (j.contains("width")) settings.width = read.integer(j["width"], "width");
+  if (j.contains("height")) settings.height = read.integer(j["height"], "height");
+  check_image_size(settings.width, settings.height, path);
+
+  if (j.contains("camera")) {
+    read_camera(j["camera"], scene, read);
+  } else {
+    fit_camera_to_bounds(scene);
+  }
+  if (j.contains("lights")) {
+    read_lights(j["lights"], scene, read);
+  } else {
+    add_default_light(scene);
+  }
+  return scene;
+}
+
+Scene load_bare_model(const std::string& path) {
+  Scene scene;
+  scene.instances.push_back({load_obj(path, scene), glm::mat4(1.0f)});
+  fit_camera_to_bounds(scene);
+  add_default_light(scene);
+  return scene;
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  if (s.size() < suffix.size()) return false;
+  return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
+                    [](char a, char b) { return std::tolower(a) == std::tolower(b); });
+}
+
+}  // namespace
+
+std::string scenes_dir() {
+  if (const char* dir = std::getenv("PIPEDIFF_SCENES_DIR"); dir && *dir) return dir;
+  return PIPEDIFF_SCENES_DIR;
+}
+
+std::vector<std::string> builtin_scene_names() {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(scenes_dir(), ec)) {
+    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+Scene load_scene(const std::string& spec) {
+  if (ends_with(spec, ".obj")) return load_bare_model(spec);
+  if (ends_with(spec, ".json")) return load_scene_file(spec);
+  const fs::path builtin = fs::path(scenes_dir()) / (spec + ".json");
+  std::error_code ec;
+  if (spec.find('/') == std::string::npos && fs::is_regular_file(builtin, ec)) {
+    return load_scene_file(builtin.string());
+  }
+  std::string names;
+  for (const auto& name : builtin_scene_names()) names += (names.empty() ? "" : ", ") + name;
+  throw InputError(
+      spec, 0,
+      "not a scene: give a built-in name (" + names + "), a .json scene file or an .obj model");
+}
+
+void fit_camera_to_bounds(Scene& scene) {
+  const Bounds bounds = scene_stats(scene).bounds;
+  const glm::vec3 centre = bounds.empty ? glm::vec3(0.0f) : bounds.centre();
+  const float radius =
+      std::max(bounds.empty ? 1.0f : glm::length(bounds.max - bounds.min) * 0.5f, 1e-4f);
+
+  // notes 3.4 puts the centre of projection f behind the camera's position; place that centre
+  // where the bounding sphere just fits the vertical field of view, with 5% to spare.
+  Camera& camera = scene.camera;
+  camera.focal_length = 0.5f * radius;
+  camera.plane_height = 2.0f * camera.focal_length * std::tan(fitted_half_angle);
+  const glm::vec3 direction = glm::normalize(glm::vec3(0.4f, 0.3f, 1.0f));
+  const float eye_distance = 1.05f * radius / std::sin(fitted_half_angle);
+  camera.position = centre + direction * (eye_distance - camera.focal_length);
+  look_at(camera, centre);
+}
+
+void add_default_light(Scene& scene) {
+  const Bounds bounds = scene_stats(scene).bounds;
+  const glm::vec3 centre = bounds.empty ? glm::vec3(0.0f) : bounds.centre();
+  const Camera& camera = scene.camera;
+  const glm::vec3 up = camera.orientation[1];
+  const float distance = glm::length(camera.position - centre);
+  Light light;
+  light.position = camera.position + up * (0.5f * distance);
+  const float d = glm::length(light.position - centre);
+  light.strength = 4.0f * pi * d * d;  // notes 5.1: S / (4 pi d^2) = 1 at the centre
+  light.attenuation = gl_attenuation_for(light.strength);
+  scene.lights.push_back(light);
+}
+
+void check_image_size(int width, int height, const std::string& where) {
+  constexpr long long max_side = 16384, max_pixels = 64ll << 20;
+  if (width < 1 || height < 1 || width > max_side || height > max_side ||
+      (long long)width * height > max_pixels) {
+    throw InputError(where, 0,
+                     "image size " + std::to_string(width) + "x" + std::to_string(height) +
+                         " is out of range: each side 1 to 16384, at most 64 Mi pixels");
+  }
+}
+
+}  // namespace pipediff

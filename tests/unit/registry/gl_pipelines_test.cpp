@@ -1,0 +1,329 @@
+// The OpenGL pipelines against cpu-raster on the built-in scenes, on both contexts (Mesa's
+// llvmpipe in CI): the same triangle wins almost every pixel, each rule gl-shader honours has
+// the effect the CPU side's choice has, and gl-fixed refuses what it cannot express.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "base/error.h"
+#include "compare/compare.h"
+#include "fixed/gl_fixed.h"
+#include "platform/framebuffer.h"
+#include "platform/gl_context.h"
+#include "raster/cpu_raster.h"
+#include "scene/scene_file.h"
+#include "shader/gl_shader.h"
+
+using namespace pipediff;
+
+namespace {
+
+using RenderFunction = Frame (*)(const Scene&, const RenderRequest&);
+
+struct Case {
+  const char* pipeline;
+  RenderFunction render;
+  RuleSupport supports;
+  const char* context;
+  Shading shading;
+};
+
+std::string name_of(const Case& c) {
+  const char* shading[] = {"flat", "gouraud", "phong"};
+  return std::string(c.pipeline) + "/" + c.context + "/" + shading[int(c.shading)];
+}
+
+double fraction_same_primitive(const Frame& a, const Frame& b) {
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < a.primitive.size(); ++i) same += a.primitive[i] == b.primitive[i];
+  return double(same) / double(a.primitive.size());
+}
+
+double mean_abs_difference(const Frame& a, const Frame& b) {
+  double sum = 0;
+  for (std::size_t i = 0; i < a.colour.size(); ++i) {
+    sum += std::abs(a.colour[i].r - b.colour[i].r) + std::abs(a.colour[i].g - b.colour[i].g) +
+           std::abs(a.colour[i].b - b.colour[i].b);
+  }
+  return sum / (3.0 * double(a.colour.size()));
+}
+
+std::size_t pixels_differing(const Frame& a, const Frame& b) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < a.colour.size(); ++i) count += !(a.colour[i] == b.colour[i]);
+  return count;
+}
+
+// The rules `gl` follows, as far as cpu-raster can follow them too.
+PipelineRules cpu_rules_like(const PipelineRules& gl) {
+  PipelineRules cpu = notes_rules();
+  for (std::size_t rule = 0; rule < rule_table().size(); ++rule) {
+    if (cpu_raster_supports(rule, rule_value(gl, rule)))
+      set_rule_value(cpu, rule, rule_value(gl, rule));
+  }
+  return cpu;
+}
+
+// The fraction of pixels whose triangle in `b` also wins a pixel within one pixel in `a`: the
+// edges may move by a pixel between coverage rules, nothing else may.
+double fraction_same_primitive_nearby(const Frame& a, const Frame& b) {
+  std::size_t same = 0;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      const std::uint32_t wanted = b.primitive[b.index(x, y)];
+      bool found = false;
+      for (int dy = -1; dy <= 1 && !found; ++dy)
+        for (int dx = -1; dx <= 1 && !found; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          found = nx >= 0 && ny >= 0 && nx < a.width && ny < a.height &&
+                  a.primitive[a.index(nx, ny)] == wanted;
+        }
+      same += found;
+    }
+  }
+  return double(same) / double(a.primitive.size());
+}
+
+}  // namespace
+
+TEST(GlPipelines, EveryPipelineAndContextDrawsCornellOnTheSameTriangles) {
+  const Scene scene = load_scene("cornell");
+  std::vector<Case> cases;
+  for (const char* context : {"egl", "osmesa"}) {
+    for (Shading s : {Shading::flat, Shading::gouraud, Shading::phong}) {
+      cases.push_back({"gl-shader", render_gl_shader, gl_shader_supports, context, s});
+      if (gl_fixed_can_shade(s))
+        cases.push_back({"gl-fixed", render_gl_fixed, gl_fixed_supports, context, s});
+    }
+  }
+  for (const Case& c : cases) {
+    RenderRequest request = request_from_scene(scene);
+    request.shading = c.shading;
+    const Frame notes = render_cpu_raster(scene, request);
+    request.rules = resolve_rules("notes", c.supports, c.pipeline).rules;
+    request.context = c.context;
+    const Frame gl = c.render(scene, request);
+    request.rules = cpu_rules_like(request.rules);  // GL's coverage rule included
+    const Frame cpu = render_cpu_raster(scene, request);
+    ASSERT_EQ(gl.colour.size(), cpu.colour.size());
+    EXPECT_FALSE(gl.device.renderer.empty());
+    // With the rules GL follows, cpu-raster fills the same pixels with the same triangles.
+    const double same = fraction_same_primitive(cpu, gl);
+    EXPECT_GE(same, 0.99) << name_of(c) << " on " << gl.device.renderer;
+    // Against the notes' rakes, which fill both triangles' pixels on a shared edge where GL
+    // fills one, every edge can cost a pixel; within one pixel the triangles agree.
+    const double same_as_notes = fraction_same_primitive(notes, gl);
+    const double nearby = fraction_same_primitive_nearby(notes, gl);
+    EXPECT_GE(nearby, 0.999) << name_of(c) << " on " << gl.device.renderer;
+    // The same picture to a person: a small mean difference per channel (0-255).
+    EXPECT_LT(mean_abs_difference(cpu, gl), 6.0) << name_of(c);
+    std::printf(
+        "%-24s same triangle %.4f (notes' rakes: %.4f, within a pixel %.5f), mean |difference| "
+        "%.3f\n",
+        name_of(c).c_str(), same, same_as_notes, nearby, mean_abs_difference(cpu, gl));
+  }
+}
+
+TEST(GlPipelines, TheDepthBufferHasTwentyFourBits) {
+  for (const char* platform : {"egl", "osmesa"}) {
+    const auto context = create_gl_context(platform, GlProfile::core_33);
+    const Framebuffer target(context->gl(), 16, 16, GL_RGBA8UI, true);
+    EXPECT_EQ(target.depth_bits(), 24) << platform;
+    EXPECT_NE(context->info().version.find("Mesa"), std::string::npos) << context->info().version;
+  }
+}
+
+TEST(GlPipelines, AffineAndPerspectiveInterpolationDifferAndEachMatchesTheCpuSide) {
+  // The textured Cornell box seen from its published camera: the floor's checkerboard slants
+  // away, where affine and perspective-correct texture lookups part.
+  const Scene scene = load_scene("cornell-textured");
+  RenderRequest request = request_from_scene(scene);
+  request.shading = Shading::flat;
+  request.rules.coverage = Coverage::pixel_centre;  // GL's, so only the interpolation differs
+  const Frame cpu_affine = render_cpu_raster(scene, request);
+  const Frame gl_affine = render_gl_shader(scene, request);
+  request.rules.interpolation = Interpolation::perspective;
+  const Frame cpu_perspective = render_cpu_raster(scene, request);
+  const Frame gl_perspective = render_gl_shader(scene, request);
+  EXPECT_GT(pixels_differing(gl_affine, gl_perspective), 5000u);
+  EXPECT_GT(pixels_differing(cpu_affine, cpu_perspective), 5000u);
+  // Each GL picture is far nearer the CPU picture of the same choice than of the other.
+  EXPECT_LT(mean_abs_difference(cpu_affine, gl_affine), 0.2);
+  EXPECT_LT(mean_abs_difference(cpu_perspective, gl_perspective), 0.2);
+  EXPECT_GT(mean_abs_difference(cpu_affine, gl_perspective), 1.0);
+}
+
+TEST(GlPipelines, EachLightingRuleHasTheSameEffectOnBothSides) {
+  // For each lighting rule value, gl-shader and cpu-raster (Phong, on the glossy sphere) both
+  // take it: the GL picture changes, and stays close to the CPU one.
+  const Scene scene = load_scene("sphere");
+  RenderRequest request = request_from_scene(scene);
+  request.rules = resolve_rules("notes", gl_shader_supports, "gl-shader").rules;
+  const Frame gl_notes = render_gl_shader(scene, request);
+  for (const std::string rule : {"specular=half-vector", "falloff=gl", "ambient=add"}) {
+    request.rules = resolve_rules("notes," + rule, cpu_raster_supports, "cpu-raster").rules;
+    const Frame cpu = render_cpu_raster(scene, request);
+    request.rules = resolve_rules("notes," + rule, gl_shader_supports, "gl-shader").rules;
+    const Frame gl = render_gl_shader(scene, request);
+    EXPECT_GT(pixels_differing(gl, gl_notes), 1000u) << rule << " changes nothing";
+    EXPECT_LT(mean_abs_difference(gl, cpu), 3.0) << rule;
+  }
+}
+
+TEST(GlPipelines, FlatShadingLightsTheCentroidOrTheProvokingVertexOnBothSides) {
+  // GL_FLAT takes the last vertex's lit colour; the notes light the face once, here at its
+  // centroid. On the Cornell box's big walls near the lamp the two differ widely.
+  const Scene scene = load_scene("cornell");
+  RenderRequest request = request_from_scene(scene);
+  request.shading = Shading::flat;
+  request.rules.coverage = Coverage::pixel_centre;
+  const Frame cpu_centroid = render_cpu_raster(scene, request);
+  const Frame gl_centroid = render_gl_shader(scene, request);
+  request.rules.flat = FlatPoint::provoking_vertex;
+  const Frame cpu_vertex = render_cpu_raster(scene, request);
+  const Frame gl_vertex = render_gl_shader(scene, request);
+  EXPECT_GT(mean_abs_difference(cpu_centroid, cpu_vertex), 10.0);
+  EXPECT_LT(mean_abs_difference(cpu_centroid, gl_centroid), 0.5);
+  EXPECT_LT(mean_abs_difference(cpu_vertex, gl_vertex), 0.5);
+}
+
+TEST(GlPipelines, TextureLookups) {
+  // The notes' nearest lookup, floor(uv * size), is GL's GL_NEAREST: the same texels. Bilinear
+  // filtering blends them.
+  const Scene scene = load_scene("cornell-textured");
+  RenderRequest request = request_from_scene(scene);
+  request.shading = Shading::flat;
+  request.rules = resolve_rules("notes", gl_shader_supports, "gl-shader").rules;
+  const Frame notes = render_gl_shader(scene, request);
+  request.rules.texture = TextureFilter::gl_nearest;
+  const Frame nearest = render_gl_shader(scene, request);
+  request.rules.texture = TextureFilter::gl_bilinear;
+  const Frame bilinear = render_gl_shader(scene, request);
+  EXPECT_LT(pixels_differing(notes, nearest), notes.colour.size() / 1000);
+  EXPECT_GT(pixels_differing(nearest, bilinear), 5000u);
+}
+
+TEST(GlPipelines, GlFixedRefusesWhatFixedFunctionCannotExpress) {
+  const Scene scene = load_scene("cornell");
+  RenderRequest request = request_from_scene(scene);
+  request.shading = Shading::phong;
+  EXPECT_THROW(render_gl_fixed(scene, request), InputError);
+  for (const char* rule :
+       {"specular=reflected", "ambient=floor", "interpolation=affine", "colour=clamp-truncate"}) {
+    EXPECT_THROW(resolve_rules(rule, gl_fixed_supports, "gl-fixed"), InputError) << rule;
+  }
+  // The notes' preset goes as far as fixed function can, and says what it kept.
+  const RuleRequest kept = resolve_rules("notes", gl_fixed_supports, "gl-fixed");
+  EXPECT_EQ(kept.rules.specular, Specular::half_vector);
+  EXPECT_EQ(kept.rules.falloff, Falloff::inverse_square);  // expressible: kq = 4 pi / S
+  EXPECT_FALSE(kept.kept.empty());
+}
+
+TEST(GlPipelines, FaultsNameWhatFailedAndWhatToTry) {
+  try {
+    create_gl_context("vulkan", GlProfile::core_33);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("use egl or osmesa"), std::string::npos) << e.what();
+  }
+  setenv("PIPEDIFF_OSMESA_LIBRARY", "/nonexistent/libOSMesa.so.8", 1);
+  try {
+    create_gl_context("osmesa", GlProfile::core_33);
+    ADD_FAILURE() << "an unloadable libOSMesa gave a context";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/libOSMesa.so.8"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("try --context egl"), std::string::npos) << e.what();
+  }
+  unsetenv("PIPEDIFF_OSMESA_LIBRARY");
+}
+
+namespace {
+
+// A camera at the origin looking down -z, one light at the eye, and a triangle from `corners`.
+Scene one_triangle(std::array<glm::vec3, 3> corners) {
+  Scene scene;
+  scene.camera.position = {0, 0, 0};
+  scene.camera.orientation = glm::mat3(1.0f);
+  scene.camera.focal_length = 1.0f;
+  scene.camera.plane_height = 1.0f;
+  scene.settings.ambient = 0.2f;
+  scene.lights.push_back({{0, 0, 0}, glm::vec3(1.0f), 12.0f, gl_attenuation_for(12.0f)});
+  Mesh mesh;
+  mesh.positions = {corners[0], corners[1], corners[2]};
+  mesh.triangles.push_back({{Corner{0}, Corner{1}, Corner{2}}, -1});
+  scene.meshes.push_back(mesh);
+  scene.instances.push_back({0, glm::mat4(1.0f)});
+  return scene;
+}
+
+std::size_t covered(const Frame& f) {
+  std::size_t n = 0;
+  for (std::uint32_t id : f.primitive) n += id != Frame::no_primitive;
+  return n;
+}
+
+}  // namespace
+
+TEST(GlPipelines, NearFacesAndColourRulesHaveTheirEffectOnBothSides) {
+  RenderRequest request;
+  request.width = request.height = 64;
+  request.shading = Shading::gouraud;
+  request.rules = gl_rules();
+  request.rules.lines = Lines::gl;
+
+  // near: a triangle reaching behind the camera is culled by the notes, clipped by GL.
+  const Scene crossing =
+      one_triangle({glm::vec3(-1, -1, -2), glm::vec3(1, -1, -2), glm::vec3(0, 1, 1)});
+  for (NearPlane near : {NearPlane::cull, NearPlane::clip}) {
+    request.rules.near_plane = near;
+    const Frame gl = render_gl_shader(crossing, request),
+                cpu = render_cpu_raster(crossing, request);
+    EXPECT_EQ(covered(gl) > 0, near == NearPlane::clip);
+    EXPECT_GE(fraction_same_primitive(cpu, gl), 0.99) << int(near);
+  }
+  request.rules.near_plane = NearPlane::clip;
+
+  // faces: a triangle wound clockwise as the camera sees it is a back face.
+  const Scene back =
+      one_triangle({glm::vec3(-1, -1, -3), glm::vec3(0, 1, -3), glm::vec3(1, -1, -3)});
+  for (Faces faces : {Faces::all, Faces::cull_back}) {
+    request.rules.faces = faces;
+    const Frame gl = render_gl_shader(back, request), cpu = render_cpu_raster(back, request);
+    EXPECT_EQ(covered(gl) > 0, faces == Faces::all);
+    EXPECT_EQ(covered(cpu) > 0, faces == Faces::all);
+  }
+  request.rules.faces = Faces::all;
+
+  // Ties: edges exactly through pixel centres (the box's 64 pixels per unit at depth 3 put
+  // x = +-1 and y = +-1 on centres 16 and 48, x = 0 on centre 32). Each centre on a shared
+  // edge goes to one triangle, and to the same one as in llvmpipe.
+  for (const auto& corners :
+       {std::array<glm::vec3, 3>{glm::vec3(0, -1, -3), glm::vec3(1, -1, -3), glm::vec3(0, 1, -3)},
+        std::array<glm::vec3, 3>{glm::vec3(-1, -1, -3), glm::vec3(0, -1, -3), glm::vec3(0, 1, -3)},
+        std::array<glm::vec3, 3>{glm::vec3(-1, 1, -3), glm::vec3(-1, -1, -3),
+                                 glm::vec3(1, 1, -3)}}) {
+    const Scene tie = one_triangle(corners);
+    const CompareResult r =
+        compare(render_cpu_raster(tie, request), render_gl_shader(tie, request), ComparePolicy{});
+    EXPECT_EQ(r.causes->coverage, 0u) << corners[0].x << "," << corners[0].y;
+  }
+
+  // colour: truncation against rounding to even moves about half the channels by one step.
+  const Scene front =
+      one_triangle({glm::vec3(-1, -1, -3), glm::vec3(1, -1, -3), glm::vec3(0, 1, -3)});
+  Frame previous_gl;
+  for (ColourOut colour : {ColourOut::clamp_truncate, ColourOut::clamp_round_even}) {
+    request.rules.colour_out = colour;
+    const Frame gl = render_gl_shader(front, request), cpu = render_cpu_raster(front, request);
+    const CompareResult r = compare(cpu, gl, ComparePolicy{});
+    EXPECT_LE(r.max_abs_overall, 1)
+        << int(colour) << " " << r.pixels_differing << " " << r.causes->coverage;
+    if (!previous_gl.colour.empty()) {
+      EXPECT_GT(pixels_differing(previous_gl, gl), 50u);
+    }
+    previous_gl = gl;
+  }
+}

@@ -1,0 +1,136 @@
+// Scene files, built-in scenes and framing of bare models.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "base/error.h"
+#include "base/warnings.h"
+#include "scene/camera.h"
+#include "scene/scene_file.h"
+#include "scene/scene_info.h"
+
+using namespace pipediff;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "pipediff-scene-tests";
+  fs::create_directories(dir);
+  const fs::path path = dir / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string error_of(const std::string& spec) {
+  try {
+    load_scene(spec);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(SceneFile, CornellBoxFromItsPublishedMeasurements) {
+  const Scene scene = load_scene("cornell");
+  const SceneStats stats = scene_stats(scene);
+  // 19 quads: floor, back wall, two side walls, the ceiling in four pieces around the light,
+  // the light, and five faces of each block; two triangles each.
+  EXPECT_EQ(stats.triangles, 38u);
+  // Millimetres scaled to metres: the widest published x is 556.0, y 548.8, z 559.2.
+  EXPECT_NEAR(stats.bounds.max.x, 0.556f, 1e-6f);
+  EXPECT_NEAR(stats.bounds.max.y, 0.5488f, 1e-6f);
+  EXPECT_NEAR(stats.bounds.max.z, 0.5592f, 1e-6f);
+  EXPECT_NEAR(stats.bounds.min.x, 0.0f, 1e-6f);
+  EXPECT_EQ(scene.lights.size(), 1u);
+  EXPECT_FLOAT_EQ(scene.camera.focal_length, 0.035f);
+}
+
+TEST(SceneFile, EveryBuiltinSceneLoads) {
+  const auto names = builtin_scene_names();
+  for (const char* expected : {"cornell", "cornell-textured", "sphere"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+  }
+  for (const std::string& name : names) {
+    const Scene scene = load_scene(name);
+    EXPECT_GT(scene_stats(scene).triangles, 0u) << name;
+  }
+  EXPECT_EQ(load_scene("cornell-textured").textures.size(), 2u);
+}
+
+TEST(SceneFile, ABareModelIsFramedByTheCamera) {
+  // A box well away from the origin: every corner must project inside the image, in front.
+  const std::string obj = write_temp("offset_box.obj",
+                                     "v 10 20 30\nv 14 20 30\nv 14 23 30\nv 10 23 30\n"
+                                     "v 10 20 35\nv 14 20 35\nv 14 23 35\nv 10 23 35\n"
+                                     "f 1 2 3 4\nf 5 6 7 8\nf 1 5 8 4\n");
+  const Scene scene = load_scene(obj);
+  ASSERT_EQ(scene.lights.size(), 1u);
+  // notes 3.4 by hand: u = f x / (f + |z|), pixel = 256 + (512 / plane height) u, y flipped.
+  const float f = scene.camera.focal_length, scale = 512.0f / scene.camera.plane_height;
+  for (glm::vec3 p : scene.meshes[0].positions) {
+    const glm::vec3 c = world_to_camera(scene.camera, p);
+    EXPECT_FALSE(behind_camera(c));
+    const glm::vec2 pixel(256.0f + scale * f * c.x / (f + std::abs(c.z)),
+                          256.0f - scale * f * c.y / (f + std::abs(c.z)));
+    EXPECT_GT(pixel.x, 0.0f);
+    EXPECT_LT(pixel.x, 512.0f);
+    EXPECT_GT(pixel.y, 0.0f);
+    EXPECT_LT(pixel.y, 512.0f);
+  }
+}
+
+TEST(SceneFile, TransformsScaleRotateThenTranslate) {
+  const std::string obj = write_temp("point.obj", "v 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n");
+  const std::string json = write_temp(
+      "transformed.json",
+      R"({"models": [{"file": "point.obj", "scale": 2, "rotate": [0, 0, 90], "translate": [5, 0, 0]}],
+          "camera": {"position": [0, 0, 10], "look_at": [0, 0, 0]}, "lights": []})");
+  const Scene scene = load_scene(json);
+  // (1, 0, 0) scaled to (2, 0, 0), turned 90 degrees about z to (0, 2, 0), moved to (5, 2, 0).
+  const glm::vec4 p = scene.instances[0].model_to_world * glm::vec4(1, 0, 0, 1);
+  EXPECT_NEAR(p.x, 5.0f, 1e-5f);
+  EXPECT_NEAR(p.y, 2.0f, 1e-5f);
+  EXPECT_NEAR(p.z, 0.0f, 1e-5f);
+}
+
+TEST(SceneFile, BadScenesNameTheFileAndTheProblem) {
+  EXPECT_NE(error_of("no-such-scene").find("not a scene"), std::string::npos);
+  const std::string broken =
+      write_temp("broken.json", "{\n  \"models\": [\n    {\"file\": }\n]}\n");
+  const std::string message = error_of(broken);
+  EXPECT_NE(message.find("broken.json"), std::string::npos) << message;
+  EXPECT_NE(message.find("broken.json:3:"), std::string::npos) << message;
+  const std::string missing =
+      write_temp("missing_model.json", R"({"models": [{"file": "nowhere.obj"}]})");
+  EXPECT_NE(error_of(missing).find("nowhere.obj"), std::string::npos) << error_of(missing);
+  const std::string huge =
+      write_temp("huge.json", R"({"models": [{"file": "point.obj"}], "width": 100000})");
+  EXPECT_NE(error_of(huge).find("out of range"), std::string::npos) << error_of(huge);
+  const std::string shading =
+      write_temp("shading.json", R"({"models": [{"file": "point.obj"}], "shading": "toon"})");
+  EXPECT_NE(error_of(shading).find("unknown shading 'toon'"), std::string::npos);
+  EXPECT_NE(error_of(::testing::TempDir() + "/").find("not a scene"), std::string::npos);
+}
+
+TEST(SceneFile, UnknownKeysAreReported) {
+  write_temp("point.obj", "v 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n");
+  const std::string json =
+      write_temp("typo.json", R"({"models": [{"file": "point.obj"}], "lihgts": []})");
+  WarningCapture warnings;
+  load_scene(json);
+  ASSERT_EQ(warnings.messages.size(), 1u);
+  EXPECT_NE(warnings.messages[0].find("lihgts"), std::string::npos);
+}
+
+TEST(SceneFile, ImageSizeLimits) {
+  EXPECT_NO_THROW(check_image_size(1, 1, "t"));
+  EXPECT_NO_THROW(check_image_size(16384, 4096, "t"));
+  EXPECT_THROW(check_image_size(0, 10, "t"), InputError);
+  EXPECT_THROW(check_image_size(16385, 1, "t"), InputError);
+  EXPECT_THROW(check_image_size(16384, 16384, "t"), InputError);  // 256 Mi pixels
+}
