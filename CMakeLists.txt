@@ -52,8 +52,11 @@ target_compile_definitions(pipediff_scene PRIVATE
   PIPEDIFF_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 #   pipeline: the rules, the request, the frame, clip space and depth range, the renderer interface
 add_library(pipediff_pipeline STATIC
+  src/pipeline/capabilities.cpp
   src/pipeline/clip_space.cpp
   src/pipeline/depth_range.cpp
+  src/pipeline/near_cull.cpp
+  src/pipeline/renderer.cpp
   src/pipeline/rules.cpp
 )
 target_link_libraries(pipediff_pipeline PUBLIC pipediff_scene)

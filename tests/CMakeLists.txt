@@ -28,6 +28,7 @@ pipediff_test_binary(pipediff_core_tests
     unit/scene/scene_file_test.cpp
     unit/scene/triangulate_test.cpp
     unit/pipeline/clip_space_test.cpp
+    unit/pipeline/capabilities_test.cpp
     unit/pipeline/rules_test.cpp
     unit/compare/compare_test.cpp
     unit/compare/diff_pictures_test.cpp

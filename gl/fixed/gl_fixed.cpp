@@ -71,26 +71,8 @@ void clear(const GlFunctions& gl, glm::vec3 colour) {
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
-}  // namespace
-
-bool gl_fixed_supports(std::size_t rule, int value) {
-  const RuleInfo& info = rule_table()[rule];
-  // Either value: the culling choices, and falloff (the notes' is a special case of GL's).
-  // Nearest texturing is the same lookup both ways; bilinear is GL's alone.
-  if (info.name == "faces" || info.name == "near" || info.name == "falloff" ||
-      info.name == "texture" || info.name == "intersect") {
-    return true;
-  }
-  return value == info.gl_value;
-}
-
-bool gl_fixed_can_shade(Shading shading) { return shading != Shading::phong; }
-
-Frame render_gl_fixed(const Scene& scene, const RenderRequest& request) {
-  if (!gl_fixed_can_shade(request.shading)) {
-    throw InputError("gl-fixed cannot do Phong shading: fixed-function GL lights vertices only");
-  }
-  const auto context = create_gl_context(request.context, GlProfile::compatibility_21);
+Frame render_gl_fixed(const Scene& scene, const RenderRequest& request, std::string_view platform) {
+  const auto context = create_gl_context(platform, GlProfile::compatibility_21);
   const GlFunctions& gl = context->gl();
   const PipelineRules& rules = request.rules;
   const SceneGeometry geometry = build_scene_geometry(scene, rules.near_plane);
@@ -170,6 +152,50 @@ Frame render_gl_fixed(const Scene& scene, const RenderRequest& request) {
   }
   frame.device = context->device();
   return frame;
+}
+
+class GlFixedRenderer final : public Renderer {
+ public:
+  explicit GlFixedRenderer(std::string_view context)
+      : Renderer(gl_fixed_capabilities()), context_(context) {}
+
+ private:
+  void on_load(const Scene&) override {}
+  Frame draw(const Scene& scene, const RenderRequest& request) override {
+    return render_gl_fixed(scene, request, context_);
+  }
+  std::string context_;
+};
+
+}  // namespace
+
+const PipelineCapabilities& gl_fixed_capabilities() {
+  // Either value: the culling choices, and falloff (the notes' is a special case of GL's).
+  // Nearest texturing is the same lookup both ways; bilinear is GL's alone.
+  static const PipelineCapabilities capabilities = [] {
+    RuleSupport rules = RuleSupport::everything();
+    for (const RuleDescriptor& rule : rule_descriptors()) rules.only(rule.id, rule.gl_value);
+    rules.any(RuleId::faces)
+        .any(RuleId::near_plane)
+        .any(RuleId::falloff)
+        .any(RuleId::texture)
+        .any(RuleId::intersect);
+    return PipelineCapabilities{
+        .pipeline = "gl-fixed",
+        .description = "OpenGL 2.1 fixed function: glLight, glMaterial, glShadeModel",
+        .shadings = {true, true, false},
+        .shading_limit =
+            "fixed-function GL lights vertices, not pixels: use --shading gouraud or gl-shader",
+        .shadows_limit = "only cpu-ray casts shadows; gl-fixed lights every point from every light",
+        .rules = rules,
+        .gl_context = true,
+    };
+  }();
+  return capabilities;
+}
+
+std::unique_ptr<Renderer> make_gl_fixed_renderer(std::string_view context) {
+  return std::make_unique<GlFixedRenderer>(context);
 }
 
 }  // namespace pipediff

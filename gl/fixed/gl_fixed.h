@@ -6,17 +6,18 @@
 // interpolation, GL's colour conversion.
 #pragma once
 
-#include <cstddef>
+#include <memory>
+#include <string_view>
 
-#include "pipeline/frame.h"
-#include "pipeline/render_request.h"
-#include "scene/scene.h"
+#include "pipeline/renderer.h"
 
 namespace pipediff {
 
-bool gl_fixed_supports(std::size_t rule, int value);
-bool gl_fixed_can_shade(Shading shading);  // no per-pixel lighting: no Phong
+// Flat and Gouraud (no per-pixel lighting: no Phong); GL's value of every rule but the culling
+// choices, falloff and nearest texturing, which fixed function can express both ways.
+const PipelineCapabilities& gl_fixed_capabilities();
 
-Frame render_gl_fixed(const Scene& scene, const RenderRequest& request);
+// `context`: egl or osmesa. Throws InputError when GL is unusable.
+std::unique_ptr<Renderer> make_gl_fixed_renderer(std::string_view context);
 
 }  // namespace pipediff

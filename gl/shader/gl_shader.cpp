@@ -51,19 +51,9 @@ void upload_vertices(Uploads& up, const SceneGeometry& geometry) {
   check_gl(gl, "glBufferData (vertices)");
 }
 
-}  // namespace
-
-bool gl_shader_supports(std::size_t rule, int value) {
-  const std::string_view name = rule_table()[rule].name;
-  // GL decides coverage, depth and line rasterisation itself; everything else is a choice.
-  if (name == "coverage" || name == "depth" || name == "lines") {
-    return value == rule_table()[rule].gl_value;
-  }
-  return true;
-}
-
-Frame render_gl_shader(const Scene& scene, const RenderRequest& request) {
-  const auto context = create_gl_context(request.context, GlProfile::core_33);
+Frame render_gl_shader(const Scene& scene, const RenderRequest& request,
+                       std::string_view platform) {
+  const auto context = create_gl_context(platform, GlProfile::core_33);
   const GlFunctions& gl = context->gl();
   const PipelineRules& rules = request.rules;
   const SceneGeometry geometry = build_scene_geometry(scene, rules.near_plane);
@@ -125,6 +115,39 @@ Frame render_gl_shader(const Scene& scene, const RenderRequest& request) {
   Frame frame = target.read_frame();
   frame.device = context->device();
   return frame;
+}
+
+class GlShaderRenderer final : public Renderer {
+ public:
+  explicit GlShaderRenderer(std::string_view context)
+      : Renderer(gl_shader_capabilities()), context_(context) {}
+
+ private:
+  void on_load(const Scene&) override {}
+  Frame draw(const Scene& scene, const RenderRequest& request) override {
+    return render_gl_shader(scene, request, context_);
+  }
+  std::string context_;
+};
+
+}  // namespace
+
+const PipelineCapabilities& gl_shader_capabilities() {
+  static const PipelineCapabilities capabilities = {
+      .pipeline = "gl-shader",
+      .description = "OpenGL 3.3 core, GLSL: the notes' projection, Gouraud and Phong",
+      .shadows_limit = "only cpu-ray casts shadows; gl-shader lights every point from every light",
+      .rules = RuleSupport::everything()
+                   .only(Coverage::pixel_centre)
+                   .only(DepthRule::window_z24)
+                   .only(Lines::gl),
+      .gl_context = true,
+  };
+  return capabilities;
+}
+
+std::unique_ptr<Renderer> make_gl_shader_renderer(std::string_view context) {
+  return std::make_unique<GlShaderRenderer>(context);
 }
 
 }  // namespace pipediff

@@ -3,17 +3,18 @@
 // every lighting rule; affine or perspective interpolation; scene-wide primitive ids.
 #pragma once
 
-#include <cstddef>
+#include <memory>
+#include <string_view>
 
-#include "pipeline/frame.h"
-#include "pipeline/render_request.h"
-#include "scene/scene.h"
+#include "pipeline/renderer.h"
 
 namespace pipediff {
 
-bool gl_shader_supports(std::size_t rule, int value);
+// GL decides coverage, depth and line rasterisation itself; every other rule is a choice.
+const PipelineCapabilities& gl_shader_capabilities();
 
-// Frame depth is GL's window z (greater is nearer). Throws InputError when GL is unusable.
-Frame render_gl_shader(const Scene& scene, const RenderRequest& request);
+// `context`: egl or osmesa. Frame depth is GL's window z (greater is nearer). Throws InputError
+// when GL is unusable.
+std::unique_ptr<Renderer> make_gl_shader_renderer(std::string_view context);
 
 }  // namespace pipediff

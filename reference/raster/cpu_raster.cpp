@@ -410,20 +410,7 @@ void process_lines_and_points(const RasterContext& context, const Mesh& mesh,
   }
 }
 
-}  // namespace
-
-bool cpu_raster_supports(std::size_t rule, int value) {
-  const auto& name = rule_table()[rule].name;
-  // Rules with both values implemented; the rest follow the notes only (for now).
-  if (name == "faces" || name == "ambient" || name == "specular" || name == "falloff" ||
-      name == "coverage" || name == "flat" || name == "interpolation" || name == "colour" ||
-      name == "texture" || name == "near" || name == "depth" || name == "lines" ||
-      name == "transform" || name == "intersect") {
-    return true;
-  }
-  return value == rule_table()[rule].notes_value;
-}
-
+// The stage loop of one render.
 Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
   const glm::vec3 bg = scene.settings.background;
   Frame frame(request.width, request.height, to_rgba8_truncate(bg), 0.0f);
@@ -480,6 +467,33 @@ Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
   work();
   for (std::thread& t : pool) t.join();
   return frame;
+}
+
+class CpuRasterRenderer final : public Renderer {
+ public:
+  CpuRasterRenderer() : Renderer(cpu_raster_capabilities()) {}
+
+ private:
+  void on_load(const Scene&) override {}
+  Frame draw(const Scene& scene, const RenderRequest& request) override {
+    return render_cpu_raster(scene, request);
+  }
+};
+
+}  // namespace
+
+const PipelineCapabilities& cpu_raster_capabilities() {
+  static const PipelineCapabilities capabilities = {
+      .pipeline = "cpu-raster",
+      .description = "the notes' rasteriser (sections 2, 3, 5)",
+      .shadows_limit = "only cpu-ray casts shadows; cpu-raster lights every point from every light",
+      .rules = RuleSupport::everything(),
+  };
+  return capabilities;
+}
+
+std::unique_ptr<Renderer> make_cpu_raster_renderer() {
+  return std::make_unique<CpuRasterRenderer>();
 }
 
 }  // namespace pipediff

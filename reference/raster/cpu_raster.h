@@ -4,18 +4,17 @@
 // by lines (3.2), keeping the nearest by 1/|z| (3.4.1).
 #pragma once
 
-#include <cstddef>
+#include <memory>
 
-#include "pipeline/frame.h"
-#include "pipeline/render_request.h"
-#include "scene/scene.h"
+#include "pipeline/renderer.h"
 
 namespace pipediff {
 
-// Which rule values cpu-raster follows (indices into rule_table()).
-bool cpu_raster_supports(std::size_t rule, int value);
+// Every rule value, every shading mode, wireframe; no shadows.
+const PipelineCapabilities& cpu_raster_capabilities();
 
-// Frame depth is 1/|z| (0 where nothing was drawn).
-Frame render_cpu_raster(const Scene& scene, const RenderRequest& request);
+// Frame depth is 1/|z| under the notes' depth rule (0 where nothing was drawn), window z under
+// GL's.
+std::unique_ptr<Renderer> make_cpu_raster_renderer();
 
 }  // namespace pipediff

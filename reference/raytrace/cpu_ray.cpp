@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -15,6 +17,7 @@
 
 #include "base/error.h"
 #include "pipeline/depth_range.h"
+#include "pipeline/near_cull.h"
 #include "raster/projection.h"
 #include "raytrace/bvh.h"
 #include "raytrace/ray_packet.h"
@@ -102,27 +105,25 @@ struct TraceScene {
   };
   std::vector<Source> sources;  // by BVH input index
   Bvh bvh;
+  double build_ms = 0.0;  // scene to BVH
+  bool reused = false;    // by a render after the one that built it
 };
 
-TraceScene build_trace_scene(const Scene& scene, const RenderRequest& request) {
+// Every triangle the near rule keeps (`culled`: near_cull.h, by scene-wide index).
+TraceScene build_trace_scene(const Scene& scene, const std::vector<bool>& culled) {
   TraceScene trace;
   std::vector<TriangleVertices> triangles;
-  const bool need_normals = request.shading != Shading::flat;
   std::uint32_t id = 0;
   for (std::size_t i = 0; i < scene.instances.size(); ++i) {
     const Mesh& mesh = scene.meshes[scene.instances[i].mesh];
-    trace.worlds.push_back(to_world(mesh, scene.instances[i].model_to_world, need_normals));
+    trace.worlds.push_back(to_world(mesh, scene.instances[i].model_to_world, true));
     const WorldMesh& world = trace.worlds.back();
     for (const Triangle& triangle : mesh.triangles) {
-      TriangleVertices corners;
-      bool behind = false;
-      for (int k = 0; k < 3; ++k) {
-        corners[k] = world.positions[triangle.corners[k].position];
-        behind = behind || behind_camera(world_to_camera(scene.camera, corners[k]));
-      }
       // notes 3.5 (near=cull): a triangle with a vertex behind the camera is not drawn at all.
       // Under near=clip every triangle is kept and the rays start at GL's near plane instead.
-      if (!(behind && request.rules.near_plane == NearPlane::cull)) {
+      if (!culled[id]) {
+        TriangleVertices corners;
+        for (int k = 0; k < 3; ++k) corners[k] = world.positions[triangle.corners[k].position];
         triangles.push_back(corners);
         trace.sources.push_back({int(i), &triangle, id});
       }
@@ -147,25 +148,10 @@ bool screen_weights(const Scene& scene, const ImagePlane& plane, const TriangleV
   return true;
 }
 
-}  // namespace
-
-bool cpu_ray_supports(std::size_t rule, int value) {
-  const RuleInfo& info = rule_table()[rule];
-  // A ray through each pixel centre is GL's coverage; the nearest hit is the nearest 1/|z|; rays
-  // start from the notes' camera (2.3, 3.4). Lines are not traced (no wireframe), so either
-  // lines value leaves the picture alone.
-  if (info.name == "coverage") return value == info.gl_value;
-  if (info.name == "depth" || info.name == "transform") return value == info.notes_value;
-  return true;
-}
-
-Frame render_cpu_ray(const Scene& scene, const RenderRequest& request) {
-  if (request.wireframe) {
-    throw InputError("cpu-ray casts rays at triangles and draws no wireframe; use cpu-raster");
-  }
+// One picture of the scene through the rays and the BVH of `trace`.
+Frame trace_image(const Scene& scene, const TraceScene& trace, const RenderRequest& request,
+                  std::string& report) {
   using clock = std::chrono::steady_clock;
-  const auto start = clock::now();
-  const TraceScene trace = build_trace_scene(scene, request);
   const auto built = clock::now();
 
   const PipelineRules& rules = request.rules;
@@ -174,8 +160,8 @@ Frame render_cpu_ray(const Scene& scene, const RenderRequest& request) {
   const float scene_size =
       stats.bounds.empty ? 1.0f : std::max(glm::length(stats.bounds.max - stats.bounds.min), 1e-6f);
   const float light_radius =
-      request.light_radius > 0.0f ? request.light_radius : 0.02f * scene_size;
-  const RayShadows shadows(trace.bvh, scene.lights, request.shadow_samples, light_radius,
+      request.shadows.light_radius > 0.0f ? request.shadows.light_radius : 0.02f * scene_size;
+  const RayShadows shadows(trace.bvh, scene.lights, request.shadows.samples, light_radius,
                            1e-4f * scene_size);
   LightingModel lighting;
   lighting.lights = &scene.lights;
@@ -184,7 +170,7 @@ Frame render_cpu_ray(const Scene& scene, const RenderRequest& request) {
   lighting.specular = rules.specular;
   lighting.falloff = rules.falloff;
   lighting.ambient_rule = rules.ambient;
-  if (request.shadows || request.shadow_samples > 0) lighting.visibility = &shadows;
+  if (request.shadows.enabled) lighting.visibility = &shadows;
   const IntersectMethod method = rules.intersect == Intersect::notes
                                      ? IntersectMethod::notes
                                      : IntersectMethod::moller_trumbore;
@@ -279,21 +265,71 @@ Frame render_cpu_ray(const Scene& scene, const RenderRequest& request) {
   work();
   for (std::thread& t : pool) t.join();
 
-  if (request.verbose) {
-    const double build_ms = std::chrono::duration<double, std::milli>(built - start).count();
-    const double trace_ms = std::chrono::duration<double, std::milli>(clock::now() - built).count();
-    const BvhStats& s = trace.bvh.stats;
-    std::fprintf(stderr,
-                 "cpu-ray: %zu triangles; BVH %d nodes (%d leaves, depth %d), %.1f MiB, built in "
-                 "%.1f ms (scene to BVH %.1f ms); traced %dx%d on %d threads in %.1f ms "
-                 "(%.2f M camera rays/s)%s\n",
-                 trace.sources.size(), s.nodes, s.leaves, s.max_depth,
-                 double(s.bytes) / (1024.0 * 1024.0), s.build_ms, build_ms, request.width,
-                 request.height, threads, trace_ms,
-                 double(request.width) * request.height / (trace_ms * 1e3),
-                 lighting.visibility ? " with shadow rays" : "");
-  }
+  const double trace_ms = std::chrono::duration<double, std::milli>(clock::now() - built).count();
+  const BvhStats& s = trace.bvh.stats;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "cpu-ray: %zu triangles; BVH %d nodes (%d leaves, depth %d), %.1f MiB, built in "
+                "%.1f ms (scene to BVH %.1f ms)%s; traced %dx%d on %d threads in %.1f ms "
+                "(%.2f M camera rays/s)%s",
+                trace.sources.size(), s.nodes, s.leaves, s.max_depth,
+                double(s.bytes) / (1024.0 * 1024.0), s.build_ms, trace.build_ms,
+                trace.reused ? ", kept from an earlier render" : "", request.width, request.height,
+                threads, trace_ms, double(request.width) * request.height / (trace_ms * 1e3),
+                lighting.visibility ? " with shadow rays" : "");
+  report = line;
   return frame;
 }
+
+// The BVH is built for the triangles the near rule keeps and kept while that set stays the same
+// (always, under near=clip; while no triangle crosses behind the camera, under near=cull).
+class CpuRayRenderer final : public Renderer {
+ public:
+  CpuRayRenderer() : Renderer(cpu_ray_capabilities()) {}
+
+ private:
+  void on_load(const Scene&) override { trace_.reset(); }
+
+  Frame draw(const Scene& scene, const RenderRequest& request) override {
+    std::vector<bool> culled = triangles_culled_by_near_rule(scene, request.rules.near_plane);
+    if (!trace_ || culled != culled_) {
+      const auto start = std::chrono::steady_clock::now();
+      trace_ = std::make_unique<TraceScene>(build_trace_scene(scene, culled));
+      trace_->build_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+      culled_ = std::move(culled);
+      ++counts_.geometry_builds;
+    } else {
+      trace_->reused = true;
+    }
+    return trace_image(scene, *trace_, request, report_);
+  }
+
+  std::unique_ptr<TraceScene> trace_;
+  std::vector<bool> culled_;  // the near rule's dropped triangles trace_ was built without
+};
+
+}  // namespace
+
+const PipelineCapabilities& cpu_ray_capabilities() {
+  // A ray through each pixel centre is GL's coverage; the nearest hit is the nearest 1/|z|; rays
+  // start from the notes' camera (2.3, 3.4). Lines are not traced (no wireframe), so either
+  // lines value leaves the picture alone.
+  static const PipelineCapabilities capabilities = {
+      .pipeline = "cpu-ray",
+      .description = "the notes' ray caster (section 4) with the same lighting; --shadows",
+      .wireframe = false,
+      .wireframe_limit = "cpu-ray casts rays at triangles and draws no wireframe; use cpu-raster",
+      .shadows = true,
+      .rules = RuleSupport::everything()
+                   .only(Coverage::pixel_centre)
+                   .only(DepthRule::inverse_z)
+                   .only(Transform::notes),
+  };
+  return capabilities;
+}
+
+std::unique_ptr<Renderer> make_cpu_ray_renderer() { return std::make_unique<CpuRayRenderer>(); }
 
 }  // namespace pipediff

@@ -4,18 +4,17 @@
 // Frame depth is 1/|z| (0 where nothing was hit), as under cpu-raster's notes depth rule.
 #pragma once
 
-#include <cstddef>
+#include <memory>
 
-#include "pipeline/frame.h"
-#include "pipeline/render_request.h"
-#include "scene/scene.h"
+#include "pipeline/renderer.h"
 
 namespace pipediff {
 
-// Which rule values cpu-ray follows (indices into rule_table()).
-bool cpu_ray_supports(std::size_t rule, int value);
+// GL's coverage (a ray per pixel centre), the notes' depth and transform, every other rule;
+// every shading mode and shadows; no wireframe.
+const PipelineCapabilities& cpu_ray_capabilities();
 
-// Throws InputError for what a ray caster does not draw (wireframe).
-Frame render_cpu_ray(const Scene& scene, const RenderRequest& request);
+// Keeps its BVH across renders of one scene (rebuilt when the near rule drops other triangles).
+std::unique_ptr<Renderer> make_cpu_ray_renderer();
 
 }  // namespace pipediff

@@ -32,8 +32,8 @@ RenderOptions side_options(const DiffOptions& o, const std::string& pipeline,
 }
 
 SideInfo side_info(const RenderOptions& options, const PreparedSide& side, const Frame& frame) {
-  return {side.pipeline->name, options.context, describe_rules(side.request.rules), frame.device,
-          side.kept_rules};
+  return {std::string(side.pipeline->pipeline), options.context, describe_rules(side.request.rules),
+          frame.device, side.kept_rules};
 }
 
 std::string panel_label(const char* letter, const RenderOptions& options, const Frame& frame) {
@@ -89,13 +89,14 @@ Command add_diff_command(CLI::App& app) {
         const ComparePolicy policy = make_policy(o->policy);
         const RenderOptions a_options = side_options(*o, o->a, o->a_rules, o->a_context);
         const RenderOptions b_options = side_options(*o, o->b, o->b_rules, o->b_context);
-        find_pipeline(o->a);
-        find_pipeline(o->b);
+        check_render_options(a_options);
+        check_render_options(b_options);
         const Scene scene = load_render_scene(o->render);
         const PreparedSide a = prepare_side(a_options, scene);
         const PreparedSide b = prepare_side(b_options, scene);
-        const Frame frame_a = a.pipeline->render(scene, a.request);
-        const Frame frame_b = b.pipeline->render(scene, b.request);
+        Renderers renderers;
+        const Frame frame_a = render_side(renderers, a, scene, o->render.verbose);
+        const Frame frame_b = render_side(renderers, b, scene, o->render.verbose);
         if (frame_a.width != frame_b.width || frame_a.height != frame_b.height) {
           throw InputError("the two pipelines drew different sizes");
         }
@@ -125,8 +126,7 @@ Command add_diff_command(CLI::App& app) {
         write_file_atomically(dir + "/report.html",
                               diff_report_html(report, result, o->render.scene, dir));
 
-        std::printf("%-26s %s\n%-26s %s\n", "A", a.pipeline->name.c_str(), "B",
-                    b.pipeline->name.c_str());
+        std::printf("%-26s %s\n%-26s %s\n", "A", o->a.c_str(), "B", o->b.c_str());
         std::printf("%-26s %d\n%-26s %.4f\n%-26s %.4f\n", "max_abs", result.max_abs_overall,
                     "mean_abs", result.mean_abs, "rmse", result.rmse);
         std::printf("%-26s %zu (%.3f%%)\n", "pixels differing", result.pixels_differing,

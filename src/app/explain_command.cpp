@@ -38,10 +38,6 @@ long long signed_change(std::size_t after, std::size_t before) {
   return (long long)after - (long long)before;
 }
 
-std::string rule_setting(std::size_t rule, int value) {
-  return std::string(rule_table()[rule].name) + "=" + std::string(rule_table()[rule].values[value]);
-}
-
 }  // namespace
 
 Command add_explain_command(CLI::App& app) {
@@ -63,11 +59,14 @@ Command add_explain_command(CLI::App& app) {
         a_options.pipeline = o->a;
         b_options.pipeline = o->b;
         b_options.rules = "gl";
-        const Pipeline& a_pipeline = find_pipeline(o->a);
-        find_pipeline(o->b);
+        const PipelineCapabilities& a_pipeline = find_pipeline(o->a);
+        check_render_options(a_options);
+        check_render_options(b_options);
         const Scene scene = load_render_scene(o->render);
         const PreparedSide b = prepare_side(b_options, scene);
-        const Frame gl = b.pipeline->render(scene, b.request);
+        const PreparedSide a = prepare_side(a_options, scene);
+        Renderers renderers;
+        const Frame gl = render_side(renderers, b, scene, false);
 
         std::error_code ec;
         std::filesystem::create_directories(o->out, ec);
@@ -75,10 +74,11 @@ Command add_explain_command(CLI::App& app) {
           throw InputError(o->out, 0, "cannot create the output folder");
         }
         const Image gl_image = gl.image();
+        // A's picture under `rules`, as far as A can follow them.
         auto render_a = [&](const PipelineRules& rules) {
-          a_options.rules = describe_rules(rules);
-          PreparedSide side = prepare_side(a_options, scene);
-          return side.pipeline->render(scene, side.request);
+          PreparedSide side = a;
+          side.request.rules = fit_rules(RuleSpec{rules, {}}, a_pipeline).rules;
+          return render_side(renderers, side, scene, false);
         };
 
         // The steps, in the rule table's order.
@@ -94,16 +94,15 @@ Command add_explain_command(CLI::App& app) {
                     start.pixels_differing, start.causes->coverage, start.causes->visibility,
                     start.causes->shading);
         int step_number = 0;
-        for (std::size_t rule = 0; rule < rule_table().size(); ++rule) {
-          const RuleInfo& info = rule_table()[rule];
+        for (const RuleDescriptor& info : rule_descriptors()) {
           if (info.notes_value == info.gl_value) continue;
-          const std::string setting = rule_setting(rule, info.gl_value);
-          if (!a_pipeline.supports(rule, info.gl_value)) {
+          const std::string setting = info.setting(info.gl_value);
+          if (!a_pipeline.rules.follows(info.id, info.gl_value)) {
             steps.push_back({{"rule", setting}, {"skipped", o->a + " cannot follow it yet"}});
             std::printf("%-28s %s cannot follow it yet\n", setting.c_str(), o->a.c_str());
             continue;
           }
-          set_rule_value(rules, rule, info.gl_value);
+          info.set(rules, info.gl_value);
           const Frame frame = render_a(rules);
           const CompareResult after = compare(frame, gl, policy);
           const CompareResult change = compare(previous, frame, policy);
@@ -136,15 +135,15 @@ Command add_explain_command(CLI::App& app) {
         const CompareResult& final_result = before;
 
         // Each rule alone, from the notes' values.
-        for (std::size_t rule = 0; rule < rule_table().size(); ++rule) {
-          const RuleInfo& info = rule_table()[rule];
-          if (info.notes_value == info.gl_value || !a_pipeline.supports(rule, info.gl_value))
+        for (const RuleDescriptor& info : rule_descriptors()) {
+          if (info.notes_value == info.gl_value ||
+              !a_pipeline.rules.follows(info.id, info.gl_value))
             continue;
           PipelineRules alone = notes_rules();
-          set_rule_value(alone, rule, info.gl_value);
+          info.set(alone, info.gl_value);
           const CompareResult r = compare(render_a(alone), gl, policy);
           solo.push_back(
-              {{"rule", rule_setting(rule, info.gl_value)},
+              {{"rule", info.setting(info.gl_value)},
                {"differing", r.pixels_differing},
                {"change_in_differing", signed_change(r.pixels_differing, start.pixels_differing)}});
         }
@@ -153,8 +152,8 @@ Command add_explain_command(CLI::App& app) {
         RenderOptions b_notes = b_options;
         b_notes.rules = "notes";
         const PreparedSide b_side = prepare_side(b_notes, scene);
-        const CompareResult notes_view = compare(
-            render_a(notes_rules()), b_side.pipeline->render(scene, b_side.request), policy);
+        const CompareResult notes_view =
+            compare(render_a(notes_rules()), render_side(renderers, b_side, scene, false), policy);
 
         long long sum = 0;
         for (const auto& step : steps) {

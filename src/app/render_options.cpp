@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "base/error.h"
+#include "pipeline/capabilities.h"
 #include "pipeline/rules.h"
 #include "scene/scene_file.h"
 #include "scene/scene_info.h"
@@ -34,25 +35,14 @@ void parse_size(const std::string& text, int& width, int& height) {
 
 std::string rules_help() {
   std::string help = "notes, gl, or RULE=VALUE,... (after a preset: gl,faces=cull-back). Rules:";
-  for (const RuleInfo& rule : rule_table()) {
+  for (const RuleDescriptor& rule : rule_descriptors()) {
     help.append("\n  ").append(rule.name).append("=");
-    for (std::size_t v = 0; v < rule.values.size(); ++v) {
-      help.append(v ? "|" : "").append(rule.values[v]);
-    }
+    for (int v = 0; v < rule.value_count; ++v) help.append(v ? "|" : "").append(rule.labels[v]);
   }
   return help;
 }
 
 }  // namespace
-
-const char* shading_name(Shading shading) {
-  switch (shading) {
-    case Shading::flat: return "flat";
-    case Shading::gouraud: return "gouraud";
-    case Shading::phong: return "phong";
-  }
-  return "?";
-}
 
 void add_render_options(CLI::App& command, RenderOptions& options, bool with_pipeline) {
   command
@@ -117,51 +107,61 @@ Scene load_render_scene(const RenderOptions& options) {
 PreparedSide prepare_side(const RenderOptions& options, const Scene& scene) {
   PreparedSide side;
   side.pipeline = &find_pipeline(options.pipeline);
-  if (options.context != "egl" && options.context != "osmesa") {
-    throw InputError("--context: unknown context '" + options.context + "'; use egl or osmesa");
-  }
-  const RuleRequest rules =
-      resolve_rules(options.rules, side.pipeline->supports, side.pipeline->name);
+  side.renderer.context = options.context;
+  check_renderer_options(side.renderer);
+  const RuleRequest rules = fit_rules(options.rules, *side.pipeline);
   RenderRequest& request = side.request;
   request = request_from_scene(scene);
   request.rules = rules.rules;
-  request.context = options.context;
   side.kept_rules = rules.kept;
   if (!options.shading.empty()) request.shading = parse_shading(options.shading);
   if (!options.size.empty()) parse_size(options.size, request.width, request.height);
   request.wireframe = request.wireframe || options.wireframe;
-  request.verbose = options.verbose;
-  request.shadows = options.shadows || options.soft_shadows > 0;
-  request.shadow_samples = options.soft_shadows;
-  request.light_radius = options.light_radius;
-  if (request.shadows && side.pipeline->name != "cpu-ray") {
-    throw InputError("--shadows: only cpu-ray casts shadows; " + side.pipeline->name +
-                     " lights every point from every light");
-  }
-  if (!side.pipeline->can_shade(request.shading)) {
-    throw InputError(side.pipeline->name + " cannot do " + shading_name(request.shading) +
-                     " shading; " + side.pipeline->shading_limit);
-  }
+  request.shadows = {options.shadows || options.soft_shadows > 0, options.soft_shadows,
+                     options.light_radius};
+  check_request(*side.pipeline, request);
+  const std::string name(side.pipeline->pipeline);
   for (const std::string& kept : rules.kept) {
-    std::fprintf(stderr, "pipediff: note: %s: rule %s\n", side.pipeline->name.c_str(),
-                 kept.c_str());
+    std::fprintf(stderr, "pipediff: note: %s: rule %s\n", name.c_str(), kept.c_str());
   }
   if (options.verbose) {
-    std::fprintf(stderr, "pipeline %s, %s shading%s, %dx%d\nrules %s\n",
-                 side.pipeline->name.c_str(), shading_name(request.shading),
-                 request.wireframe ? ", wireframe" : "", request.width, request.height,
-                 describe_rules(request.rules).c_str());
+    std::fprintf(stderr, "pipeline %s, %s shading%s, %dx%d\nrules %s\n", name.c_str(),
+                 shading_name(request.shading), request.wireframe ? ", wireframe" : "",
+                 request.width, request.height, describe_rules(request.rules).c_str());
   }
   return side;
 }
 
-PreparedRender prepare_render(const RenderOptions& options) {
-  // Options are checked before the scene is loaded, so a typo fails fast.
+void check_render_options(const RenderOptions& options) {
   find_pipeline(options.pipeline);
-  PreparedRender prepared;
-  prepared.scene = load_render_scene(options);
-  prepared.side = prepare_side(options, prepared.scene);
-  return prepared;
+  check_renderer_options({options.context});
+}
+
+Renderer& Renderers::for_side(const PreparedSide& side, const Scene& scene) {
+  const std::string pipeline(side.pipeline->pipeline);
+  // CPU pipelines ignore the context: one renderer serves both.
+  const std::string context = side.pipeline->gl_context ? side.renderer.context : "";
+  for (const Entry& entry : entries_) {
+    if (entry.pipeline == pipeline && entry.context == context) return *entry.renderer;
+  }
+  entries_.push_back({pipeline, context, create_renderer(pipeline, side.renderer)});
+  entries_.back().renderer->load(scene);
+  return *entries_.back().renderer;
+}
+
+Frame render_side(Renderers& renderers, const PreparedSide& side, const Scene& scene,
+                  bool verbose) {
+  Renderer& renderer = renderers.for_side(side, scene);
+  Frame frame = renderer.render(side.request);
+  if (verbose && !renderer.report().empty()) {
+    std::fprintf(stderr, "%s\n", renderer.report().c_str());
+  }
+  if (verbose && !frame.device.renderer.empty()) {
+    std::fprintf(stderr, "gl %s: %s | %s | %s\n", frame.device.platform.c_str(),
+                 frame.device.vendor.c_str(), frame.device.renderer.c_str(),
+                 frame.device.version.c_str());
+  }
+  return frame;
 }
 
 }  // namespace pipediff

@@ -1,13 +1,14 @@
-// The options that every rendering command shares (render, and later diff and explain), and the
-// one place that turns them into a scene, a pipeline and a request.
+// The options that every rendering command shares (render, diff, explain), and the one place that
+// turns them into a scene, a pipeline and a request.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
-#include "pipeline/render_request.h"
+#include "pipeline/renderer.h"
 #include "registry/registry.h"
 #include "scene/scene.h"
 
@@ -30,23 +31,37 @@ struct RenderOptions {
 // `with_pipeline`: render takes --pipeline; diff takes --a and --b instead.
 void add_render_options(CLI::App& command, RenderOptions& options, bool with_pipeline = true);
 
-// One pipeline's part: what it will draw and with which rules.
+// One pipeline's part: which pipeline, how its renderer is made, what it will draw.
 struct PreparedSide {
-  const Pipeline* pipeline = nullptr;
+  const PipelineCapabilities* pipeline = nullptr;
+  RendererOptions renderer;
   RenderRequest request;
   std::vector<std::string> kept_rules;  // rules the pipeline held at its own value
 };
 
-struct PreparedRender {
-  Scene scene;
-  PreparedSide side;
-};
-
 // Each checks everything before any pixel is drawn and throws InputError on bad input.
 Scene load_render_scene(const RenderOptions& options);
+// Prints the rules the pipeline kept (and, verbose, the request) on stderr.
 PreparedSide prepare_side(const RenderOptions& options, const Scene& scene);
-PreparedRender prepare_render(const RenderOptions& options);
+// Options are checked before the scene is loaded, so a typo fails fast.
+void check_render_options(const RenderOptions& options);
 
-const char* shading_name(Shading shading);
+// The renderers of one command, one per pipeline and context: two sides that name the same
+// pipeline share one (its programs, buffers and BVH).
+class Renderers {
+ public:
+  // The renderer for `side`, made and loaded with `scene` the first time.
+  Renderer& for_side(const PreparedSide& side, const Scene& scene);
+
+ private:
+  struct Entry {
+    std::string pipeline, context;
+    std::unique_ptr<Renderer> renderer;
+  };
+  std::vector<Entry> entries_;
+};
+
+// Draws the side and, verbose, says what drew it on stderr.
+Frame render_side(Renderers& renderers, const PreparedSide& side, const Scene& scene, bool verbose);
 
 }  // namespace pipediff

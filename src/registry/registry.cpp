@@ -8,30 +8,59 @@
 #include "shader/gl_shader.h"
 
 namespace pipediff {
+namespace {
 
-const std::vector<Pipeline>& pipelines() {
-  static const std::vector<Pipeline> table = {
-      {"cpu-raster", "the notes' rasteriser (sections 2, 3, 5)", cpu_raster_supports,
-       [](Shading) { return true; }, "", render_cpu_raster},
-      {"cpu-ray", "the notes' ray caster (section 4) with the same lighting; --shadows",
-       cpu_ray_supports, [](Shading) { return true; }, "", render_cpu_ray},
-      {"gl-shader", "OpenGL 3.3 core, GLSL: the notes' projection, Gouraud and Phong",
-       gl_shader_supports, [](Shading) { return true; }, "", render_gl_shader},
-      {"gl-fixed", "OpenGL 2.1 fixed function: glLight, glMaterial, glShadeModel",
-       gl_fixed_supports, gl_fixed_can_shade,
-       "fixed-function GL lights vertices, not pixels: use --shading gouraud or gl-shader",
-       render_gl_fixed},
+struct Entry {
+  const PipelineCapabilities& capabilities;
+  std::unique_ptr<Renderer> (*create)(const RendererOptions& options);
+};
+
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> table = {
+      {cpu_raster_capabilities(),
+       [](const RendererOptions&) { return make_cpu_raster_renderer(); }},
+      {cpu_ray_capabilities(), [](const RendererOptions&) { return make_cpu_ray_renderer(); }},
+      {gl_shader_capabilities(),
+       [](const RendererOptions& o) { return make_gl_shader_renderer(o.context); }},
+      {gl_fixed_capabilities(),
+       [](const RendererOptions& o) { return make_gl_fixed_renderer(o.context); }},
   };
   return table;
 }
 
-const Pipeline& find_pipeline(const std::string& name) {
+}  // namespace
+
+const std::vector<const PipelineCapabilities*>& pipelines() {
+  static const std::vector<const PipelineCapabilities*> list = [] {
+    std::vector<const PipelineCapabilities*> out;
+    for (const Entry& entry : entries()) out.push_back(&entry.capabilities);
+    return out;
+  }();
+  return list;
+}
+
+const PipelineCapabilities& find_pipeline(std::string_view name) {
   std::string names;
-  for (const Pipeline& p : pipelines()) {
-    if (p.name == name) return p;
-    names += (names.empty() ? "" : ", ") + p.name;
+  for (const PipelineCapabilities* p : pipelines()) {
+    if (p->pipeline == name) return *p;
+    names += (names.empty() ? "" : ", ") + std::string(p->pipeline);
   }
-  throw InputError("unknown pipeline '" + name + "'; this build has " + names);
+  throw InputError("unknown pipeline '" + std::string(name) + "'; this build has " + names);
+}
+
+void check_renderer_options(const RendererOptions& options) {
+  if (options.context != "egl" && options.context != "osmesa") {
+    throw InputError("--context: unknown context '" + options.context + "'; use egl or osmesa");
+  }
+}
+
+std::unique_ptr<Renderer> create_renderer(std::string_view name, const RendererOptions& options) {
+  const PipelineCapabilities& wanted = find_pipeline(name);
+  check_renderer_options(options);
+  for (const Entry& entry : entries()) {
+    if (&entry.capabilities == &wanted) return entry.create(options);
+  }
+  throw InputError("unknown pipeline '" + std::string(name) + "'");
 }
 
 }  // namespace pipediff

@@ -1,29 +1,35 @@
-// The pipelines the CLI can run, by the names of DESIGN.md.
+// The pipelines of this build by the names of DESIGN.md, with what each can do, and the one
+// place that makes their renderers. The CLI, the tests, the window and the benchmarks create
+// renderers here; nothing else in src/ sees reference/ or gl/.
 #pragma once
 
-#include <functional>
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include "pipeline/frame.h"
-#include "pipeline/render_request.h"
-#include "pipeline/rules.h"
-#include "scene/scene.h"
+#include "pipeline/capabilities.h"
+#include "pipeline/renderer.h"
 
 namespace pipediff {
 
-struct Pipeline {
-  std::string name;
-  std::string description;
-  RuleSupport supports;
-  std::function<bool(Shading)> can_shade;
-  std::string shading_limit;  // why, when can_shade refuses a mode
-  std::function<Frame(const Scene&, const RenderRequest&)> render;
+// How a renderer is made, as opposed to what it is asked to draw (RenderRequest).
+struct RendererOptions {
+  std::string context = "egl";  // GL pipelines: egl or osmesa (checked for every pipeline)
 };
 
-const std::vector<Pipeline>& pipelines();
+// Every pipeline's capabilities, in DESIGN.md's order.
+const std::vector<const PipelineCapabilities*>& pipelines();
 
 // Throws InputError listing the available pipelines when `name` is not one of them.
-const Pipeline& find_pipeline(const std::string& name);
+const PipelineCapabilities& find_pipeline(std::string_view name);
+
+// Throws InputError for an unknown pipeline or context. A GL renderer takes its context (shared
+// with other renderers of the same profile and platform) here, so a missing driver fails here.
+std::unique_ptr<Renderer> create_renderer(std::string_view name,
+                                          const RendererOptions& options = {});
+
+// Throws InputError naming the option when a context is not egl or osmesa.
+void check_renderer_options(const RendererOptions& options);
 
 }  // namespace pipediff

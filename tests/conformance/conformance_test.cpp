@@ -6,13 +6,13 @@
 // loudly, naming itself, so the bounds get looked at again rather than drift.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdio>
 
 #include "compare/compare.h"
-#include "fixed/gl_fixed.h"
-#include "raster/cpu_raster.h"
+#include "registry/registry.h"
+#include "render_once.h"
 #include "scene/scene_file.h"
-#include "shader/gl_shader.h"
 
 using namespace pipediff;
 
@@ -33,11 +33,16 @@ struct ConformanceCase {
   bool wireframe = false;
 };
 
+// A test name from the case: cornell_gl_shader_phong, bunny_58k_gl_fixed_wireframe.
 std::string case_name(const ConformanceCase& c) {
   const char* shading[] = {"flat", "gouraud", "phong"};
-  const std::string scene = c.scene;
-  return scene.substr(scene.rfind('/') + 1) + "/" + c.pipeline + "/" +
-         (c.wireframe ? "wireframe" : shading[int(c.shading)]);
+  std::string scene = c.scene;
+  scene = scene.substr(scene.rfind('/') + 1);
+  scene = scene.substr(0, scene.find(".obj"));
+  std::string name =
+      scene + "_" + c.pipeline + "_" + (c.wireframe ? "wireframe" : shading[int(c.shading)]);
+  for (char& ch : name) ch = std::isalnum((unsigned char)ch) ? ch : '_';
+  return name;
 }
 
 const ConformanceCase cases[] = {
@@ -78,36 +83,42 @@ const ConformanceCase cases[] = {
      1, true},
 };
 
+// gtest names the case by case_name; this keeps it from printing the case's bytes as well.
+void PrintTo(const ConformanceCase& c, std::ostream* out) { *out << case_name(c); }
+
 }  // namespace
 
-TEST(Conformance, CpuRasterWithGlRulesAgainstLlvmpipe) {
-  ComparePolicy policy;
-  for (const ConformanceCase& c : cases) {
-    const Scene scene = load_scene(c.scene);
-    RenderRequest request = request_from_scene(scene);
-    request.shading = c.shading;
-    request.wireframe = c.wireframe;
-    const bool fixed = std::string(c.pipeline) == "gl-fixed";
-    request.rules =
-        resolve_rules("gl", fixed ? gl_fixed_supports : gl_shader_supports, c.pipeline).rules;
-    const Frame gl = fixed ? render_gl_fixed(scene, request) : render_gl_shader(scene, request);
-    request.rules = resolve_rules("gl", cpu_raster_supports, "cpu-raster").rules;
-    const Frame cpu = render_cpu_raster(scene, request);
-    ASSERT_NE(gl.device.version.find(expected_mesa), std::string::npos)
-        << "these figures were measured on " << expected_mesa << "; this is " << gl.device.version
-        << " (" << gl.device.renderer << "): rerun the conformance cases and update their bounds";
+class Conformance : public ::testing::TestWithParam<ConformanceCase> {};
 
-    const CompareResult r = compare(cpu, gl, policy);
-    const double fraction = double(r.pixels_differing) / double(r.width * r.height);
-    std::printf(
-        "%-34s max_abs %3d  differing %6zu (%.4f%%)  coverage %zu  visibility %zu  shading "
-        "%zu%s%s\n",
-        case_name(c).c_str(), r.max_abs_overall, r.pixels_differing, 100.0 * fraction,
-        r.causes->coverage, r.causes->visibility, r.causes->shading, c.gap ? "  gap: " : "",
-        c.gap ? c.gap : "");
-    EXPECT_LE(r.causes->coverage, c.max_coverage) << case_name(c);
-    EXPECT_LE(r.causes->visibility, c.max_visibility) << case_name(c);
-    EXPECT_LE(r.max_abs_overall, c.max_abs) << case_name(c);
-    EXPECT_LE(fraction, c.max_fraction) << case_name(c);
-  }
+TEST_P(Conformance, CpuRasterWithGlRulesAgainstLlvmpipe) {
+  const ConformanceCase& c = GetParam();
+  const Scene scene = load_scene(c.scene);
+  RenderRequest request = request_from_scene(scene);
+  request.shading = c.shading;
+  request.wireframe = c.wireframe;
+  request.rules = fit_rules("gl", find_pipeline(c.pipeline)).rules;
+  const Frame gl = test::render_once(create_renderer(c.pipeline), scene, request);
+  request.rules = fit_rules("gl", find_pipeline("cpu-raster")).rules;
+  const Frame cpu = test::render_once(create_renderer("cpu-raster"), scene, request);
+  ASSERT_NE(gl.device.version.find(expected_mesa), std::string::npos)
+      << "these figures were measured on " << expected_mesa << "; this is " << gl.device.version
+      << " (" << gl.device.renderer << "): rerun the conformance cases and update their bounds";
+
+  const CompareResult r = compare(cpu, gl, ComparePolicy{});
+  const double fraction = double(r.pixels_differing) / double(r.width * r.height);
+  std::printf(
+      "%-34s max_abs %3d  differing %6zu (%.4f%%)  coverage %zu  visibility %zu  shading "
+      "%zu%s%s\n",
+      case_name(c).c_str(), r.max_abs_overall, r.pixels_differing, 100.0 * fraction,
+      r.causes->coverage, r.causes->visibility, r.causes->shading, c.gap ? "  gap: " : "",
+      c.gap ? c.gap : "");
+  EXPECT_LE(r.causes->coverage, c.max_coverage);
+  EXPECT_LE(r.causes->visibility, c.max_visibility);
+  EXPECT_LE(r.max_abs_overall, c.max_abs);
+  EXPECT_LE(fraction, c.max_fraction);
 }
+
+INSTANTIATE_TEST_SUITE_P(Scenes, Conformance, ::testing::ValuesIn(cases),
+                         [](const ::testing::TestParamInfo<ConformanceCase>& info) {
+                           return case_name(info.param);
+                         });

@@ -1,20 +1,10 @@
-// The rule table, the presets and the parsing of --rules.
+// The rule descriptors, the presets and the parsing of --rules.
 #include <gtest/gtest.h>
 
 #include "base/error.h"
 #include "pipeline/rules.h"
 
 using namespace pipediff;
-
-namespace {
-
-// A renderer that follows only the notes, except both face choices.
-bool notes_only(std::size_t rule, int value) {
-  return rule_table()[rule].name == "faces" || value == rule_table()[rule].notes_value;
-}
-bool everything(std::size_t, int) { return true; }
-
-}  // namespace
 
 TEST(PipelineRules, PresetsMatchTheDesignTable) {
   const PipelineRules notes = notes_rules();
@@ -42,42 +32,64 @@ TEST(PipelineRules, PresetsMatchTheDesignTable) {
   EXPECT_EQ(gl.faces, Faces::all);  // the same choice on every side
 }
 
+TEST(PipelineRules, EachDescriptorReadsAndWritesItsOwnMemberOnly) {
+  for (const RuleDescriptor& rule : rule_descriptors()) {
+    EXPECT_EQ(&describe(rule.id), &rule);
+    for (int value = 0; value < rule.value_count; ++value) {
+      PipelineRules rules;
+      rule.set(rules, value);
+      EXPECT_EQ(rule.get(rules), value) << rule.name;
+      EXPECT_EQ(rule_value(rules, rule.id), value) << rule.name;
+      // Every other rule keeps its notes value.
+      for (const RuleDescriptor& other : rule_descriptors()) {
+        if (other.id != rule.id) {
+          EXPECT_EQ(other.get(rules), other.notes_value) << rule.name;
+        }
+      }
+    }
+  }
+  // Spot checks of the member each id names, by hand.
+  PipelineRules rules;
+  set_rule_value(rules, RuleId::near_plane, 1);
+  EXPECT_EQ(rules.near_plane, NearPlane::clip);
+  set_rule_value(rules, RuleId::texture, 2);
+  EXPECT_EQ(rules.texture, TextureFilter::gl_bilinear);
+  set_rule_value(rules, RuleId::colour_out, 1);
+  EXPECT_EQ(rules.colour_out, ColourOut::clamp_round_even);
+}
+
+TEST(PipelineRules, ValuesNameTheirRule) {
+  EXPECT_EQ(rule_of(Coverage::pixel_centre), RuleId::coverage);
+  EXPECT_EQ(rule_of(NearPlane::clip), RuleId::near_plane);
+  EXPECT_EQ(rule_of(ColourOut::clamp_round_even), RuleId::colour_out);
+  EXPECT_EQ(rule_of(Intersect::notes), RuleId::intersect);
+  EXPECT_EQ(describe(RuleId::near_plane).name, "near");
+  EXPECT_EQ(describe(RuleId::colour_out).name, "colour");
+  EXPECT_EQ(describe(RuleId::texture).value_count, 3);
+  EXPECT_EQ(describe(RuleId::coverage).setting(1), "coverage=pixel-centre");
+  EXPECT_EQ(stage_name(describe(RuleId::intersect).stage), "ray");
+}
+
 TEST(PipelineRules, ExplicitValuesOverrideAPreset) {
-  const RuleRequest r = resolve_rules("gl,faces=cull-back,specular=reflected", everything, "test");
+  const RuleSpec r = parse_rules("gl,faces=cull-back,specular=reflected");
   EXPECT_EQ(r.rules.faces, Faces::cull_back);
   EXPECT_EQ(r.rules.specular, Specular::reflected_ray);
   EXPECT_EQ(r.rules.coverage, Coverage::pixel_centre);
-  EXPECT_TRUE(r.kept.empty());
-}
-
-TEST(PipelineRules, APresetGoesAsFarAsTheRendererCanAndSaysWhereItStopped) {
-  const RuleRequest r = resolve_rules("gl", notes_only, "test");
-  EXPECT_EQ(r.rules, notes_rules());
-  // Every rule whose gl value differs from its notes value was kept at the notes value.
-  std::size_t differing = 0;
-  for (const RuleInfo& info : rule_table()) differing += info.gl_value != info.notes_value;
-  EXPECT_EQ(r.kept.size(), differing);
-  EXPECT_NE(r.kept[0].find("coverage=rakes"), std::string::npos) << r.kept[0];
-}
-
-TEST(PipelineRules, AnExplicitRuleTheRendererCannotFollowIsRefused) {
-  try {
-    resolve_rules("coverage=pixel-centre", notes_only, "cpu-raster");
-    FAIL() << "expected a refusal";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("cpu-raster cannot follow coverage=pixel-centre"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_EQ(r.named.count(), 2u);
+  EXPECT_TRUE(r.named.test(bit(RuleId::faces)));
+  EXPECT_TRUE(r.named.test(bit(RuleId::specular)));
+  EXPECT_EQ(parse_rules("").rules, notes_rules());
+  EXPECT_TRUE(parse_rules("gl").named.none());
 }
 
 TEST(PipelineRules, UnknownNamesAndValuesListTheValidOnes) {
-  EXPECT_THROW(resolve_rules("colour=banana", everything, "t"), InputError);
-  EXPECT_THROW(resolve_rules("shading=phong", everything, "t"), InputError);
-  EXPECT_THROW(resolve_rules("faces=all,gl", everything, "t"), InputError);
-  EXPECT_THROW(resolve_rules("opengl", everything, "t"), InputError);
+  EXPECT_THROW(parse_rules("colour=banana"), InputError);
+  EXPECT_THROW(parse_rules("shading=phong"), InputError);
+  EXPECT_THROW(parse_rules("faces=all,gl"), InputError);
+  EXPECT_THROW(parse_rules("opengl"), InputError);
   try {
-    resolve_rules("near=maybe", everything, "t");
+    parse_rules("near=maybe");
+    FAIL() << "expected a refusal";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("values are cull, clip"), std::string::npos) << e.what();
   }
@@ -88,4 +100,7 @@ TEST(PipelineRules, DescribeNamesEveryRuleInTableOrder) {
             "coverage=rakes,interpolation=affine,near=cull,depth=inverse-z,faces=all,"
             "specular=reflected,falloff=inverse-square,ambient=floor,colour=clamp-truncate,"
             "texture=nearest,lines=dda,flat=centroid,transform=notes,intersect=notes");
+  for (const char* spec : {"notes", "gl", "gl,faces=cull-back,texture=gl-bilinear"}) {
+    EXPECT_EQ(parse_rules(describe_rules(parse_rules(spec).rules)).rules, parse_rules(spec).rules);
+  }
 }

@@ -9,23 +9,26 @@
 
 #include "base/error.h"
 #include "compare/compare.h"
-#include "fixed/gl_fixed.h"
 #include "platform/framebuffer.h"
 #include "platform/gl_context.h"
-#include "raster/cpu_raster.h"
+#include "registry/registry.h"
+#include "render_once.h"
 #include "scene/scene_file.h"
-#include "shader/gl_shader.h"
 
 using namespace pipediff;
 
 namespace {
 
-using RenderFunction = Frame (*)(const Scene&, const RenderRequest&);
+// One frame through a fresh renderer of `pipeline`, the request's rules fitted to it as the
+// CLI's presets are.
+Frame render_with(const char* pipeline, const Scene& scene, const RenderRequest& request,
+                  const char* context = "egl") {
+  return test::render_once(create_renderer(pipeline, {context}), scene,
+                           test::fitted(request, find_pipeline(pipeline)));
+}
 
 struct Case {
   const char* pipeline;
-  RenderFunction render;
-  RuleSupport supports;
   const char* context;
   Shading shading;
 };
@@ -59,9 +62,9 @@ std::size_t pixels_differing(const Frame& a, const Frame& b) {
 // The rules `gl` follows, as far as cpu-raster can follow them too.
 PipelineRules cpu_rules_like(const PipelineRules& gl) {
   PipelineRules cpu = notes_rules();
-  for (std::size_t rule = 0; rule < rule_table().size(); ++rule) {
-    if (cpu_raster_supports(rule, rule_value(gl, rule)))
-      set_rule_value(cpu, rule, rule_value(gl, rule));
+  const RuleSupport& cpu_raster = find_pipeline("cpu-raster").rules;
+  for (const RuleDescriptor& rule : rule_descriptors()) {
+    if (cpu_raster.follows(rule.id, rule.get(gl))) rule.set(cpu, rule.get(gl));
   }
   return cpu;
 }
@@ -93,20 +96,18 @@ TEST(GlPipelines, EveryPipelineAndContextDrawsCornellOnTheSameTriangles) {
   std::vector<Case> cases;
   for (const char* context : {"egl", "osmesa"}) {
     for (Shading s : {Shading::flat, Shading::gouraud, Shading::phong}) {
-      cases.push_back({"gl-shader", render_gl_shader, gl_shader_supports, context, s});
-      if (gl_fixed_can_shade(s))
-        cases.push_back({"gl-fixed", render_gl_fixed, gl_fixed_supports, context, s});
+      cases.push_back({"gl-shader", context, s});
+      if (find_pipeline("gl-fixed").can_shade(s)) cases.push_back({"gl-fixed", context, s});
     }
   }
   for (const Case& c : cases) {
     RenderRequest request = request_from_scene(scene);
     request.shading = c.shading;
-    const Frame notes = render_cpu_raster(scene, request);
-    request.rules = resolve_rules("notes", c.supports, c.pipeline).rules;
-    request.context = c.context;
-    const Frame gl = c.render(scene, request);
+    const Frame notes = render_with("cpu-raster", scene, request);
+    request.rules = fit_rules("notes", find_pipeline(c.pipeline)).rules;
+    const Frame gl = render_with(c.pipeline, scene, request, c.context);
     request.rules = cpu_rules_like(request.rules);  // GL's coverage rule included
-    const Frame cpu = render_cpu_raster(scene, request);
+    const Frame cpu = render_with("cpu-raster", scene, request);
     ASSERT_EQ(gl.colour.size(), cpu.colour.size());
     EXPECT_FALSE(gl.device.renderer.empty());
     // With the rules GL follows, cpu-raster fills the same pixels with the same triangles.
@@ -142,11 +143,11 @@ TEST(GlPipelines, AffineAndPerspectiveInterpolationDifferAndEachMatchesTheCpuSid
   RenderRequest request = request_from_scene(scene);
   request.shading = Shading::flat;
   request.rules.coverage = Coverage::pixel_centre;  // GL's, so only the interpolation differs
-  const Frame cpu_affine = render_cpu_raster(scene, request);
-  const Frame gl_affine = render_gl_shader(scene, request);
+  const Frame cpu_affine = render_with("cpu-raster", scene, request);
+  const Frame gl_affine = render_with("gl-shader", scene, request);
   request.rules.interpolation = Interpolation::perspective;
-  const Frame cpu_perspective = render_cpu_raster(scene, request);
-  const Frame gl_perspective = render_gl_shader(scene, request);
+  const Frame cpu_perspective = render_with("cpu-raster", scene, request);
+  const Frame gl_perspective = render_with("gl-shader", scene, request);
   EXPECT_GT(pixels_differing(gl_affine, gl_perspective), 5000u);
   EXPECT_GT(pixels_differing(cpu_affine, cpu_perspective), 5000u);
   // Each GL picture is far nearer the CPU picture of the same choice than of the other.
@@ -160,13 +161,13 @@ TEST(GlPipelines, EachLightingRuleHasTheSameEffectOnBothSides) {
   // take it: the GL picture changes, and stays close to the CPU one.
   const Scene scene = load_scene("sphere");
   RenderRequest request = request_from_scene(scene);
-  request.rules = resolve_rules("notes", gl_shader_supports, "gl-shader").rules;
-  const Frame gl_notes = render_gl_shader(scene, request);
+  request.rules = fit_rules("notes", find_pipeline("gl-shader")).rules;
+  const Frame gl_notes = render_with("gl-shader", scene, request);
   for (const std::string rule : {"specular=half-vector", "falloff=gl", "ambient=add"}) {
-    request.rules = resolve_rules("notes," + rule, cpu_raster_supports, "cpu-raster").rules;
-    const Frame cpu = render_cpu_raster(scene, request);
-    request.rules = resolve_rules("notes," + rule, gl_shader_supports, "gl-shader").rules;
-    const Frame gl = render_gl_shader(scene, request);
+    request.rules = fit_rules("notes," + rule, find_pipeline("cpu-raster")).rules;
+    const Frame cpu = render_with("cpu-raster", scene, request);
+    request.rules = fit_rules("notes," + rule, find_pipeline("gl-shader")).rules;
+    const Frame gl = render_with("gl-shader", scene, request);
     EXPECT_GT(pixels_differing(gl, gl_notes), 1000u) << rule << " changes nothing";
     EXPECT_LT(mean_abs_difference(gl, cpu), 3.0) << rule;
   }
@@ -179,11 +180,11 @@ TEST(GlPipelines, FlatShadingLightsTheCentroidOrTheProvokingVertexOnBothSides) {
   RenderRequest request = request_from_scene(scene);
   request.shading = Shading::flat;
   request.rules.coverage = Coverage::pixel_centre;
-  const Frame cpu_centroid = render_cpu_raster(scene, request);
-  const Frame gl_centroid = render_gl_shader(scene, request);
+  const Frame cpu_centroid = render_with("cpu-raster", scene, request);
+  const Frame gl_centroid = render_with("gl-shader", scene, request);
   request.rules.flat = FlatPoint::provoking_vertex;
-  const Frame cpu_vertex = render_cpu_raster(scene, request);
-  const Frame gl_vertex = render_gl_shader(scene, request);
+  const Frame cpu_vertex = render_with("cpu-raster", scene, request);
+  const Frame gl_vertex = render_with("gl-shader", scene, request);
   EXPECT_GT(mean_abs_difference(cpu_centroid, cpu_vertex), 10.0);
   EXPECT_LT(mean_abs_difference(cpu_centroid, gl_centroid), 0.5);
   EXPECT_LT(mean_abs_difference(cpu_vertex, gl_vertex), 0.5);
@@ -195,12 +196,12 @@ TEST(GlPipelines, TextureLookups) {
   const Scene scene = load_scene("cornell-textured");
   RenderRequest request = request_from_scene(scene);
   request.shading = Shading::flat;
-  request.rules = resolve_rules("notes", gl_shader_supports, "gl-shader").rules;
-  const Frame notes = render_gl_shader(scene, request);
+  request.rules = fit_rules("notes", find_pipeline("gl-shader")).rules;
+  const Frame notes = render_with("gl-shader", scene, request);
   request.rules.texture = TextureFilter::gl_nearest;
-  const Frame nearest = render_gl_shader(scene, request);
+  const Frame nearest = render_with("gl-shader", scene, request);
   request.rules.texture = TextureFilter::gl_bilinear;
-  const Frame bilinear = render_gl_shader(scene, request);
+  const Frame bilinear = render_with("gl-shader", scene, request);
   EXPECT_LT(pixels_differing(notes, nearest), notes.colour.size() / 1000);
   EXPECT_GT(pixels_differing(nearest, bilinear), 5000u);
 }
@@ -209,13 +210,13 @@ TEST(GlPipelines, GlFixedRefusesWhatFixedFunctionCannotExpress) {
   const Scene scene = load_scene("cornell");
   RenderRequest request = request_from_scene(scene);
   request.shading = Shading::phong;
-  EXPECT_THROW(render_gl_fixed(scene, request), InputError);
+  EXPECT_THROW(render_with("gl-fixed", scene, request), InputError);
   for (const char* rule :
        {"specular=reflected", "ambient=floor", "interpolation=affine", "colour=clamp-truncate"}) {
-    EXPECT_THROW(resolve_rules(rule, gl_fixed_supports, "gl-fixed"), InputError) << rule;
+    EXPECT_THROW(fit_rules(rule, find_pipeline("gl-fixed")), InputError) << rule;
   }
   // The notes' preset goes as far as fixed function can, and says what it kept.
-  const RuleRequest kept = resolve_rules("notes", gl_fixed_supports, "gl-fixed");
+  const RuleRequest kept = fit_rules("notes", find_pipeline("gl-fixed"));
   EXPECT_EQ(kept.rules.specular, Specular::half_vector);
   EXPECT_EQ(kept.rules.falloff, Falloff::inverse_square);  // expressible: kq = 4 pi / S
   EXPECT_FALSE(kept.kept.empty());
@@ -279,8 +280,8 @@ TEST(GlPipelines, NearFacesAndColourRulesHaveTheirEffectOnBothSides) {
       one_triangle({glm::vec3(-1, -1, -2), glm::vec3(1, -1, -2), glm::vec3(0, 1, 1)});
   for (NearPlane near : {NearPlane::cull, NearPlane::clip}) {
     request.rules.near_plane = near;
-    const Frame gl = render_gl_shader(crossing, request),
-                cpu = render_cpu_raster(crossing, request);
+    const Frame gl = render_with("gl-shader", crossing, request),
+                cpu = render_with("cpu-raster", crossing, request);
     EXPECT_EQ(covered(gl) > 0, near == NearPlane::clip);
     EXPECT_GE(fraction_same_primitive(cpu, gl), 0.99) << int(near);
   }
@@ -291,7 +292,8 @@ TEST(GlPipelines, NearFacesAndColourRulesHaveTheirEffectOnBothSides) {
       one_triangle({glm::vec3(-1, -1, -3), glm::vec3(0, 1, -3), glm::vec3(1, -1, -3)});
   for (Faces faces : {Faces::all, Faces::cull_back}) {
     request.rules.faces = faces;
-    const Frame gl = render_gl_shader(back, request), cpu = render_cpu_raster(back, request);
+    const Frame gl = render_with("gl-shader", back, request),
+                cpu = render_with("cpu-raster", back, request);
     EXPECT_EQ(covered(gl) > 0, faces == Faces::all);
     EXPECT_EQ(covered(cpu) > 0, faces == Faces::all);
   }
@@ -306,8 +308,8 @@ TEST(GlPipelines, NearFacesAndColourRulesHaveTheirEffectOnBothSides) {
         std::array<glm::vec3, 3>{glm::vec3(-1, 1, -3), glm::vec3(-1, -1, -3),
                                  glm::vec3(1, 1, -3)}}) {
     const Scene tie = one_triangle(corners);
-    const CompareResult r =
-        compare(render_cpu_raster(tie, request), render_gl_shader(tie, request), ComparePolicy{});
+    const CompareResult r = compare(render_with("cpu-raster", tie, request),
+                                    render_with("gl-shader", tie, request), ComparePolicy{});
     EXPECT_EQ(r.causes->coverage, 0u) << corners[0].x << "," << corners[0].y;
   }
 
@@ -317,7 +319,8 @@ TEST(GlPipelines, NearFacesAndColourRulesHaveTheirEffectOnBothSides) {
   Frame previous_gl;
   for (ColourOut colour : {ColourOut::clamp_truncate, ColourOut::clamp_round_even}) {
     request.rules.colour_out = colour;
-    const Frame gl = render_gl_shader(front, request), cpu = render_cpu_raster(front, request);
+    const Frame gl = render_with("gl-shader", front, request),
+                cpu = render_with("cpu-raster", front, request);
     const CompareResult r = compare(cpu, gl, ComparePolicy{});
     EXPECT_LE(r.max_abs_overall, 1)
         << int(colour) << " " << r.pixels_differing << " " << r.causes->coverage;

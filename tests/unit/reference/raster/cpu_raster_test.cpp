@@ -6,11 +6,17 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "raster/cpu_raster.h"
+#include "render_once.h"
 #include "scene/camera.h"
 
 using namespace pipediff;
 
 namespace {
+
+// One frame through a fresh cpu-raster renderer.
+Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
+  return test::render_once(make_cpu_raster_renderer(), scene, request);
+}
 
 // A camera at the origin looking down -z with f = 1 and a 64-pixel image plane one unit high.
 Scene empty_scene() {

@@ -5,11 +5,17 @@
 
 #include "image/image.h"
 #include "raster/cpu_raster.h"
+#include "render_once.h"
 #include "scene/scene_file.h"
 
 using namespace pipediff;
 
 namespace {
+
+// One frame through a fresh cpu-raster renderer.
+Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
+  return test::render_once(make_cpu_raster_renderer(), scene, request);
+}
 
 void expect_matches_golden(Shading shading, const std::string& name) {
   const Scene scene = load_scene("cornell");

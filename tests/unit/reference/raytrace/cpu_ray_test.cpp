@@ -8,11 +8,20 @@
 #include "base/error.h"
 #include "raster/cpu_raster.h"
 #include "raytrace/cpu_ray.h"
+#include "render_once.h"
 #include "scene/scene_file.h"
 
 using namespace pipediff;
 
 namespace {
+
+// One frame through a fresh renderer of each pipeline.
+Frame render_cpu_ray(const Scene& scene, const RenderRequest& request) {
+  return test::render_once(make_cpu_ray_renderer(), scene, request);
+}
+Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
+  return test::render_once(make_cpu_raster_renderer(), scene, request);
+}
 
 // Whether any of the 8 neighbours of (x, y) shows another primitive: the pixel is on an edge.
 bool on_an_edge(const Frame& f, int x, int y) {
@@ -26,10 +35,11 @@ bool on_an_edge(const Frame& f, int x, int y) {
   return false;
 }
 
-RenderRequest with_rules(const Scene& scene, const char* spec, const RuleSupport& support) {
+RenderRequest with_rules(const Scene& scene, const char* spec,
+                         const PipelineCapabilities& pipeline) {
   RenderRequest r = request_from_scene(scene);
   r.width = r.height = 256;
-  r.rules = resolve_rules(spec, support, "test").rules;
+  r.rules = fit_rules(spec, pipeline).rules;
   return r;
 }
 
@@ -60,7 +70,7 @@ RenderRequest card_request() {
   RenderRequest r;
   r.shading = Shading::phong;
   r.width = r.height = 64;
-  r.rules = resolve_rules("gl", cpu_ray_supports, "cpu-ray").rules;  // falloff gl: 1/kc = 1
+  r.rules = fit_rules("gl", cpu_ray_capabilities()).rules;  // falloff gl: 1/kc = 1
   r.rules.ambient = Ambient::floor;
   return r;
 }
@@ -71,7 +81,7 @@ TEST(CpuRay, SeesWhatCpuRasterSeesAwayFromEdges) {
   // Same rules on both sides where both can follow them: pixel centres, perspective.
   for (Shading shading : {Shading::flat, Shading::gouraud, Shading::phong}) {
     const Scene scene = load_scene("cornell");
-    RenderRequest ray = with_rules(scene, "gl", cpu_ray_supports);
+    RenderRequest ray = with_rules(scene, "gl", cpu_ray_capabilities());
     RenderRequest raster = ray;
     ray.shading = raster.shading = shading;
     const Frame a = render_cpu_ray(scene, ray);
@@ -94,7 +104,7 @@ TEST(CpuRay, SeesWhatCpuRasterSeesAwayFromEdges) {
 
 TEST(CpuRay, BothIntersectionMethodsDrawTheSamePicture) {
   const Scene scene = load_scene("cornell");
-  RenderRequest r = with_rules(scene, "notes", cpu_ray_supports);
+  RenderRequest r = with_rules(scene, "notes", cpu_ray_capabilities());
   r.rules.intersect = Intersect::notes;
   const Frame notes = render_cpu_ray(scene, r);
   r.rules.intersect = Intersect::moller_trumbore;
@@ -113,7 +123,7 @@ TEST(CpuRay, HardShadowsLeaveOnlyAmbientUnderTheCard) {
   // y = 1 seen from the light at y = 3), six units away: 0.75 / 7, 6.9 pixels. Pixel (38, 32)
   // is the floor in the shadow just outside the card's image; (32, 3) the floor far outside.
   const Frame lit = render_cpu_ray(scene, r);
-  r.shadows = true;
+  r.shadows.enabled = true;
   const Frame shadowed = render_cpu_ray(scene, r);
   const std::size_t in_shadow = shadowed.index(38, 32), far_away = shadowed.index(32, 3);
   EXPECT_EQ(shadowed.primitive[in_shadow], lit.primitive[in_shadow]);
@@ -127,10 +137,10 @@ TEST(CpuRay, HardShadowsLeaveOnlyAmbientUnderTheCard) {
 TEST(CpuRay, SoftShadowsAreSeededAndSoftenTheEdge) {
   const Scene scene = card_over_floor();
   RenderRequest r = card_request();
-  r.shadows = true;
+  r.shadows.enabled = true;
   const Frame hard = render_cpu_ray(scene, r);
-  r.shadow_samples = 64;
-  r.light_radius = 0.5f;
+  r.shadows.samples = 64;
+  r.shadows.light_radius = 0.5f;
   const Frame soft = render_cpu_ray(scene, r);
   const Frame again = render_cpu_ray(scene, r);
   EXPECT_EQ(soft.colour, again.colour);  // the same picture every run
@@ -151,7 +161,7 @@ TEST(CpuRay, RefusesWireframeAndKeepsItsOwnCoverage) {
   RenderRequest r = card_request();
   r.wireframe = true;
   EXPECT_THROW(render_cpu_ray(scene, r), InputError);
-  const RuleRequest rules = resolve_rules("notes", cpu_ray_supports, "cpu-ray");
+  const RuleRequest rules = fit_rules("notes", cpu_ray_capabilities());
   EXPECT_EQ(rules.rules.coverage, Coverage::pixel_centre);
   ASSERT_FALSE(rules.kept.empty());
   EXPECT_NE(rules.kept[0].find("coverage=pixel-centre"), std::string::npos);
@@ -174,14 +184,14 @@ TEST(CpuRay, NearRuleCullsOrClipsATriangleThroughTheCameraPlane) {
   RenderRequest r;
   r.shading = Shading::flat;
   r.width = r.height = 64;
-  r.rules = resolve_rules("gl", cpu_ray_supports, "cpu-ray").rules;
+  r.rules = fit_rules("gl", cpu_ray_capabilities()).rules;
   r.rules.near_plane = NearPlane::cull;
   const Frame culled = render_cpu_ray(scene, r);
   for (std::uint32_t id : culled.primitive) EXPECT_EQ(id, Frame::no_primitive);
   r.rules.near_plane = NearPlane::clip;
   const Frame ray = render_cpu_ray(scene, r);
   RenderRequest raster_request = r;
-  raster_request.rules = resolve_rules("gl", cpu_raster_supports, "cpu-raster").rules;
+  raster_request.rules = fit_rules("gl", cpu_raster_capabilities()).rules;
   const Frame raster = render_cpu_raster(scene, raster_request);
   std::size_t drawn = 0, away_from_edges = 0;
   for (int y = 0; y < ray.height; ++y) {
