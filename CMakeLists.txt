@@ -108,6 +108,7 @@ add_custom_command(
   VERBATIM)
 add_library(pipediff_gl STATIC
   gl/fixed/gl_fixed.cpp
+  gl/gl_scene.cpp
   gl/platform/egl_context.cpp
   gl/platform/framebuffer.cpp
   gl/platform/gl_context.cpp

@@ -1,4 +1,5 @@
-# Benchmarks: the comparer against memcpy of the same bytes (Google Benchmark); cpu-ray BVH throughput beside Embree.
+# Benchmarks: the comparer against memcpy of the same bytes (Google Benchmark); cpu-ray BVH
+# throughput beside Embree; every pipeline's frame cost through the renderer interface.
 find_package(benchmark REQUIRED)
 
 add_executable(pipediff_bench compare_bench.cpp)
@@ -12,3 +13,8 @@ add_executable(pipediff_ray_bench ray_bench.cpp)
 target_link_libraries(pipediff_ray_bench PRIVATE pipediff_reference embree Threads::Threads)
 target_compile_definitions(pipediff_ray_bench PRIVATE
   PIPEDIFF_MODELS_DIR="${PROJECT_SOURCE_DIR}/third_party/models")
+
+# Frame cost of every pipeline through the renderer interface: persistent (warm) against a fresh
+# renderer per frame (one-shot), side by side.
+add_executable(pipediff_renderer_bench renderer_bench.cpp)
+target_link_libraries(pipediff_renderer_bench PRIVATE pipediff_registry benchmark::benchmark)

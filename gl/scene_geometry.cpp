@@ -6,13 +6,11 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "pipeline/depth_range.h"
-#include "scene/camera.h"
 #include "scene/normals.h"
 
 namespace pipediff {
 
-SceneGeometry build_scene_geometry(const Scene& scene, NearPlane near_plane) {
+SceneGeometry build_scene_geometry(const Scene& scene, const std::vector<bool>& culled) {
   SceneGeometry geometry;
   std::uint32_t scene_index = 0;
   for (const Instance& instance : scene.instances) {
@@ -26,21 +24,16 @@ SceneGeometry build_scene_geometry(const Scene& scene, NearPlane near_plane) {
 
     for (const Triangle& triangle : mesh.triangles) {
       const std::uint32_t id = scene_index++;
+      if (culled[id]) continue;  // notes 3.5
       glm::vec3 p[3];
-      bool behind = false;
-      for (int k = 0; k < 3; ++k) {
-        p[k] = world[triangle.corners[k].position];
-        behind = behind || behind_camera(world_to_camera(scene.camera, p[k]));
-      }
-      if (behind && near_plane == NearPlane::cull) continue;  // notes 3.5
+      for (int k = 0; k < 3; ++k) p[k] = world[triangle.corners[k].position];
 
       if (geometry.runs.empty() || geometry.runs.back().material != triangle.material) {
         geometry.runs.push_back({triangle.material, int(geometry.vertices.size() / 3), 0});
       }
       ++geometry.runs.back().triangle_count;
 
-      const Material& material =
-          triangle.material >= 0 ? scene.materials[triangle.material] : default_material();
+      const Material& material = material_of(scene, triangle.material);
       const glm::vec3 face = face_normal(p[0], p[1], p[2]);
       const glm::vec3 centroid = (p[0] + p[1] + p[2]) / 3.0f;
       for (int k = 0; k < 3; ++k) {
@@ -53,8 +46,7 @@ SceneGeometry build_scene_geometry(const Scene& scene, NearPlane near_plane) {
         v.face_normal = face;
         v.centroid = centroid;
         v.uv = corner.uv >= 0 ? mesh.uvs[corner.uv] : glm::vec2(0.0f);
-        v.base = material.diffuse *
-                 (mesh.colours.empty() ? glm::vec3(1.0f) : mesh.colours[corner.position]);
+        v.base = material.diffuse * vertex_colour(mesh, corner.position);
         v.primitive = id;
         geometry.vertices.push_back(v);
       }

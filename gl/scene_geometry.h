@@ -1,6 +1,6 @@
 // The scene as OpenGL draws it: every triangle as three corners in world space, in scene order,
 // in runs that share a material. The near-plane rule `cull` drops a triangle with a vertex behind
-// the camera here, by the same test cpu-raster uses (camera.h, notes 3.5).
+// the camera here, by the test every pipeline uses (near_cull.h, notes 3.5).
 #pragma once
 
 #include <cstdint>
@@ -10,7 +10,6 @@
 #include <glm/vec3.hpp>
 
 #include "pipeline/clip_space.h"
-#include "pipeline/rules.h"
 #include "scene/scene.h"
 
 namespace pipediff {
@@ -36,6 +35,7 @@ struct SceneGeometry {
   std::vector<MaterialRun> runs;
 };
 
-SceneGeometry build_scene_geometry(const Scene& scene, NearPlane near_plane);
+// `culled`: the triangles to leave out, by scene-wide index (triangles_culled_by_near_rule).
+SceneGeometry build_scene_geometry(const Scene& scene, const std::vector<bool>& culled);
 
 }  // namespace pipediff

@@ -1,5 +1,6 @@
-// SceneTextures: the scene's textures in GL, uploaded on first use and released together.
-// Rows go up top first, so the texture coordinate t is 1 - v; they repeat, as the CPU side's do.
+// SceneTextures: the scene's textures in GL, each uploaded on first use and kept until the
+// scene changes. Rows go up top first, so the texture coordinate t is 1 - v; they repeat, as
+// the CPU side's do. The filter is the texture rule's, set at each bind.
 #pragma once
 
 #include <map>
@@ -12,19 +13,20 @@ namespace pipediff {
 
 class SceneTextures {
  public:
-  SceneTextures(const GlFunctions& gl, const Scene& scene, TextureFilter filter)
-      : gl_(gl), scene_(scene), filter_(filter) {}
-  ~SceneTextures();
+  // `uploads` counts the textures uploaded.
+  SceneTextures(const GlFunctions& gl, int& uploads) : gl_(gl), uploads_(uploads) {}
+  ~SceneTextures() { clear(); }
   SceneTextures(const SceneTextures&) = delete;
   SceneTextures& operator=(const SceneTextures&) = delete;
 
-  // Binds scene texture `index` to GL_TEXTURE_2D of the active unit.
-  void bind(int index);
+  // Binds scene texture `index` to GL_TEXTURE_2D of the active unit, filtered as `filter` says.
+  void bind(const Scene& scene, int index, TextureFilter filter);
+  // Releases every texture (the context must be current).
+  void clear();
 
  private:
   const GlFunctions& gl_;
-  const Scene& scene_;
-  TextureFilter filter_;
+  int& uploads_;
   std::map<int, GLuint> textures_;
 };
 

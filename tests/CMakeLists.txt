@@ -59,6 +59,7 @@ pipediff_test_binary(pipediff_pipeline_tests
   SOURCES
     unit/registry/gl_pipelines_test.cpp
     unit/registry/lighting_glsl_test.cpp
+    unit/registry/persistent_renderer_test.cpp
     conformance/conformance_test.cpp
   LIBRARIES pipediff_registry pipediff_reference pipediff_gl pipediff_compare)
 

@@ -5,11 +5,8 @@
 #include <cstddef>
 
 #include "base/error.h"
-#include "platform/framebuffer.h"
-#include "platform/gl_context.h"
+#include "gl_scene.h"
 #include "scene/camera.h"
-#include "scene_geometry.h"
-#include "scene_textures.h"
 
 namespace pipediff {
 namespace {
@@ -17,6 +14,8 @@ namespace {
 constexpr float four_pi = 4.0f * 3.14159265358979f;
 constexpr float max_gl_shininess = 128.0f;  // GL 2.1's limit on GL_SHININESS
 
+// GL_LIGHT0 .. for the scene's lights, the rest off (the context is shared: an earlier render
+// may have turned them on).
 void set_lights(const GlFunctions& gl, const Scene& scene, const PipelineRules& rules) {
   GLint max_lights = 8;
   gl.GetIntegerv(GL_MAX_LIGHTS, &max_lights);
@@ -49,20 +48,25 @@ void set_lights(const GlFunctions& gl, const Scene& scene, const PipelineRules& 
     gl.Lightf(id, GL_QUADRATIC_ATTENUATION, k.z);
     gl.Enable(id);
   }
+  for (GLint i = GLint(scene.lights.size()); i < max_lights; ++i) gl.Disable(GLenum(GL_LIGHT0 + i));
   check_gl(gl, "glLight");
 }
 
-// Client-side arrays straight from the shared vertex list.
-void set_arrays(const GlFunctions& gl, const std::vector<GlVertex>& v, bool face_normals) {
+// The vertex arrays, from the vertex buffer (offsets into GlVertex); colours from `colours`
+// (the vertices' base colours, or the id pass's colours).
+void set_arrays(const GlFunctions& gl, GLuint vertices, bool face_normals) {
   const GLsizei stride = sizeof(GlVertex);
+  auto at = [](std::size_t offset) { return reinterpret_cast<const void*>(offset); };
+  gl.BindBuffer(GL_ARRAY_BUFFER, vertices);
   gl.EnableClientState(GL_VERTEX_ARRAY);
-  gl.VertexPointer(3, GL_FLOAT, stride, &v[0].position);
+  gl.VertexPointer(3, GL_FLOAT, stride, at(offsetof(GlVertex, position)));
   gl.EnableClientState(GL_NORMAL_ARRAY);
-  gl.NormalPointer(GL_FLOAT, stride, face_normals ? &v[0].face_normal : &v[0].normal);
+  gl.NormalPointer(GL_FLOAT, stride,
+                   at(face_normals ? offsetof(GlVertex, face_normal) : offsetof(GlVertex, normal)));
   gl.EnableClientState(GL_COLOR_ARRAY);
-  gl.ColorPointer(3, GL_FLOAT, stride, &v[0].base);
+  gl.ColorPointer(3, GL_FLOAT, stride, at(offsetof(GlVertex, base)));
   gl.EnableClientState(GL_TEXTURE_COORD_ARRAY);
-  gl.TexCoordPointer(2, GL_FLOAT, stride, &v[0].uv);
+  gl.TexCoordPointer(2, GL_FLOAT, stride, at(offsetof(GlVertex, uv)));
 }
 
 void clear(const GlFunctions& gl, glm::vec3 colour) {
@@ -71,100 +75,121 @@ void clear(const GlFunctions& gl, glm::vec3 colour) {
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
-Frame render_gl_fixed(const Scene& scene, const RenderRequest& request, std::string_view platform) {
-  const auto context = create_gl_context(platform, GlProfile::compatibility_21);
-  const GlFunctions& gl = context->gl();
-  const PipelineRules& rules = request.rules;
-  const SceneGeometry geometry = build_scene_geometry(scene, rules.near_plane);
-  const ClipMapping clip = clip_mapping(scene, request.width, request.height);
-  const Framebuffer target(gl, request.width, request.height, GL_RGBA8, false);
-
-  gl.MatrixMode(GL_PROJECTION);
-  const glm::mat4 projection = projection_matrix(clip);
-  gl.LoadMatrixf(&projection[0][0]);
-  gl.MatrixMode(GL_TEXTURE);
-  const GLfloat flip_v[16] = {1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1, 0, 0, 1, 0, 1};  // t = 1 - v
-  gl.LoadMatrixf(flip_v);
-  gl.MatrixMode(GL_MODELVIEW);
-  const glm::mat4 view = world_to_camera_matrix(scene.camera);  // notes 2.3 and 2.4
-  gl.LoadMatrixf(&view[0][0]);
-  check_gl(gl, "glLoadMatrixf");
-
-  gl.Enable(GL_DEPTH_TEST);
-  gl.DepthFunc(GL_GREATER);
-  gl.Disable(GL_DITHER);
-  if (rules.faces == Faces::cull_back) gl.Enable(GL_CULL_FACE);
-  gl.PolygonMode(GL_FRONT_AND_BACK, request.wireframe ? GL_LINE : GL_FILL);
-  const bool flat = request.shading == Shading::flat;
-  gl.ShadeModel(flat ? GL_FLAT : GL_SMOOTH);
-
-  // Pass 1: the picture.
-  clear(gl, scene.settings.background);
-  gl.Enable(GL_LIGHTING);
-  gl.Enable(GL_NORMALIZE);
-  set_lights(gl, scene, rules);
-  gl.Enable(GL_COLOR_MATERIAL);  // the vertex colour (Kd times `v` colour) is the material's
-  gl.ColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-  SceneTextures textures(gl, scene, rules.texture);
-  if (!geometry.vertices.empty()) set_arrays(gl, geometry.vertices, flat);
-  for (const MaterialRun& run : geometry.runs) {
-    const Material& m = run.material >= 0 ? scene.materials[run.material] : default_material();
-    const GLfloat specular[4] = {m.specular.r, m.specular.g, m.specular.b, 1.0f};
-    gl.Materialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
-    gl.Materialf(GL_FRONT_AND_BACK, GL_SHININESS, std::min(m.shininess, max_gl_shininess));
-    if (m.diffuse_texture >= 0) {
-      gl.Enable(GL_TEXTURE_2D);
-      textures.bind(m.diffuse_texture);
-    } else {
-      gl.Disable(GL_TEXTURE_2D);
-    }
-    gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
-  }
-  check_gl(gl, "glDrawArrays (colour pass)");
-  Frame frame = target.read_frame();  // colour and depth; ids come from the second pass
-
-  // Pass 2: each triangle in a colour that encodes its id + 1 (0 is the background).
-  std::vector<Rgba8> id_colours(geometry.vertices.size());
-  for (std::size_t i = 0; i < id_colours.size(); ++i) {
+// Each vertex's colour in the id pass: its triangle's id + 1 as four bytes (0 is the background).
+std::vector<Rgba8> id_colours(const SceneGeometry& geometry) {
+  std::vector<Rgba8> colours(geometry.vertices.size());
+  for (std::size_t i = 0; i < colours.size(); ++i) {
     const std::uint32_t c = geometry.vertices[i].primitive + 1;
-    id_colours[i] = {std::uint8_t(c), std::uint8_t(c >> 8), std::uint8_t(c >> 16),
-                     std::uint8_t(c >> 24)};
+    colours[i] = {std::uint8_t(c), std::uint8_t(c >> 8), std::uint8_t(c >> 16),
+                  std::uint8_t(c >> 24)};
   }
-  clear(gl, glm::vec3(0.0f));
-  gl.ClearColor(0, 0, 0, 0);
-  gl.Clear(GL_COLOR_BUFFER_BIT);
-  gl.Disable(GL_LIGHTING);
-  gl.Disable(GL_TEXTURE_2D);
-  gl.ShadeModel(GL_FLAT);
-  if (!geometry.vertices.empty())
-    gl.ColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Rgba8), id_colours.data());
-  for (const MaterialRun& run : geometry.runs) {
-    gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
-  }
-  check_gl(gl, "glDrawArrays (id pass)");
-  const std::vector<Rgba8> ids = target.read_colour();
-  frame.primitive.resize(ids.size());
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    const std::uint32_t c = std::uint32_t(ids[i].r) | std::uint32_t(ids[i].g) << 8 |
-                            std::uint32_t(ids[i].b) << 16 | std::uint32_t(ids[i].a) << 24;
-    frame.primitive[i] = c == 0 ? Frame::no_primitive : c - 1;
-  }
-  frame.device = context->device();
-  return frame;
+  return colours;
 }
 
 class GlFixedRenderer final : public Renderer {
  public:
   explicit GlFixedRenderer(std::string_view context)
-      : Renderer(gl_fixed_capabilities()), context_(context) {}
+      : Renderer(gl_fixed_capabilities()),
+        scene_(context, GlProfile::compatibility_21, GL_RGBA8, false, counts_) {
+    scene_.gl().GenBuffers(1, &id_buffer_);
+  }
+
+  ~GlFixedRenderer() override {
+    scene_.make_current();
+    scene_.gl().DeleteBuffers(1, &id_buffer_);
+  }
 
  private:
-  void on_load(const Scene&) override {}
+  void on_load(const Scene&) override { scene_.load(); }
+
   Frame draw(const Scene& scene, const RenderRequest& request) override {
-    return render_gl_fixed(scene, request, context_);
+    const GlFunctions& gl = scene_.gl();
+    if (scene_.prepare(scene, request)) {
+      const std::vector<Rgba8> colours = id_colours(scene_.geometry());
+      gl.BindBuffer(GL_ARRAY_BUFFER, id_buffer_);
+      gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(colours.size() * sizeof(Rgba8)), colours.data(),
+                    GL_STATIC_DRAW);
+      check_gl(gl, "glBufferData (ids)");
+    }
+    const PipelineRules& rules = request.rules;
+    const SceneGeometry& geometry = scene_.geometry();
+    const ClipMapping clip = clip_mapping(scene, request.width, request.height);
+
+    gl.MatrixMode(GL_PROJECTION);
+    const glm::mat4 projection = projection_matrix(clip);
+    gl.LoadMatrixf(&projection[0][0]);
+    gl.MatrixMode(GL_TEXTURE);
+    const GLfloat flip_v[16] = {1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1, 0, 0, 1, 0, 1};  // t = 1 - v
+    gl.LoadMatrixf(flip_v);
+    gl.MatrixMode(GL_MODELVIEW);
+    const glm::mat4 view = world_to_camera_matrix(scene.camera);  // notes 2.3 and 2.4
+    gl.LoadMatrixf(&view[0][0]);
+    check_gl(gl, "glLoadMatrixf");
+
+    // Every state a draw depends on, set each frame: the context is shared.
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_GREATER);
+    gl.Disable(GL_DITHER);
+    if (rules.faces == Faces::cull_back) {
+      gl.Enable(GL_CULL_FACE);
+    } else {
+      gl.Disable(GL_CULL_FACE);
+    }
+    gl.PolygonMode(GL_FRONT_AND_BACK, request.wireframe ? GL_LINE : GL_FILL);
+    const bool flat = request.shading == Shading::flat;
+    gl.ShadeModel(flat ? GL_FLAT : GL_SMOOTH);
+
+    // Pass 1: the picture.
+    clear(gl, scene.settings.background);
+    gl.Enable(GL_LIGHTING);
+    gl.Enable(GL_NORMALIZE);
+    set_lights(gl, scene, rules);
+    gl.Enable(GL_COLOR_MATERIAL);  // the vertex colour (Kd times `v` colour) is the material's
+    gl.ColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    set_arrays(gl, scene_.vertex_buffer(), flat);
+    for (const MaterialRun& run : geometry.runs) {
+      const Material& m = material_of(scene, run.material);
+      const GLfloat specular[4] = {m.specular.r, m.specular.g, m.specular.b, 1.0f};
+      gl.Materialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
+      gl.Materialf(GL_FRONT_AND_BACK, GL_SHININESS, std::min(m.shininess, max_gl_shininess));
+      if (m.diffuse_texture >= 0) {
+        gl.Enable(GL_TEXTURE_2D);
+        scene_.textures().bind(scene, m.diffuse_texture, rules.texture);
+      } else {
+        gl.Disable(GL_TEXTURE_2D);
+      }
+      gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
+    }
+    check_gl(gl, "glDrawArrays (colour pass)");
+    Frame frame = scene_.target().read_frame();  // colour and depth; ids come from the second pass
+
+    // Pass 2: each triangle in a colour that encodes its id + 1 (0 is the background).
+    clear(gl, glm::vec3(0.0f));
+    gl.ClearColor(0, 0, 0, 0);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    gl.Disable(GL_LIGHTING);
+    gl.Disable(GL_TEXTURE_2D);
+    gl.ShadeModel(GL_FLAT);
+    gl.BindBuffer(GL_ARRAY_BUFFER, id_buffer_);
+    gl.ColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Rgba8), nullptr);
+    for (const MaterialRun& run : geometry.runs) {
+      gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
+    }
+    check_gl(gl, "glDrawArrays (id pass)");
+    const std::vector<Rgba8> ids = scene_.target().read_colour();
+    frame.primitive.resize(ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      const std::uint32_t c = std::uint32_t(ids[i].r) | std::uint32_t(ids[i].g) << 8 |
+                              std::uint32_t(ids[i].b) << 16 | std::uint32_t(ids[i].a) << 24;
+      frame.primitive[i] = c == 0 ? Frame::no_primitive : c - 1;
+    }
+    frame.device = scene_.device();
+    return frame;
   }
-  std::string context_;
+
+  GlScene scene_;
+  GLuint id_buffer_ = 0;  // the id pass's vertex colours
 };
 
 }  // namespace

@@ -6,6 +6,8 @@
 
 #include <cstdio>
 #include <cstring>
+#include <memory>
+#include <string>
 
 #include "base/error.h"
 #include "platform/gl_context.h"
@@ -34,64 +36,46 @@ std::string egl_error() {
 
 void* egl_proc(const char* name, void*) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
 
-class EglContext final : public GlContext {
+// The EGL display, initialised once for every context on it and terminated after the last:
+// eglTerminate would take the contexts of other renderers with it.
+class EglDisplay {
  public:
-  explicit EglContext(GlProfile profile) {
+  static std::shared_ptr<EglDisplay> shared() {
+    static std::weak_ptr<EglDisplay> current;
+    std::shared_ptr<EglDisplay> display = current.lock();
+    if (!display) {
+      display = std::shared_ptr<EglDisplay>(new EglDisplay());
+      current = display;
+    }
+    return display;
+  }
+  ~EglDisplay() { eglTerminate(display_); }
+  EglDisplay(const EglDisplay&) = delete;
+  EglDisplay& operator=(const EglDisplay&) = delete;
+
+  EGLDisplay handle() const { return display_; }
+  const std::string& platform() const { return platform_; }
+
+ private:
+  EglDisplay() {
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
         eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (!get_platform_display) fail("this EGL has no eglGetPlatformDisplayEXT");
 
-    std::string platform = "egl surfaceless";
+    platform_ = "egl surfaceless";
     display_ = gpu_display(client, get_platform_display);
     if (display_ != EGL_NO_DISPLAY) {
-      platform = "egl device";
+      platform_ = "egl device";
     } else if (has_extension(client, "EGL_MESA_platform_surfaceless")) {
       display_ = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     }
     if (display_ == EGL_NO_DISPLAY) fail("no EGL device or surfaceless platform is available");
     if (!eglInitialize(display_, nullptr, nullptr)) {
-      display_ = EGL_NO_DISPLAY;
       fail("eglInitialize failed (EGL error " + egl_error() + ")");
     }
-    if (!eglBindAPI(EGL_OPENGL_API)) fail("this EGL cannot bind desktop OpenGL");
-
-    const bool core = profile == GlProfile::core_33;
-    const EGLint attributes[] = {
-        EGL_CONTEXT_MAJOR_VERSION,
-        core ? 3 : 2,
-        EGL_CONTEXT_MINOR_VERSION,
-        core ? 3 : 1,
-        EGL_CONTEXT_OPENGL_PROFILE_MASK,
-        core ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
-        EGL_NONE};
-    EGLConfig config = EGL_NO_CONFIG_KHR;
-    if (!has_extension(eglQueryString(display_, EGL_EXTENSIONS), "EGL_KHR_no_config_context")) {
-      const EGLint wanted[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
-      EGLint count = 0;
-      if (!eglChooseConfig(display_, wanted, &config, 1, &count) || count == 0) {
-        fail("no EGL config renders desktop OpenGL");
-      }
-    }
-    context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, attributes);
-    if (context_ == EGL_NO_CONTEXT) {
-      fail(std::string("cannot create an OpenGL ") + (core ? "3.3 core" : "2.1 compatibility") +
-           " context (EGL error " + egl_error() + ")");
-    }
-    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
-      fail("eglMakeCurrent without a surface failed (EGL error " + egl_error() + ")");
-    }
-    finish_setup(egl_proc, nullptr, platform);
   }
 
-  ~EglContext() override {
-    if (display_ == EGL_NO_DISPLAY) return;
-    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-    eglTerminate(display_);
-  }
-
- private:
   // The first EGL device that is not Mesa's software device, when the driver lists devices.
   static EGLDisplay gpu_display(const char* client, PFNEGLGETPLATFORMDISPLAYEXTPROC get_display) {
     if (!has_extension(client, "EGL_EXT_platform_device")) return EGL_NO_DISPLAY;
@@ -114,6 +98,62 @@ class EglContext final : public GlContext {
   }
 
   EGLDisplay display_ = EGL_NO_DISPLAY;
+  std::string platform_;
+};
+
+class EglContext final : public GlContext {
+ public:
+  explicit EglContext(GlProfile profile) : display_(EglDisplay::shared()) {
+    const EGLDisplay display = display_->handle();
+    if (!eglBindAPI(EGL_OPENGL_API)) fail("this EGL cannot bind desktop OpenGL");
+
+    const bool core = profile == GlProfile::core_33;
+    const EGLint attributes[] = {
+        EGL_CONTEXT_MAJOR_VERSION,
+        core ? 3 : 2,
+        EGL_CONTEXT_MINOR_VERSION,
+        core ? 3 : 1,
+        EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        core ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
+        EGL_NONE};
+    EGLConfig config = EGL_NO_CONFIG_KHR;
+    if (!has_extension(eglQueryString(display, EGL_EXTENSIONS), "EGL_KHR_no_config_context")) {
+      const EGLint wanted[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+      EGLint count = 0;
+      if (!eglChooseConfig(display, wanted, &config, 1, &count) || count == 0) {
+        fail("no EGL config renders desktop OpenGL");
+      }
+    }
+    context_ = eglCreateContext(display, config, EGL_NO_CONTEXT, attributes);
+    if (context_ == EGL_NO_CONTEXT) {
+      fail(std::string("cannot create an OpenGL ") + (core ? "3.3 core" : "2.1 compatibility") +
+           " context (EGL error " + egl_error() + ")");
+    }
+    make_current();
+    finish_setup(egl_proc, nullptr, display_->platform());
+  }
+
+  ~EglContext() override {
+    if (context_ == EGL_NO_CONTEXT) return;
+    if (eglGetCurrentContext() == context_) {
+      eglMakeCurrent(display_->handle(), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    }
+    eglDestroyContext(display_->handle(), context_);
+  }
+
+  void activate() const override {
+    // EGL may still name this context current after an OSMesa context took libglapi's current
+    // context; then eglMakeCurrent would do nothing. Let go of it first.
+    if (eglGetCurrentContext() == context_) {
+      eglMakeCurrent(display_->handle(), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    }
+    if (!eglMakeCurrent(display_->handle(), EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
+      fail("eglMakeCurrent without a surface failed (EGL error " + egl_error() + ")");
+    }
+  }
+
+ private:
+  std::shared_ptr<EglDisplay> display_;
   EGLContext context_ = EGL_NO_CONTEXT;
 };
 

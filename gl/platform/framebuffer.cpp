@@ -38,6 +38,11 @@ Framebuffer::Framebuffer(const GlFunctions& gl, int width, int height, GLenum co
   check_gl(gl, "glDrawBuffers");
 }
 
+void Framebuffer::bind() const {
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+  gl_.Viewport(0, 0, width_, height_);
+}
+
 Framebuffer::~Framebuffer() {
   gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
   gl_.DeleteRenderbuffers(3, renderbuffers_);

@@ -19,7 +19,12 @@ class Framebuffer {
   Framebuffer(const Framebuffer&) = delete;
   Framebuffer& operator=(const Framebuffer&) = delete;
 
+  int width() const { return width_; }
+  int height() const { return height_; }
   int depth_bits() const { return depth_bits_; }
+  // Binds it for drawing, with a viewport of its size (both are context state, which other
+  // renderers sharing the context change).
+  void bind() const;
   std::vector<Rgba8> read_colour() const;
   std::vector<std::uint32_t> read_primitive_ids() const;  // attachment 1
   std::vector<float> read_depth() const;                  // window z in [0, 1]

@@ -69,9 +69,7 @@ class OsmesaContext final : public GlContext {
     // The default framebuffer is unused (renderers draw into framebuffer objects) but OSMesa
     // needs one to make the context current.
     buffer_.resize(16 * 16 * 4);
-    if (!make_current_(context_, buffer_.data(), GL_UNSIGNED_BYTE, 16, 16)) {
-      fail(library_name_, "OSMesaMakeCurrent failed");
-    }
+    make_current();
     finish_setup(osmesa_proc, reinterpret_cast<void*>(get_proc), "osmesa");
   }
 
@@ -80,13 +78,19 @@ class OsmesaContext final : public GlContext {
     // libOSMesa stays loaded: unloading Mesa mid-process is not safe with llvmpipe's threads.
   }
 
+  void activate() const override {
+    if (!make_current_(context_, buffer_.data(), GL_UNSIGNED_BYTE, 16, 16)) {
+      fail(library_name_, "OSMesaMakeCurrent failed");
+    }
+  }
+
  private:
   std::string library_name_;
   void* library_ = nullptr;
   MakeCurrent make_current_ = nullptr;
   DestroyContext destroy_ = nullptr;
   OSMesaContext context_ = nullptr;
-  std::vector<unsigned char> buffer_;
+  mutable std::vector<unsigned char> buffer_;
 };
 
 }  // namespace

@@ -1,37 +1,37 @@
-// gl-shader: upload the scene's triangles, draw them per material, read the frame back.
+// gl-shader: the scene's triangles in a vertex buffer, a program per rule variant, drawn per
+// material into the framebuffer and read back.
 #include "shader/gl_shader.h"
 
 #include <cstddef>
+#include <map>
+#include <string>
 
+#include "gl_scene.h"
 #include "image/colour.h"
-#include "platform/framebuffer.h"
-#include "platform/gl_context.h"
-#include "scene_geometry.h"
-#include "scene_textures.h"
 #include "shader/program.h"
 #include "shader/shader_sources.h"
 
 namespace pipediff {
 namespace {
 
-// GL objects of one render, released together.
-struct Uploads {
-  const GlFunctions& gl;
-  GLuint vertex_array = 0, vertex_buffer = 0;
-  ~Uploads() {
-    gl.DeleteBuffers(1, &vertex_buffer);
-    gl.DeleteVertexArrays(1, &vertex_array);
-  }
-};
+// The defines of raster.vert and raster.frag (and lighting.glsl) for one request: its shading
+// mode and the rules the shaders follow (all but the interpolation rule, a uniform: see
+// raster.vert). One program is compiled per distinct set.
+std::string program_defines(const RenderRequest& request) {
+  const PipelineRules& rules = request.rules;
+  auto define = [](const char* name, int value) {
+    return std::string("#define ") + name + " " + std::to_string(value) + "\n";
+  };
+  return define("SHADING", int(request.shading)) +
+         define("MATRIX_TRANSFORM", rules.transform == Transform::matrix) +
+         define("FLAT_AT_VERTEX", rules.flat == FlatPoint::provoking_vertex) +
+         define("CLAMP_PER_VERTEX", rules.colour_out == ColourOut::clamp_round_even) +
+         define("COLOUR_RULE", int(rules.colour_out)) + define("TEXTURE_RULE", int(rules.texture)) +
+         lighting_defines(rules);
+}
 
-void upload_vertices(Uploads& up, const SceneGeometry& geometry) {
-  const GlFunctions& gl = up.gl;
-  gl.GenVertexArrays(1, &up.vertex_array);
-  gl.BindVertexArray(up.vertex_array);
-  gl.GenBuffers(1, &up.vertex_buffer);
-  gl.BindBuffer(GL_ARRAY_BUFFER, up.vertex_buffer);
-  gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(geometry.vertices.size() * sizeof(GlVertex)),
-                geometry.vertices.data(), GL_STATIC_DRAW);
+// The attribute layout of GlVertex in the vertex array (locations as Program binds them).
+void describe_vertices(const GlFunctions& gl) {
   struct Attribute {
     GLint size;
     std::size_t offset;
@@ -48,86 +48,109 @@ void upload_vertices(Uploads& up, const SceneGeometry& geometry) {
   gl.EnableVertexAttribArray(6);
   gl.VertexAttribIPointer(6, 1, GL_UNSIGNED_INT, sizeof(GlVertex),
                           reinterpret_cast<const void*>(offsetof(GlVertex, primitive)));
-  check_gl(gl, "glBufferData (vertices)");
-}
-
-Frame render_gl_shader(const Scene& scene, const RenderRequest& request,
-                       std::string_view platform) {
-  const auto context = create_gl_context(platform, GlProfile::core_33);
-  const GlFunctions& gl = context->gl();
-  const PipelineRules& rules = request.rules;
-  const SceneGeometry geometry = build_scene_geometry(scene, rules.near_plane);
-  const ClipMapping clip = clip_mapping(scene, request.width, request.height);
-
-  const Framebuffer target(gl, request.width, request.height, GL_RGBA8UI, true);
-  Uploads uploads{gl};
-  SceneTextures textures(gl, scene, rules.texture);
-  if (!geometry.vertices.empty()) upload_vertices(uploads, geometry);
-
-  const Program program(
-      gl, shader_sources::raster_vert, shader_sources::raster_frag, "",
-      {"position", "normal", "face_normal", "face_centre", "uv", "base", "primitive_id"});
-  program.use();
-  program.set_lighting(scene, rules);
-  program.set("camera_position", scene.camera.position);
-  gl.UniformMatrix3fv(program.uniform("orientation"), 1, GL_FALSE, &scene.camera.orientation[0][0]);
-  program.set("focal_length", clip.focal_length);
-  program.set("pixel_scale", clip.k);
-  program.set("viewport", clip.viewport);
-  program.set("depth_ab", glm::vec2(clip.depth_a, clip.depth_b));
-  program.set("matrix_transform", rules.transform == Transform::matrix ? 1 : 0);
-  const glm::mat4 mvp = model_view_projection(scene, clip);
-  gl.UniformMatrix4fv(program.uniform("model_view_projection"), 1, GL_FALSE, &mvp[0][0]);
-  program.set("shading", int(request.shading));
-  program.set("affine", rules.interpolation == Interpolation::affine ? 1 : 0);
-  program.set("flat_at_vertex", rules.flat == FlatPoint::provoking_vertex ? 1 : 0);
-  program.set("clamp_per_vertex", rules.colour_out == ColourOut::clamp_round_even ? 1 : 0);
-  program.set("colour_rule", rules.colour_out == ColourOut::clamp_round_even ? 1 : 0);
-  program.set("texture_rule", int(rules.texture));
-  program.set("diffuse_texture", 0);
-  check_gl(gl, "glUniform");
-
-  const Rgba8 bg = to_rgba8_truncate(scene.settings.background);
-  const GLuint clear_colour[4] = {bg.r, bg.g, bg.b, 255};
-  const GLuint clear_id[4] = {Frame::no_primitive, 0, 0, 0};
-  gl.ClearBufferuiv(GL_COLOR, 0, clear_colour);
-  gl.ClearBufferuiv(GL_COLOR, 1, clear_id);
-  gl.ClearDepth(0.0);  // greater is nearer: start infinitely far
-  gl.Clear(GL_DEPTH_BUFFER_BIT);
-  gl.Enable(GL_DEPTH_TEST);
-  gl.DepthFunc(GL_GREATER);
-  if (rules.faces == Faces::cull_back) gl.Enable(GL_CULL_FACE);  // counter-clockwise is front
-  gl.PolygonMode(GL_FRONT_AND_BACK, request.wireframe ? GL_LINE : GL_FILL);
-  check_gl(gl, "clearing and state");
-
-  for (const MaterialRun& run : geometry.runs) {
-    const Material& material =
-        run.material >= 0 ? scene.materials[run.material] : default_material();
-    program.set("shininess", material.shininess);
-    program.set("material_specular", material.specular);
-    const bool textured = material.diffuse_texture >= 0;
-    program.set("has_texture", textured ? 1 : 0);
-    if (textured) textures.bind(material.diffuse_texture);
-    gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
-  }
-  check_gl(gl, "glDrawArrays");
-
-  Frame frame = target.read_frame();
-  frame.device = context->device();
-  return frame;
+  check_gl(gl, "glVertexAttribPointer");
 }
 
 class GlShaderRenderer final : public Renderer {
  public:
   explicit GlShaderRenderer(std::string_view context)
-      : Renderer(gl_shader_capabilities()), context_(context) {}
+      : Renderer(gl_shader_capabilities()),
+        scene_(context, GlProfile::core_33, GL_RGBA8UI, true, counts_) {
+    const GlFunctions& gl = scene_.gl();
+    gl.GenVertexArrays(1, &vertex_array_);
+    gl.BindVertexArray(vertex_array_);
+    gl.BindBuffer(GL_ARRAY_BUFFER, scene_.vertex_buffer());
+    describe_vertices(gl);
+  }
+
+  ~GlShaderRenderer() override {
+    scene_.make_current();
+    programs_.clear();
+    scene_.gl().DeleteVertexArrays(1, &vertex_array_);
+  }
 
  private:
-  void on_load(const Scene&) override {}
-  Frame draw(const Scene& scene, const RenderRequest& request) override {
-    return render_gl_shader(scene, request, context_);
+  void on_load(const Scene&) override { scene_.load(); }
+
+  const Program& program_for(const RenderRequest& request) {
+    const std::string defines = program_defines(request);
+    auto [it, added] = programs_.try_emplace(defines);
+    if (added) {
+      try {
+        it->second = std::make_unique<Program>(
+            scene_.gl(), shader_sources::raster_vert, shader_sources::raster_frag, defines,
+            std::vector<const char*>{"position", "normal", "face_normal", "face_centre", "uv",
+                                     "base", "primitive_id"});
+      } catch (...) {
+        programs_.erase(it);
+        throw;
+      }
+      ++counts_.programs;
+    }
+    return *it->second;
   }
-  std::string context_;
+
+  Frame draw(const Scene& scene, const RenderRequest& request) override {
+    scene_.prepare(scene, request);
+    const GlFunctions& gl = scene_.gl();
+    const PipelineRules& rules = request.rules;
+    const ClipMapping clip = clip_mapping(scene, request.width, request.height);
+
+    const Program& program = program_for(request);
+    program.use();
+    program.set_lighting(scene);
+    program.set("camera_position", scene.camera.position);
+    gl.UniformMatrix3fv(program.uniform("orientation"), 1, GL_FALSE,
+                        &scene.camera.orientation[0][0]);
+    program.set("focal_length", clip.focal_length);
+    program.set("pixel_scale", clip.k);
+    program.set("viewport", clip.viewport);
+    program.set("depth_ab", glm::vec2(clip.depth_a, clip.depth_b));
+    const glm::mat4 mvp = model_view_projection(scene, clip);
+    gl.UniformMatrix4fv(program.uniform("model_view_projection"), 1, GL_FALSE, &mvp[0][0]);
+    program.set("diffuse_texture", 0);
+    program.set("affine", rules.interpolation == Interpolation::affine ? 1 : 0);
+    check_gl(gl, "glUniform");
+
+    const Rgba8 bg = to_rgba8_truncate(scene.settings.background);
+    const GLuint clear_colour[4] = {bg.r, bg.g, bg.b, 255};
+    const GLuint clear_id[4] = {Frame::no_primitive, 0, 0, 0};
+    gl.ClearBufferuiv(GL_COLOR, 0, clear_colour);
+    gl.ClearBufferuiv(GL_COLOR, 1, clear_id);
+    gl.ClearDepth(0.0);  // greater is nearer: start infinitely far
+    gl.Clear(GL_DEPTH_BUFFER_BIT);
+    // Every state a draw depends on, set each frame: the context is shared.
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_GREATER);
+    if (rules.faces == Faces::cull_back) {
+      gl.Enable(GL_CULL_FACE);  // counter-clockwise is front
+    } else {
+      gl.Disable(GL_CULL_FACE);
+    }
+    gl.PolygonMode(GL_FRONT_AND_BACK, request.wireframe ? GL_LINE : GL_FILL);
+    gl.BindVertexArray(vertex_array_);
+    gl.ActiveTexture(GL_TEXTURE0);
+    check_gl(gl, "clearing and state");
+
+    for (const MaterialRun& run : scene_.geometry().runs) {
+      const Material& material = material_of(scene, run.material);
+      program.set("shininess", material.shininess);
+      program.set("material_specular", material.specular);
+      const bool textured = material.diffuse_texture >= 0;
+      program.set("has_texture", textured ? 1 : 0);
+      if (textured) scene_.textures().bind(scene, material.diffuse_texture, rules.texture);
+      gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
+    }
+    check_gl(gl, "glDrawArrays");
+
+    Frame frame = scene_.target().read_frame();
+    frame.device = scene_.device();
+    return frame;
+  }
+
+  GlScene scene_;
+  GLuint vertex_array_ = 0;
+  std::map<std::string, std::unique_ptr<Program>> programs_;  // by their defines
 };
 
 }  // namespace

@@ -68,7 +68,13 @@ GLuint Program::compile(GLenum stage, const char* source, const std::string& def
   return shader;
 }
 
-void Program::set_lighting(const Scene& scene, const PipelineRules& rules) const {
+std::string lighting_defines(const PipelineRules& rules) {
+  return "#define SPECULAR_RULE " + std::to_string(int(rules.specular)) +
+         "\n#define FALLOFF_RULE " + std::to_string(int(rules.falloff)) +
+         "\n#define AMBIENT_RULE " + std::to_string(int(rules.ambient)) + "\n";
+}
+
+void Program::set_lighting(const Scene& scene) const {
   constexpr std::size_t max_lights = 8;  // lighting.glsl's max_lights
   if (scene.lights.size() > max_lights) {
     throw InputError("the scene has " + std::to_string(scene.lights.size()) +
@@ -92,9 +98,6 @@ void Program::set_lighting(const Scene& scene, const PipelineRules& rules) const
   }
   set("eye", scene.camera.position);
   set("ambient", scene.settings.ambient);
-  set("specular_rule", rules.specular == Specular::half_vector ? 1 : 0);
-  set("falloff_rule", rules.falloff == Falloff::gl_attenuation ? 1 : 0);
-  set("ambient_rule", rules.ambient == Ambient::add ? 1 : 0);
   check_gl(gl_, "glUniform (lighting)");
 }
 

@@ -1,5 +1,6 @@
 // GLSL programs: compiled from the embedded sources with a preamble of defines, errors
-// reported with the driver's log. Also the uniforms of lighting.glsl, set from the scene.
+// reported with the driver's log. Also lighting.glsl's rule defines and its uniforms, set from
+// the scene.
 #pragma once
 
 #include <string>
@@ -13,6 +14,10 @@
 #include "scene/scene.h"
 
 namespace pipediff {
+
+// lighting.glsl's defines for the three lighting rules: SPECULAR_RULE, FALLOFF_RULE and
+// AMBIENT_RULE, each the rule's value (0 the notes', 1 GL's).
+std::string lighting_defines(const PipelineRules& rules);
 
 class Program {
  public:
@@ -33,8 +38,8 @@ class Program {
   void set(const char* name, glm::vec2 v) const { gl_.Uniform2f(uniform(name), v.x, v.y); }
   void set(const char* name, glm::vec3 v) const { gl_.Uniform3f(uniform(name), v.x, v.y, v.z); }
 
-  // lighting.glsl's uniforms: the lights, the eye, ambient and the three lighting rules.
-  void set_lighting(const Scene& scene, const PipelineRules& rules) const;
+  // lighting.glsl's uniforms: the lights, the eye and ambient.
+  void set_lighting(const Scene& scene) const;
 
  private:
   GLuint compile(GLenum stage, const char* source, const std::string& defines) const;

@@ -1,6 +1,6 @@
 // The lighting equation of notes 5: the GLSL twin of reference/shading/lighting.cpp, which
-// explains each term. Rule values as integers: specular 0 reflected ray, 1 half vector;
-// falloff 0 inverse square, 1 GL attenuation; ambient 0 floor, 1 add.
+// explains each term. The rules arrive as defines (program.h): SPECULAR_RULE 0 reflected ray,
+// 1 half vector; FALLOFF_RULE 0 inverse square, 1 GL attenuation; AMBIENT_RULE 0 floor, 1 add.
 const int max_lights = 8;
 const float pi = 3.14159265358979;
 uniform int light_count;
@@ -10,9 +10,6 @@ uniform float light_strength[max_lights];
 uniform vec3 light_attenuation[max_lights];  // kc, kl, kq
 uniform vec3 eye;  // the camera position
 uniform float ambient;
-uniform int specular_rule;
-uniform int falloff_rule;
-uniform int ambient_rule;
 
 struct LightTerms {
   vec3 diffuse;   // multiplies the base colour
@@ -20,11 +17,12 @@ struct LightTerms {
 };
 
 float proximity(int i, float distance) {
-  if (falloff_rule == 1) {
-    vec3 k = light_attenuation[i];
-    return 1.0 / (k.x + k.y * distance + k.z * distance * distance);
-  }
+#if FALLOFF_RULE == 1
+  vec3 k = light_attenuation[i];
+  return 1.0 / (k.x + k.y * distance + k.z * distance * distance);
+#else
   return light_strength[i] / (4.0 * pi * distance * distance);  // notes 5.1
+#endif
 }
 
 LightTerms light_point(vec3 position, vec3 normal, float shininess) {
@@ -40,19 +38,21 @@ LightTerms light_point(vec3 position, vec3 normal, float shininess) {
     float n_dot_l = dot(n, l);
     terms.diffuse += light_colour[i] * (falloff * max(0.0, n_dot_l));  // notes 5.2
     float highlight = 0.0;
-    if (specular_rule == 0) {
-      vec3 r = -l - 2.0 * dot(-l, n) * n;  // notes 5.3: r = i - 2 (i.n) n
-      highlight = pow(max(0.0, dot(r, to_eye)), shininess);
-    } else if (n_dot_l > 0.0) {
+#if SPECULAR_RULE == 0
+    vec3 r = -l - 2.0 * dot(-l, n) * n;  // notes 5.3: r = i - 2 (i.n) n
+    highlight = pow(max(0.0, dot(r, to_eye)), shininess);
+#else
+    if (n_dot_l > 0.0) {
       vec3 h = normalize(l + to_eye);
       highlight = pow(max(0.0, dot(n, h)), shininess);
     }
+#endif
     terms.specular += light_colour[i] * (falloff * highlight);
   }
-  if (ambient_rule == 0) {
-    terms.diffuse = max(terms.diffuse, vec3(ambient));  // notes 5.4: a floor
-  } else {
-    terms.diffuse += vec3(ambient);
-  }
+#if AMBIENT_RULE == 0
+  terms.diffuse = max(terms.diffuse, vec3(ambient));  // notes 5.4: a floor
+#else
+  terms.diffuse += vec3(ambient);
+#endif
   return terms;
 }

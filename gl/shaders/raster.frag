@@ -1,7 +1,9 @@
 // gl-shader's fragment stage: texturing, Phong lighting (notes 5.6), the colour rule, and the
 // scene-wide primitive id. The id arrives as a flat vertex attribute rather than through
 // gl_PrimitiveID: Mesa 22.3's softpipe draws nothing when a fragment shader reads that.
-// Each varying arrives times v_weight (see raster.vert); divide it out first.
+// Each varying arrives times v_weight (see raster.vert); divide it out first. Defines as in
+// raster.vert, and TEXTURE_RULE 0 the notes' floor(uv * size), 1 GL nearest, 2 GL bilinear;
+// COLOUR_RULE 0 clamp and truncate, 1 clamp and round to nearest even.
 in vec3 v_world;
 in vec3 v_normal;
 in vec2 v_uv;
@@ -10,14 +12,10 @@ in vec3 v_primary;
 in vec3 v_secondary;
 in float v_weight;
 
-uniform int shading;
 uniform float shininess;
 uniform vec3 material_specular;
-uniform int clamp_per_vertex;
-uniform int has_texture;
-uniform int texture_rule;  // 0 the notes' floor(uv * size), 1 GL nearest, 2 GL bilinear
+uniform int has_texture;            // per material
 uniform sampler2D diffuse_texture;  // uploaded top row first: t = 1 - v
-uniform int colour_rule;   // 0 clamp and truncate, 1 clamp and round to nearest even
 flat in uint v_primitive;
 flat in vec3 v_flat_primary;
 flat in vec3 v_flat_secondary;
@@ -29,30 +27,40 @@ vec2 uv;
 
 vec3 texel() {
   if (has_texture == 0) return vec3(1.0);
-  if (texture_rule == 0) {
-    ivec2 size = textureSize(diffuse_texture, 0);
-    vec2 wrapped = fract(uv);
-    ivec2 xy = min(ivec2(vec2(wrapped.x, 1.0 - wrapped.y) * vec2(size)), size - 1);
-    return texelFetch(diffuse_texture, xy, 0).rgb;
-  }
+#if TEXTURE_RULE == 0
+  ivec2 size = textureSize(diffuse_texture, 0);
+  vec2 wrapped = fract(uv);
+  ivec2 xy = min(ivec2(vec2(wrapped.x, 1.0 - wrapped.y) * vec2(size)), size - 1);
+  return texelFetch(diffuse_texture, xy, 0).rgb;
+#else
   return texture(diffuse_texture, vec2(uv.x, 1.0 - uv.y)).rgb;
+#endif
 }
 
 void main() {
   uv = v_uv / v_weight;
-  vec3 primary = shading == 0 ? v_flat_primary : v_primary / v_weight;
-  vec3 secondary = shading == 0 ? v_flat_secondary : v_secondary / v_weight;
+#if SHADING == 0
+  vec3 primary = v_flat_primary;
+  vec3 secondary = v_flat_secondary;
+#else
+  vec3 primary = v_primary / v_weight;
+  vec3 secondary = v_secondary / v_weight;
+#endif
   vec3 base = v_base / v_weight * texel();
   vec3 lit;
-  if (shading == 2) {
-    LightTerms light = light_point(v_world / v_weight, v_normal / v_weight, shininess);
-    lit = base * light.diffuse + material_specular * light.specular;
-  } else if (clamp_per_vertex == 1) {
-    lit = texel() * primary + secondary;
-  } else {
-    lit = base * primary + material_specular * secondary;
-  }
+#if SHADING == 2
+  LightTerms light = light_point(v_world / v_weight, v_normal / v_weight, shininess);
+  lit = base * light.diffuse + material_specular * light.specular;
+#elif CLAMP_PER_VERTEX == 1
+  lit = texel() * primary + secondary;
+#else
+  lit = base * primary + material_specular * secondary;
+#endif
   vec3 scaled = clamp(lit, 0.0, 1.0) * 255.0;
-  colour = uvec4(colour_rule == 0 ? uvec3(scaled) : uvec3(roundEven(scaled)), 255u);
+#if COLOUR_RULE == 0
+  colour = uvec4(uvec3(scaled), 255u);
+#else
+  colour = uvec4(uvec3(roundEven(scaled)), 255u);
+#endif
   primitive = v_primitive;
 }

@@ -1,5 +1,8 @@
 // gl-shader's vertex stage: the notes' camera (2.3) and projection (3.4), and the lighting of
-// flat and Gouraud shading.
+// flat and Gouraud shading. The rules and the shading mode arrive as defines (gl_shader.cpp):
+// SHADING 0 flat, 1 Gouraud, 2 Phong; MATRIX_TRANSFORM (transform rule) 1 GL's one matrix, 0 the
+// notes' steps; FLAT_AT_VERTEX (flat rule) 1 light at the vertex (the last one is used), 0 at
+// the centroid; CLAMP_PER_VERTEX (colour rule round-even) 1 GL clamps lit colours per vertex.
 // Affine interpolation (the notes' rakes) without `noperspective`: each varying goes out times
 // w together with w itself, both interpolated perspective-correctly; their ratio in the
 // fragment stage is linear in screen space. (On Mesa 22.3, llvmpipe and softpipe alike,
@@ -19,14 +22,14 @@ uniform float focal_length;
 uniform float pixel_scale;  // f times pixels per unit
 uniform vec2 viewport;
 uniform vec2 depth_ab;
-uniform int matrix_transform;  // transform rule: 1 GL's one matrix, 0 the notes' steps
 uniform mat4 model_view_projection;
-uniform int shading;  // 0 flat, 1 Gouraud, 2 Phong
 uniform float shininess;
 uniform vec3 material_specular;
-uniform int clamp_per_vertex;  // colour rule round-even: GL clamps lit colours per vertex
-uniform int affine;            // interpolation rule: 1 affine, 0 perspective-correct
-uniform int flat_at_vertex;    // flat rule: 1 light at the vertex (the last one is used), 0 centroid
+// The interpolation rule alone stays a uniform: compiled in, the perspective case's weight 1 is
+// a constant, which Mesa moves into the fragment stage instead of interpolating it. llvmpipe's
+// interpolation of it (1/w times w, an ulp off 1 at some pixels) is part of the pictures that
+// cpu-raster's llvmpipe arithmetic was matched to, bit for bit.
+uniform int affine;  // 1 affine, 0 perspective-correct
 
 out vec3 v_world;
 out vec3 v_normal;
@@ -42,25 +45,29 @@ out float v_weight;  // w for affine interpolation, else 1
 void main() {
   vec3 c = (position - camera_position) * orientation;  // notes 2.3: (p - position) C
   float w = focal_length - c.z;                          // notes 3.4: f + |z| in front
-  if (matrix_transform == 1) {
-    gl_Position = model_view_projection * vec4(position, 1.0);
-  } else {
-    gl_Position = vec4(2.0 * pixel_scale * c.x / viewport.x + w / viewport.x,
-                       2.0 * pixel_scale * c.y / viewport.y - w / viewport.y,
-                       depth_ab.x * c.z + depth_ab.y, w);
-  }
+#if MATRIX_TRANSFORM == 1
+  gl_Position = model_view_projection * vec4(position, 1.0);
+#else
+  gl_Position = vec4(2.0 * pixel_scale * c.x / viewport.x + w / viewport.x,
+                     2.0 * pixel_scale * c.y / viewport.y - w / viewport.y,
+                     depth_ab.x * c.z + depth_ab.y, w);
+#endif
   vec3 primary = vec3(0.0), secondary = vec3(0.0);
-  if (shading != 2) {
-    LightTerms light = shading == 1 ? light_point(position, normal, shininess)  // notes 5.5
-                                    : light_point(flat_at_vertex == 1 ? position : face_centre,
-                                                  face_normal, shininess);
-    primary = light.diffuse;
-    secondary = light.specular;
-    if (clamp_per_vertex == 1) {
-      primary = clamp(base * light.diffuse, 0.0, 1.0);
-      secondary = clamp(material_specular * light.specular, 0.0, 1.0);
-    }
-  }
+#if SHADING == 1
+  LightTerms light = light_point(position, normal, shininess);  // notes 5.5
+#elif SHADING == 0 && FLAT_AT_VERTEX == 1
+  LightTerms light = light_point(position, face_normal, shininess);
+#elif SHADING == 0
+  LightTerms light = light_point(face_centre, face_normal, shininess);
+#endif
+#if SHADING != 2
+  primary = light.diffuse;
+  secondary = light.specular;
+#if CLAMP_PER_VERTEX == 1
+  primary = clamp(base * light.diffuse, 0.0, 1.0);
+  secondary = clamp(material_specular * light.specular, 0.0, 1.0);
+#endif
+#endif
   v_weight = affine == 1 ? w : 1.0;
   v_world = position * v_weight;
   v_normal = normal * v_weight;

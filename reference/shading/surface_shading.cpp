@@ -48,14 +48,6 @@ WorldMesh to_world(const Mesh& mesh, const glm::mat4& model_to_world, bool need_
   return world;
 }
 
-const Material& material_of(const Scene& scene, int index) {
-  return index >= 0 ? scene.materials[index] : default_material();
-}
-
-glm::vec3 vertex_colour(const Mesh& mesh, int position) {
-  return mesh.colours.empty() ? glm::vec3(1.0f) : mesh.colours[position];
-}
-
 ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
                               const PipelineRules& rules, Shading shading, const Mesh& mesh,
                               const WorldMesh& world, const Triangle& triangle) {

@@ -84,7 +84,4 @@ ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
 glm::vec3 shade_point(const Scene& scene, const LightingModel& lighting, const PipelineRules& rules,
                       const Surface& surface, const Varyings& v);
 
-const Material& material_of(const Scene& scene, int index);
-glm::vec3 vertex_colour(const Mesh& mesh, int position);
-
 }  // namespace pipediff

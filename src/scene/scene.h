@@ -111,4 +111,14 @@ inline const Material& default_material() {
   return material;
 }
 
+// A triangle's material: scene.materials[index], or the default for -1.
+inline const Material& material_of(const Scene& scene, int index) {
+  return index >= 0 ? scene.materials[index] : default_material();
+}
+
+// The colour of a position (OBJ `v x y z r g b`), white when the mesh gives none.
+inline glm::vec3 vertex_colour(const Mesh& mesh, int position) {
+  return mesh.colours.empty() ? glm::vec3(1.0f) : mesh.colours[position];
+}
+
 }  // namespace pipediff

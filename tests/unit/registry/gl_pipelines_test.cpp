@@ -132,7 +132,8 @@ TEST(GlPipelines, TheDepthBufferHasTwentyFourBits) {
     const auto context = create_gl_context(platform, GlProfile::core_33);
     const Framebuffer target(context->gl(), 16, 16, GL_RGBA8UI, true);
     EXPECT_EQ(target.depth_bits(), 24) << platform;
-    EXPECT_NE(context->info().version.find("Mesa"), std::string::npos) << context->info().version;
+    EXPECT_NE(context->device().version.find("Mesa"), std::string::npos)
+        << context->device().version;
   }
 }
 

@@ -27,11 +27,11 @@ struct ProbeOutput {
 std::vector<ProbeOutput> run_glsl(const GlFunctions& gl, const Scene& scene,
                                   const PipelineRules& rules,
                                   const std::vector<ProbeInput>& inputs) {
-  const Program program(gl, shader_sources::lighting_probe_vert, nullptr, "",
+  const Program program(gl, shader_sources::lighting_probe_vert, nullptr, lighting_defines(rules),
                         {"position", "normal", "probe_shininess"},
                         {"probe_diffuse", "probe_specular"});
   program.use();
-  program.set_lighting(scene, rules);
+  program.set_lighting(scene);
   GLuint vertex_array = 0, buffers[2] = {0, 0};
   gl.GenVertexArrays(1, &vertex_array);
   gl.BindVertexArray(vertex_array);
