@@ -195,16 +195,25 @@ class GlFixedRenderer final : public Renderer {
 }  // namespace
 
 const PipelineCapabilities& gl_fixed_capabilities() {
-  // Either value: the culling choices, and falloff (the notes' is a special case of GL's).
-  // Nearest texturing is the same lookup both ways; bilinear is GL's alone.
+  // GL's value of every rule but the culling choices, falloff (the notes' inverse square is GL
+  // attenuation with kq = 4 pi / S) and texture lookups (nearest is the same lookup both ways,
+  // bilinear GL's own).
   static const PipelineCapabilities capabilities = [] {
-    RuleSupport rules = RuleSupport::everything();
-    for (const RuleDescriptor& rule : rule_descriptors()) rules.only(rule.id, rule.gl_value);
-    rules.any(RuleId::faces)
-        .any(RuleId::near_plane)
-        .any(RuleId::falloff)
-        .any(RuleId::texture)
-        .any(RuleId::intersect);
+    const RuleSupport rules = RuleSupport()
+                                  .only(Coverage::pixel_centre)
+                                  .only(Interpolation::perspective)
+                                  .any(RuleId::near_plane)
+                                  .only(DepthRule::window_z24)
+                                  .any(RuleId::faces)
+                                  .only(Specular::half_vector)
+                                  .any(RuleId::falloff)
+                                  .only(Ambient::add)
+                                  .only(ColourOut::clamp_round_even)
+                                  .any(RuleId::texture)
+                                  .only(Lines::gl)
+                                  .only(FlatPoint::provoking_vertex)
+                                  .only(Transform::matrix)
+                                  .any(RuleId::intersect);  // a ray caster's: nothing to follow
     return PipelineCapabilities{
         .pipeline = "gl-fixed",
         .description = "OpenGL 2.1 fixed function: glLight, glMaterial, glShadeModel",

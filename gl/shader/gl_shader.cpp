@@ -160,10 +160,22 @@ const PipelineCapabilities& gl_shader_capabilities() {
       .pipeline = "gl-shader",
       .description = "OpenGL 3.3 core, GLSL: the notes' projection, Gouraud and Phong",
       .shadows_limit = "only cpu-ray casts shadows; gl-shader lights every point from every light",
-      .rules = RuleSupport::everything()
+      // GL decides coverage, depth and lines itself; the shaders make every other choice.
+      .rules = RuleSupport()
                    .only(Coverage::pixel_centre)
+                   .any(RuleId::interpolation)  // the weight trick of raster.vert
+                   .any(RuleId::near_plane)     // culled in scene_geometry, or GL clips
                    .only(DepthRule::window_z24)
-                   .only(Lines::gl),
+                   .any(RuleId::faces)
+                   .any(RuleId::specular)  // lighting.glsl
+                   .any(RuleId::falloff)
+                   .any(RuleId::ambient)
+                   .any(RuleId::colour_out)
+                   .any(RuleId::texture)  // raster.frag
+                   .only(Lines::gl)
+                   .any(RuleId::flat)
+                   .any(RuleId::transform)   // raster.vert
+                   .any(RuleId::intersect),  // a ray caster's: nothing to follow
       .gl_context = true,
   };
   return capabilities;

@@ -487,7 +487,21 @@ const PipelineCapabilities& cpu_raster_capabilities() {
       .pipeline = "cpu-raster",
       .description = "the notes' rasteriser (sections 2, 3, 5)",
       .shadows_limit = "only cpu-ray casts shadows; cpu-raster lights every point from every light",
-      .rules = RuleSupport::everything(),
+      .rules = RuleSupport()
+                   .any(RuleId::coverage)       // rakes (3.3), or llvmpipe's pixel centres
+                   .any(RuleId::interpolation)  // affine (3.3.1), or perspective-correct
+                   .any(RuleId::near_plane)     // cull (3.5), or clip (llvmpipe's clipper)
+                   .any(RuleId::depth)          // 1/|z| (3.4.1), or llvmpipe's z24
+                   .any(RuleId::faces)
+                   .any(RuleId::specular)  // the lighting rules: shading/lighting.h
+                   .any(RuleId::falloff)
+                   .any(RuleId::ambient)
+                   .any(RuleId::colour_out)
+                   .any(RuleId::texture)     // shading/texture_sampling.h
+                   .any(RuleId::lines)       // the DDA (3.2), or llvmpipe's lines
+                   .any(RuleId::flat)        // shading/surface_shading.h
+                   .any(RuleId::transform)   // the notes' steps, or llvmpipe's one matrix
+                   .any(RuleId::intersect),  // a ray caster's: nothing to follow, either is kept
   };
   return capabilities;
 }

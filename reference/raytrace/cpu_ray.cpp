@@ -315,17 +315,28 @@ class CpuRayRenderer final : public Renderer {
 const PipelineCapabilities& cpu_ray_capabilities() {
   // A ray through each pixel centre is GL's coverage; the nearest hit is the nearest 1/|z|; rays
   // start from the notes' camera (2.3, 3.4). Lines are not traced (no wireframe), so either
-  // lines value leaves the picture alone.
+  // lines value leaves the picture alone. The rest is cpu-raster's shading code.
   static const PipelineCapabilities capabilities = {
       .pipeline = "cpu-ray",
       .description = "the notes' ray caster (section 4) with the same lighting; --shadows",
       .wireframe = false,
       .wireframe_limit = "cpu-ray casts rays at triangles and draws no wireframe; use cpu-raster",
       .shadows = true,
-      .rules = RuleSupport::everything()
+      .rules = RuleSupport()
                    .only(Coverage::pixel_centre)
+                   .any(RuleId::interpolation)  // hit weights, or the screen's (affine)
+                   .any(RuleId::near_plane)     // triangles left out, or rays from GL's near plane
                    .only(DepthRule::inverse_z)
-                   .only(Transform::notes),
+                   .any(RuleId::faces)  // back-facing hits passed through
+                   .any(RuleId::specular)
+                   .any(RuleId::falloff)
+                   .any(RuleId::ambient)
+                   .any(RuleId::colour_out)
+                   .any(RuleId::texture)
+                   .any(RuleId::lines)
+                   .any(RuleId::flat)
+                   .only(Transform::notes)
+                   .any(RuleId::intersect),
   };
   return capabilities;
 }

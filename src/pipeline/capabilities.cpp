@@ -25,22 +25,26 @@ std::string rule_refusal(const PipelineCapabilities& pipeline, const RuleDescrip
 RuleSupport RuleSupport::everything() {
   RuleSupport support;
   for (const RuleDescriptor& rule : rule_descriptors()) support.any(rule.id);
+  support.declared_.reset();
   return support;
 }
 
 RuleSupport RuleSupport::notes_only() {
   RuleSupport support;
   for (const RuleDescriptor& rule : rule_descriptors()) support.only(rule.id, rule.notes_value);
+  support.declared_.reset();
   return support;
 }
 
 RuleSupport& RuleSupport::only(RuleId rule, int value) {
   values_[bit(rule)] = std::uint8_t(1u << value);
+  declared_.set(bit(rule));
   return *this;
 }
 
 RuleSupport& RuleSupport::any(RuleId rule) {
   values_[bit(rule)] = std::uint8_t((1u << describe(rule).value_count) - 1u);
+  declared_.set(bit(rule));
   return *this;
 }
 

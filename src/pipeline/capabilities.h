@@ -15,12 +15,15 @@
 
 namespace pipediff {
 
-// The rule values a renderer follows: per rule, a set of values.
+// The rule values a renderer follows: per rule, a set of values. A pipeline declares every rule
+// with only() or any(), so that a new rule makes each pipeline say what it does with it
+// (tests/unit/registry/rule_checklist_test.cpp holds them to it).
 class RuleSupport {
  public:
-  // Every value of every rule.
+  // Nothing followed, nothing declared.
+  RuleSupport() = default;
+  // Every value of every rule, or each rule at its notes value only; declaring none (for tests).
   static RuleSupport everything();
-  // Each rule at its notes value only.
   static RuleSupport notes_only();
 
   // Rule `rule` at `value` only: only(Coverage::pixel_centre).
@@ -29,9 +32,10 @@ class RuleSupport {
     return only(rule_of(value), int(value));
   }
   RuleSupport& only(RuleId rule, int value);
-  // Every value of `rule` too.
+  // Every value of `rule`.
   RuleSupport& any(RuleId rule);
 
+  bool declares(RuleId rule) const { return declared_.test(bit(rule)); }
   bool follows(RuleId rule, int value) const { return (values_[bit(rule)] >> value) & 1u; }
   bool follows(const PipelineRules& rules) const;
   // The values of `rule` followed, lowest first.
@@ -39,6 +43,7 @@ class RuleSupport {
 
  private:
   std::array<std::uint8_t, rule_count> values_{};  // bit v: value v is followed
+  RuleSet declared_;
 };
 
 struct PipelineCapabilities {
