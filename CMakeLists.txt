@@ -75,7 +75,10 @@ target_link_libraries(pipediff_core INTERFACE
 add_library(pipediff_reference STATIC
   reference/raster/cpu_raster.cpp
   reference/raster/line.cpp
+  reference/raster/llvmpipe/vertex_transform.cpp
   reference/raster/projection.cpp
+  reference/raster/screen_primitive.cpp
+  reference/raster/vertex_stage.cpp
   reference/raytrace/bvh.cpp
   reference/raytrace/cpu_ray.cpp
   reference/raytrace/intersect.cpp

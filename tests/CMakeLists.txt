@@ -41,10 +41,12 @@ pipediff_test_binary(pipediff_reference_tests
     unit/reference/raster/line_test.cpp
     unit/reference/raster/projection_test.cpp
     unit/reference/raster/rakes_test.cpp
-    unit/reference/raster/pixel_centres_test.cpp
-    unit/reference/raster/llvmpipe_clipper_test.cpp
     unit/reference/raster/cpu_raster_test.cpp
     unit/reference/raster/golden_test.cpp
+    unit/reference/raster/llvmpipe/clipper_test.cpp
+    unit/reference/raster/llvmpipe/coverage_test.cpp
+    unit/reference/raster/llvmpipe/depth_test.cpp
+    unit/reference/raster/llvmpipe/lines_test.cpp
     unit/reference/shading/lighting_test.cpp
     unit/reference/shading/texture_sampling_test.cpp
     unit/reference/raytrace/cpu_ray_test.cpp

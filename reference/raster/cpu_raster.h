@@ -1,7 +1,8 @@
 // cpu-raster: the notes' rasteriser (sections 2, 3 and 5). Each triangle is taken to camera
 // space (2.3), culled if a vertex is behind the camera (3.5), projected (3.4), optionally back-
 // face culled, shaded flat, Gouraud (5.5) or Phong (5.6), and filled by rakes (3.3) or stroked
-// by lines (3.2), keeping the nearest by 1/|z| (3.4.1).
+// by lines (3.2), keeping the nearest by 1/|z| (3.4.1). Where the rules ask for GL's way, it
+// computes it as Mesa's llvmpipe does (llvmpipe/).
 #pragma once
 
 #include <memory>

@@ -1,5 +1,5 @@
 // Attribute interpolation as Mesa 22.3's llvmpipe does it, bit for bit, for the triangles it draws
-// (those its clipper makes too: llvmpipe_clipper.h). Where a pixel centre sits exactly on the edge
+// (those its clipper makes too: clipper.h). Where a pixel centre sits exactly on the edge
 // between two texels, the texel GL_NEAREST picks depends on the last bits of the interpolated
 // coordinate; so do roundings of colours. Any other order of float operations (barycentric weights
 // in double, say) differs there.

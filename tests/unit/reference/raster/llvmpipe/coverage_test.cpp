@@ -7,8 +7,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "raster/pixel_centres.h"
-#include "raster_test_support.h"
+#include "raster/llvmpipe/coverage.h"
+#include "reference/raster/raster_test_support.h"
 
 using namespace pipediff;
 

@@ -1,6 +1,6 @@
-// The draw module's clipper as llvmpipe_clipper.h copies it: what it keeps, the fan, and the
+// The draw module's clipper as clipper.h copies it: what it keeps, the fan, and the
 // rule that cuts an edge two triangles share at the same point whichever way each walks it.
-#include "raster/llvmpipe_clipper.h"
+#include "raster/llvmpipe/clipper.h"
 
 #include <gtest/gtest.h>
 

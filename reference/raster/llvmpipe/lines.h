@@ -22,7 +22,7 @@
 // wide-lines formula"): for an x-major line dadx = (a1 - a2) (dx (1 + (dy/dx)^2)) / (dx^2 + dy^2),
 // dady = 0, a0 = a1 - (dadx (x1 - 1/2) + dady (y1 - 1/2)), in float, unfused, from the first end
 // as drawn (before any swap); the fragment shader evaluates it as for triangles
-// (llvmpipe_planes.h). Depth (the position's z) and 1/w are planes too.
+// (planes.h). Depth (the position's z) and 1/w are planes too.
 #pragma once
 
 #include <algorithm>
@@ -33,7 +33,7 @@
 
 #include <glm/vec2.hpp>
 
-#include "raster/llvmpipe_planes.h"
+#include "raster/llvmpipe/planes.h"
 
 namespace pipediff {
 
