@@ -66,7 +66,7 @@ add_library(pipediff_compare STATIC
   src/compare/diff_pictures.cpp
   src/compare/report.cpp
 )
-target_link_libraries(pipediff_compare PUBLIC pipediff_pipeline nlohmann_json::nlohmann_json)
+target_link_libraries(pipediff_compare PUBLIC pipediff_pipeline PRIVATE nlohmann_json::nlohmann_json)
 add_library(pipediff_core INTERFACE)
 target_link_libraries(pipediff_core INTERFACE
   pipediff_base pipediff_image pipediff_scene pipediff_pipeline pipediff_compare)
@@ -144,7 +144,8 @@ add_executable(pipediff
   src/app/render_command.cpp
   src/app/render_options.cpp
 )
-target_link_libraries(pipediff PRIVATE pipediff_registry pipediff_compare CLI11::CLI11)
+target_link_libraries(pipediff PRIVATE pipediff_registry pipediff_compare CLI11::CLI11
+  nlohmann_json::nlohmann_json)
 
 include(CTest)
 if(BUILD_TESTING)

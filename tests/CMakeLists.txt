@@ -10,6 +10,7 @@ function(pipediff_test_binary name)
   target_include_directories(${name} PRIVATE unit)
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
+    PIPEDIFF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PIPEDIFF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     PIPEDIFF_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images"
     PIPEDIFF_MODELS_DIR="${PROJECT_SOURCE_DIR}/third_party/models")
@@ -62,6 +63,7 @@ pipediff_test_binary(pipediff_pipeline_tests
     unit/registry/gl_pipelines_test.cpp
     unit/registry/lighting_glsl_test.cpp
     unit/registry/persistent_renderer_test.cpp
+    unit/registry/rule_checklist_test.cpp
     conformance/conformance_test.cpp
   LIBRARIES pipediff_registry pipediff_reference pipediff_gl pipediff_compare)
 

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "base/error.h"
+#include "base/output_file.h"
 #include "commands.h"
 #include "compare/diff_pictures.h"
 #include "compare/report.h"
@@ -36,12 +37,11 @@ Command add_compare_command(CLI::App& app) {
             }
             const CompareResult result = compare(a, b, policy);
             if (!options->heatmap.empty()) save_png(options->heatmap, error_heatmap(result));
-            nlohmann::json report = metrics_json(result);
-            report["policy"] = policy_json(policy);
+            const std::string report = compare_report_json(result, policy);
             if (options->json == "-") {
-              std::printf("%s\n", report.dump(2).c_str());
+              std::printf("%s\n", report.c_str());
             } else {
-              if (!options->json.empty()) write_json(options->json, report);
+              if (!options->json.empty()) write_file_atomically(options->json, report + "\n");
               std::printf(
                   "%s: max_abs %d, mean_abs %.4f, rmse %.4f, %zu pixels differ, %zu over "
                   "tolerance (%.4f%%)\n",

@@ -120,11 +120,12 @@ Command add_diff_command(CLI::App& app) {
                             {&heatmap, "difference (log scale), max " +
                                            std::to_string(result.max_abs_overall)}},
                            figures_text(result)));
-        const nlohmann::json report = diff_report_json(
-            result, policy, side_info(a_options, a, frame_a), side_info(b_options, b, frame_b));
-        write_json(dir + "/report.json", report);
-        write_file_atomically(dir + "/report.html",
-                              diff_report_html(report, result, o->render.scene, dir));
+        const SideInfo a_info = side_info(a_options, a, frame_a),
+                       b_info = side_info(b_options, b, frame_b);
+        write_file_atomically(dir + "/report.json",
+                              diff_report_json(result, policy, a_info, b_info) + "\n");
+        write_file_atomically(dir + "/report.html", diff_report_html(result, policy, a_info, b_info,
+                                                                     o->render.scene, dir));
 
         std::printf("%-26s %s\n%-26s %s\n", "A", o->a.c_str(), "B", o->b.c_str());
         std::printf("%-26s %d\n%-26s %.4f\n%-26s %.4f\n", "max_abs", result.max_abs_overall,

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <memory>
 
+#include <nlohmann/json.hpp>
+
 #include "base/error.h"
 #include "base/output_file.h"
 #include "commands.h"
@@ -178,7 +180,7 @@ Command add_explain_command(CLI::App& app) {
                                         {{"b_rules", describe_rules(b_side.request.rules)},
                                          {"rules_only_the_cpu_side_follows", b_side.kept_rules},
                                          {"figures", figures(notes_view)}}}};
-        write_json(o->out + "/report.json", report);
+        write_file_atomically(o->out + "/report.json", report.dump(2) + "\n");
 
         std::string html =
             "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"

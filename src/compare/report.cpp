@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 #include "base/output_file.h"
 
 namespace pipediff {
@@ -56,8 +58,6 @@ nlohmann::json side_json(const SideInfo& side) {
           {"kept_rules", side.kept_rules}};
 }
 
-}  // namespace
-
 nlohmann::json metrics_json(const CompareResult& r) {
   nlohmann::json j = {
       {"identical", r.identical},
@@ -94,17 +94,13 @@ nlohmann::json policy_json(const ComparePolicy& p) {
   return j;
 }
 
-nlohmann::json diff_report_json(const CompareResult& result, const ComparePolicy& policy,
-                                const SideInfo& a, const SideInfo& b) {
+nlohmann::json diff_json(const CompareResult& result, const ComparePolicy& policy,
+                         const SideInfo& a, const SideInfo& b) {
   nlohmann::json j = metrics_json(result);
   j["a"] = side_json(a);
   j["b"] = side_json(b);
   j["policy"] = policy_json(policy);
   return j;
-}
-
-void write_json(const std::string& path, const nlohmann::json& json) {
-  write_file_atomically(path, json.dump(2) + "\n");
 }
 
 // The histogram of per-pixel errors as an inline SVG bar chart, bars on a log count scale.
@@ -130,8 +126,23 @@ std::string histogram_svg(const CompareResult& result) {
          std::to_string(result.histogram[0]) + " pixels equal)</small>";
 }
 
-std::string diff_report_html(const nlohmann::json& report, const CompareResult& result,
-                             const std::string& scene, const std::string& dir) {
+}  // namespace
+
+std::string compare_report_json(const CompareResult& result, const ComparePolicy& policy) {
+  nlohmann::json j = metrics_json(result);
+  j["policy"] = policy_json(policy);
+  return j.dump(2);
+}
+
+std::string diff_report_json(const CompareResult& result, const ComparePolicy& policy,
+                             const SideInfo& a, const SideInfo& b) {
+  return diff_json(result, policy, a, b).dump(2);
+}
+
+std::string diff_report_html(const CompareResult& result, const ComparePolicy& policy,
+                             const SideInfo& a, const SideInfo& b, const std::string& scene,
+                             const std::string& dir) {
+  const nlohmann::json report = diff_json(result, policy, a, b);
   auto image = [&](const char* name, const char* alt) {
     return "<img alt=\"" + std::string(alt) + "\" src=\"data:image/png;base64," +
            base64(read_file(dir + "/" + name)) + "\">";

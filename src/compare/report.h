@@ -5,8 +5,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "compare/compare.h"
 #include "pipeline/frame.h"
 
@@ -19,22 +17,18 @@ struct SideInfo {
   std::vector<std::string> kept_rules;
 };
 
-// identical, width, height, max_abs, mean_abs, rmse, psnr, pixels_differing,
-// pixels_over_tolerance, fraction_over_tolerance, worst {x, y, a, b}, causes (when known), pass.
-nlohmann::json metrics_json(const CompareResult& result);
-nlohmann::json policy_json(const ComparePolicy& policy);
-
-// metrics_json plus a, b and policy.
-nlohmann::json diff_report_json(const CompareResult& result, const ComparePolicy& policy,
-                                const SideInfo& a, const SideInfo& b);
-
-// Writes `json` (indented) to `path` whole or not at all.
-void write_json(const std::string& path, const nlohmann::json& json);
+// The JSON texts (indented) other tools read. Keys: identical, width, height, max_abs, mean_abs,
+// rmse, psnr, pixels_differing, pixels_over_tolerance, fraction_over_tolerance, worst {x, y, a,
+// b}, causes (when known), pass; then `compare` adds policy, and `diff` adds a, b and policy.
+std::string compare_report_json(const CompareResult& result, const ComparePolicy& policy);
+std::string diff_report_json(const CompareResult& result, const ComparePolicy& policy,
+                             const SideInfo& a, const SideInfo& b);
 
 // A page that opens from disk: the figures, both sides' descriptions, and the PNGs of `dir`
-// (a.png, b.png, heatmap.png, mask.png, composite.png) embedded as data URIs.
-// `result` adds what report.json leaves out: the densest window and the error histogram.
-std::string diff_report_html(const nlohmann::json& report, const CompareResult& result,
-                             const std::string& scene, const std::string& dir);
+// (a.png, b.png, heatmap.png, mask.png, composite.png) embedded as data URIs, with report.json
+// and what it leaves out: the densest window and the error histogram.
+std::string diff_report_html(const CompareResult& result, const ComparePolicy& policy,
+                             const SideInfo& a, const SideInfo& b, const std::string& scene,
+                             const std::string& dir);
 
 }  // namespace pipediff

@@ -2,6 +2,8 @@
 // and mask put where, the composite's layout, and the report's HTML.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "compare/diff_pictures.h"
 #include "compare/report.h"
 #include "image/colour_map.h"
