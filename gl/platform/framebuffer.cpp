@@ -1,7 +1,7 @@
 // Framebuffer objects and readback. GL's rows start at the bottom; pipediff's at the top.
 #include "platform/framebuffer.h"
 
-#include <cstring>
+#include <algorithm>
 
 #include "base/error.h"
 
@@ -52,27 +52,25 @@ Framebuffer::~Framebuffer() {
 template <class T>
 std::vector<T> Framebuffer::read_rows(GLenum attachment, GLenum format, GLenum type,
                                       int channels) const {
-  std::vector<T> bottom_up(std::size_t(width_) * height_ * channels);
+  std::vector<T> pixels(std::size_t(width_) * height_ * channels);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
   if (attachment != GL_DEPTH_ATTACHMENT) gl_.ReadBuffer(attachment);
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl_.ReadPixels(0, 0, width_, height_, format, type, bottom_up.data());
+  gl_.ReadPixels(0, 0, width_, height_, format, type, pixels.data());
   check_gl(gl_, "glReadPixels");
-  std::vector<T> top_down(bottom_up.size());
+  // GL's rows go up from the bottom: turn them over in place.
   const std::size_t row = std::size_t(width_) * channels;
-  for (int y = 0; y < height_; ++y) {
-    std::memcpy(&top_down[y * row], &bottom_up[(height_ - 1 - y) * row], row * sizeof(T));
+  for (int y = 0; y < height_ / 2; ++y) {
+    std::swap_ranges(pixels.begin() + y * row, pixels.begin() + (y + 1) * row,
+                     pixels.begin() + (height_ - 1 - y) * row);
   }
-  return top_down;
+  return pixels;
 }
 
 std::vector<Rgba8> Framebuffer::read_colour() const {
   const bool integer = colour_format_ == GL_RGBA8UI;
-  const auto bytes = read_rows<std::uint8_t>(
-      GL_COLOR_ATTACHMENT0, integer ? GL_RGBA_INTEGER : GL_RGBA, GL_UNSIGNED_BYTE, 4);
-  std::vector<Rgba8> pixels(bytes.size() / 4);
-  std::memcpy(pixels.data(), bytes.data(), bytes.size());
-  return pixels;
+  return read_rows<Rgba8>(GL_COLOR_ATTACHMENT0, integer ? GL_RGBA_INTEGER : GL_RGBA,
+                          GL_UNSIGNED_BYTE, 1);
 }
 
 std::vector<std::uint32_t> Framebuffer::read_primitive_ids() const {
