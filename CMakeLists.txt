@@ -11,6 +11,23 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # Golden images compare bit for bit: keep the floating-point results the same on every build.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# AddressSanitizer and UndefinedBehaviorSanitizer over everything (scripts/sanitize.sh).
+option(PIPEDIFF_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(PIPEDIFF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer targets (fuzz/, scripts/fuzz.sh): clang only; every library instrumented for them.
+option(PIPEDIFF_FUZZ "Build the libFuzzer targets of fuzz/ (clang)" OFF)
+if(PIPEDIFF_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PIPEDIFF_FUZZ needs clang: configure with CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
@@ -23,7 +40,9 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # Debian builds the stb imp
 # renderer: nothing here includes reference/ or gl/ (tests/layout checks it).
 #   base: errors, warnings, writing files whole
 add_library(pipediff_base STATIC
+  src/base/error.cpp
   src/base/output_file.cpp
+  src/base/output_folder.cpp
   src/base/warnings.cpp
 )
 target_include_directories(pipediff_base PUBLIC src)
@@ -154,4 +173,7 @@ endif()
 option(PIPEDIFF_BENCHMARKS "Build the benchmarks (bench/)" ON)
 if(PIPEDIFF_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(PIPEDIFF_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -17,9 +17,12 @@ function(pipediff_test_binary name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# src/: images, scenes and loaders, rules and clip space, the comparer. No renderer.
+# src/: errors and outputs, images, scenes and loaders, rules and clip space, the comparer.
+# No renderer.
 pipediff_test_binary(pipediff_core_tests
   SOURCES
+    unit/base/error_test.cpp
+    unit/base/output_folder_test.cpp
     unit/image/colour_test.cpp
     unit/image/image_test.cpp
     unit/scene/camera_test.cpp

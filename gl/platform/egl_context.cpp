@@ -36,20 +36,17 @@ std::string egl_error() {
 
 void* egl_proc(const char* name, void*) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
 
-// The EGL display, initialised once for every context on it and terminated after the last:
-// eglTerminate would take the contexts of other renderers with it.
+// The EGL display: initialised on first use and kept for the life of the process, never
+// terminated. eglTerminate would take every other renderer's contexts with it; initialising
+// again costs more than a frame; and Mesa unloads its driver there, after which what the
+// driver's globals held is reported by LeakSanitizer as leaked.
 class EglDisplay {
  public:
   static std::shared_ptr<EglDisplay> shared() {
-    static std::weak_ptr<EglDisplay> current;
-    std::shared_ptr<EglDisplay> display = current.lock();
-    if (!display) {
-      display = std::shared_ptr<EglDisplay>(new EglDisplay());
-      current = display;
-    }
+    static std::shared_ptr<EglDisplay> display;
+    if (!display) display = std::shared_ptr<EglDisplay>(new EglDisplay());
     return display;
   }
-  ~EglDisplay() { eglTerminate(display_); }
   EglDisplay(const EglDisplay&) = delete;
   EglDisplay& operator=(const EglDisplay&) = delete;
 

@@ -70,8 +70,13 @@ class Builder {
  private:
   static constexpr int max_bins = 64;
 
+  // The bin of centroid coordinate c. Clamped in float before the conversion: on extents near
+  // the float range's ends (3e38 across, or 1e-44) the scale is 0 or infinite and (c - lo) *
+  // scale can be NaN, which must not become an index.
   int bin_of(float c, float lo, float scale) const {
-    return std::min(bins_ - 1, int((c - lo) * scale));
+    const float t = (c - lo) * scale;
+    if (!(t > 0.0f)) return 0;
+    return t >= float(bins_ - 1) ? bins_ - 1 : int(t);
   }
 
   void build(std::vector<BvhNode>& nodes, int& max_depth, std::uint32_t node_index,

@@ -52,8 +52,14 @@ PacketHits closest_hits_alone(const Bvh& bvh, const RayPacket& packet, std::uint
 }
 
 #ifdef PIPEDIFF_PACKETS_AVX2
+// Everything from here to the pop is compiled for AVX2 (called only where the CPU has it): GCC
+// by its target pragma, clang by applying the target attribute to each function.
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx2")
+#endif
 
 constexpr int halves = RayPacket::size / 8;
 
@@ -256,7 +262,11 @@ PacketHits closest_hits_avx2(const Bvh& bvh, const RayPacket& packet, std::uint3
   return hits;
 }
 
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 #endif
 
 }  // namespace

@@ -28,14 +28,20 @@ Command add_compare_command(CLI::App& app) {
 
   return {command, [options]() {
             const ComparePolicy policy = make_policy(options->policy);
-            const Image a = load_image(options->a), b = load_image(options->b);
+            if (!options->heatmap.empty()) check_output_path(options->heatmap, "--heatmap");
+            if (!options->json.empty() && options->json != "-") {
+              check_output_path(options->json, "--json");
+            }
+            // Sizes from the headers first: a mismatch is refused before either is decoded.
+            const ImageSize a = read_image_size(options->a), b = read_image_size(options->b);
             if (a.width != b.width || a.height != b.height) {
               throw InputError(options->b, 0,
                                "is " + std::to_string(b.width) + "x" + std::to_string(b.height) +
                                    ", " + options->a + " is " + std::to_string(a.width) + "x" +
                                    std::to_string(a.height) + ": only images of one size compare");
             }
-            const CompareResult result = compare(a, b, policy);
+            const CompareResult result =
+                compare(load_image(options->a), load_image(options->b), policy);
             if (!options->heatmap.empty()) save_png(options->heatmap, error_heatmap(result));
             const std::string report = compare_report_json(result, policy);
             if (options->json == "-") {

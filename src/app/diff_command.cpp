@@ -1,10 +1,10 @@
 // pipediff diff: one scene through two pipelines, compared; pictures and reports in --out.
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 
 #include "base/error.h"
 #include "base/output_file.h"
+#include "base/output_folder.h"
 #include "commands.h"
 #include "compare/diff_pictures.h"
 #include "compare/report.h"
@@ -87,6 +87,7 @@ Command add_diff_command(CLI::App& app) {
   return {
       command, [o]() {
         const ComparePolicy policy = make_policy(o->policy);
+        OutputFolder out(o->out);  // before drawing, so a bad --out fails at once
         const RenderOptions a_options = side_options(*o, o->a, o->a_rules, o->a_context);
         const RenderOptions b_options = side_options(*o, o->b, o->b_rules, o->b_context);
         check_render_options(a_options);
@@ -102,19 +103,13 @@ Command add_diff_command(CLI::App& app) {
         }
         const CompareResult result = compare(frame_a, frame_b, policy);
 
-        std::error_code ec;
-        std::filesystem::create_directories(o->out, ec);
-        if (!std::filesystem::is_directory(o->out)) {
-          throw InputError(o->out, 0, "cannot create the output folder");
-        }
-        const std::string dir = o->out;
         const Image image_a = frame_a.image(), image_b = frame_b.image();
         const Image heatmap = error_heatmap(result);
-        save_png(dir + "/a.png", image_a);
-        save_png(dir + "/b.png", image_b);
-        save_png(dir + "/heatmap.png", heatmap);
-        save_png(dir + "/mask.png", cause_mask(result));
-        save_png(dir + "/composite.png",
+        save_png(out.file("a.png"), image_a);
+        save_png(out.file("b.png"), image_b);
+        save_png(out.file("heatmap.png"), heatmap);
+        save_png(out.file("mask.png"), cause_mask(result));
+        save_png(out.file("composite.png"),
                  composite({{&image_a, panel_label("A", a_options, frame_a)},
                             {&image_b, panel_label("B", b_options, frame_b)},
                             {&heatmap, "difference (log scale), max " +
@@ -122,10 +117,12 @@ Command add_diff_command(CLI::App& app) {
                            figures_text(result)));
         const SideInfo a_info = side_info(a_options, a, frame_a),
                        b_info = side_info(b_options, b, frame_b);
-        write_file_atomically(dir + "/report.json",
+        write_file_atomically(out.file("report.json"),
                               diff_report_json(result, policy, a_info, b_info) + "\n");
-        write_file_atomically(dir + "/report.html", diff_report_html(result, policy, a_info, b_info,
-                                                                     o->render.scene, dir));
+        write_file_atomically(
+            out.file("report.html"),
+            diff_report_html(result, policy, a_info, b_info, o->render.scene, out.staging()));
+        out.commit();
 
         std::printf("%-26s %s\n%-26s %s\n", "A", o->a.c_str(), "B", o->b.c_str());
         std::printf("%-26s %d\n%-26s %.4f\n%-26s %.4f\n", "max_abs", result.max_abs_overall,
@@ -138,7 +135,7 @@ Command add_diff_command(CLI::App& app) {
         }
         std::printf("%-26s %s\n%-26s %s/composite.png, report.html\n", "result",
                     result.pass ? "pass" : "differ beyond the policy (exit 1)", "wrote",
-                    dir.c_str());
+                    o->out.c_str());
         return result.pass ? 0 : 1;
       }};
 }

@@ -4,13 +4,13 @@
 // the last comparison's. Also each rule's effect alone, and a second view with both sides on
 // the notes' values wherever the GL side can follow them.
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
 #include "base/output_file.h"
+#include "base/output_folder.h"
 #include "commands.h"
 #include "compare/diff_pictures.h"
 #include "compare/report.h"
@@ -57,6 +57,7 @@ Command add_explain_command(CLI::App& app) {
   return {
       command, [o]() {
         const ComparePolicy policy;  // exact: every differing pixel counts
+        OutputFolder out(o->out);    // before drawing, so a bad --out fails at once
         RenderOptions a_options = o->render, b_options = o->render;
         a_options.pipeline = o->a;
         b_options.pipeline = o->b;
@@ -70,11 +71,6 @@ Command add_explain_command(CLI::App& app) {
         Renderers renderers;
         const Frame gl = render_side(renderers, b, scene, false);
 
-        std::error_code ec;
-        std::filesystem::create_directories(o->out, ec);
-        if (!std::filesystem::is_directory(o->out)) {
-          throw InputError(o->out, 0, "cannot create the output folder");
-        }
         const Image gl_image = gl.image();
         // A's picture under `rules`, as far as A can follow them.
         auto render_a = [&](const PipelineRules& rules) {
@@ -113,14 +109,13 @@ Command add_explain_command(CLI::App& app) {
                         std::string(info.name).c_str());
           const Image before_image = previous.image(), after_image = frame.image();
           const Image heat = error_heatmap(after);
-          save_png(o->out + "/" + name,
-                   composite({{&before_image, "before\n" + setting},
-                              {&after_image, "after"},
-                              {&heat, "after against " + o->b}},
-                             "changed " + std::to_string(change.pixels_differing) +
-                                 " pixels; differing from " + o->b + ": " +
-                                 std::to_string(before.pixels_differing) + " -> " +
-                                 std::to_string(after.pixels_differing)));
+          save_png(out.file(name), composite({{&before_image, "before\n" + setting},
+                                              {&after_image, "after"},
+                                              {&heat, "after against " + o->b}},
+                                             "changed " + std::to_string(change.pixels_differing) +
+                                                 " pixels; differing from " + o->b + ": " +
+                                                 std::to_string(before.pixels_differing) + " -> " +
+                                                 std::to_string(after.pixels_differing)));
           steps.push_back({{"rule", setting},
                            {"pixels_changed", change.pixels_differing},
                            {"before", figures(before)},
@@ -180,7 +175,7 @@ Command add_explain_command(CLI::App& app) {
                                         {{"b_rules", describe_rules(b_side.request.rules)},
                                          {"rules_only_the_cpu_side_follows", b_side.kept_rules},
                                          {"figures", figures(notes_view)}}}};
-        write_file_atomically(o->out + "/report.json", report.dump(2) + "\n");
+        write_file_atomically(out.file("report.json"), report.dump(2) + "\n");
 
         std::string html =
             "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
@@ -213,7 +208,8 @@ Command add_explain_command(CLI::App& app) {
                   step["picture"].get<std::string>() + "\">\n";
         }
         html += "<h2>report.json</h2><pre>" + report.dump(2) + "</pre></body></html>\n";
-        write_file_atomically(o->out + "/report.html", html);
+        write_file_atomically(out.file("report.html"), html);
+        out.commit();
 
         std::printf("%-28s %10s %10zu   (start %zu %+lld over the steps; %s)\n", "final: gl", "",
                     final_result.pixels_differing, start.pixels_differing, sum,

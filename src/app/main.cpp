@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "pipediff: %s (try --help)\n", e.what());
+    std::fprintf(stderr, "pipediff: %s (try --help)\n", pipediff::printable(e.what()).c_str());
     return 2;
   }
 
@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "pipediff: out of memory: try a smaller --size or a smaller model\n");
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "pipediff: internal error: %s\n", e.what());
+    std::fprintf(stderr, "pipediff: internal error: %s\n", pipediff::printable(e.what()).c_str());
     return 2;
   }
   return 2;

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "base/output_file.h"
 #include "commands.h"
 #include "render_options.h"
 
@@ -18,6 +19,7 @@ Command add_render_command(CLI::App& app) {
   return {command, [options, output]() {
             const auto started = std::chrono::steady_clock::now();
             check_render_options(*options);
+            check_output_path(*output, "-o");
             const Scene scene = load_render_scene(*options);
             const PreparedSide side = prepare_side(*options, scene);
             Renderers renderers;

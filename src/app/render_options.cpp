@@ -2,6 +2,7 @@
 #include "render_options.h"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 
 #include "base/error.h"
@@ -24,11 +25,18 @@ void parse_size(const std::string& text, int& width, int& height) {
   const auto x = text.find('x');
   const char* end = text.data() + text.size();
   long long w = 0, h = 0;
-  const bool ok = x != std::string::npos &&
-                  std::from_chars(text.data(), text.data() + x, w).ptr == text.data() + x &&
-                  std::from_chars(text.data() + x + 1, end, h).ptr == end;
-  if (!ok) throw InputError("--size: '" + text + "' is not WIDTHxHEIGHT, for example 640x480");
-  check_image_size(int(std::min(w, 1ll << 30)), int(std::min(h, 1ll << 30)), "--size");
+  const auto [w_end, w_error] = std::from_chars(text.data(), text.data() + x, w);
+  const auto [h_end, h_error] = x == std::string::npos
+                                    ? std::from_chars_result{}
+                                    : std::from_chars(text.data() + x + 1, end, h);
+  if (x == std::string::npos || w_end != text.data() + x || h_end != end) {
+    throw InputError("--size: '" + text + "' is not WIDTHxHEIGHT, for example 640x480");
+  }
+  if (w_error != std::errc() || h_error != std::errc()) {
+    throw InputError("--size: '" + text + "' is out of range: each side 1 to " +
+                     std::to_string(max_image_side) + ", at most 64 Mi pixels");
+  }
+  check_image_size(w, h, "--size");
   width = int(w);
   height = int(h);
 }
@@ -70,7 +78,15 @@ void add_render_options(CLI::App& command, RenderOptions& options, bool with_pip
   command
       .add_option("--light-radius", options.light_radius,
                   "cpu-ray: the lights' radius for --soft-shadows (default: 2% of the scene)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            float r = 0.0f;
+            const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), r);
+            const bool ok = error == std::errc() && end == text.data() + text.size() &&
+                            std::isfinite(r) && r > 0.0f;
+            return ok ? std::string() : "must be a positive finite number, not '" + text + "'";
+          },
+          "RADIUS > 0"));
 }
 
 Scene load_render_scene(const RenderOptions& options) {

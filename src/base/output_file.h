@@ -6,8 +6,15 @@
 
 namespace pipediff {
 
-// Throws InputError naming the path when it cannot be written.
+// Throws InputError naming the path and the system's reason when it cannot be written.
 void write_file_atomically(const std::string& path, std::string_view bytes);
+
+// Throws InputError when `path` cannot be an output file: empty, a folder, or in a folder that
+// does not exist. Checked before the work that makes the output, so a typo fails at once.
+void check_output_path(const std::string& path, std::string_view option);
+
+// A name beside `path` that nothing else uses yet, most likely: path.TAG-xxxxxx (random).
+std::string unique_sibling_name(const std::string& path, std::string_view tag);
 
 std::string read_file(const std::string& path);  // throws InputError
 

@@ -18,11 +18,12 @@ void set_warning_sink(std::function<void(const std::string&)> sink) {
 }
 
 void warn(const std::string& message) {
+  const std::string line = printable(message);
   std::lock_guard lock(sink_mutex);
   if (current_sink) {
-    current_sink(message);
+    current_sink(line);
   } else {
-    std::fprintf(stderr, "pipediff: warning: %s\n", message.c_str());
+    std::fprintf(stderr, "pipediff: warning: %s\n", line.c_str());
   }
 }
 

@@ -2,19 +2,14 @@
 // bytes, never by extension) and PNG saving through a temporary file renamed over the target.
 #include "image/image.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstdio>
 #include <cstring>
-#include <random>
 #include <string_view>
 
 #include <stb_image.h>
 #include <stb_image_write.h>
 
 #include "base/error.h"
+#include "base/output_file.h"
 #include "image/ppm.h"
 
 namespace pipediff {
@@ -29,7 +24,7 @@ bool starts_with_bytes(const std::string& bytes, std::string_view magic) {
 
 std::string stb_reason() {
   const char* reason = stbi_failure_reason();
-  return reason ? reason : "unknown reason";
+  return reason && *reason ? reason : "no reason given";
 }
 
 void check_size(const std::string& path, long long width, long long height) {
@@ -41,9 +36,9 @@ void check_size(const std::string& path, long long width, long long height) {
   }
 }
 
-Image decode_with_stb(const std::string& bytes, const std::string& path) {
+// A PNG's or JPEG's size from its header, refused when absurd, before anything is allocated.
+ImageSize stb_size(const std::string& bytes, const std::string& path) {
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
-  const int size = int(bytes.size());
   // stb refuses very large PNGs only as an "unknown image type": read the IHDR chunk (width
   // and height, big-endian, at bytes 16 and 20) ourselves so the message says what is wrong.
   if (bytes.size() >= 24 && bytes.compare(12, 4, "IHDR") == 0) {
@@ -53,13 +48,20 @@ Image decode_with_stb(const std::string& bytes, const std::string& path) {
     check_size(path, be32(16), be32(20));
   }
   int width = 0, height = 0, channels = 0;
-  // Read the header first so an absurd size is refused before anything is allocated.
-  if (!stbi_info_from_memory(data, size, &width, &height, &channels)) {
+  if (!stbi_info_from_memory(data, int(bytes.size()), &width, &height, &channels)) {
     throw InputError(
         path, 0,
         "cannot read the image header (" + stb_reason() + "); the file is damaged or truncated");
   }
   check_size(path, width, height);
+  return {width, height};
+}
+
+Image decode_with_stb(const std::string& bytes, const std::string& path) {
+  const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+  const int size = int(bytes.size());
+  auto [width, height] = stb_size(bytes, path);
+  int channels = 0;
   stbi_uc* pixels = stbi_load_from_memory(data, size, &width, &height, &channels, 4);
   if (!pixels) {
     throw InputError(
@@ -72,68 +74,44 @@ Image decode_with_stb(const std::string& bytes, const std::string& path) {
   return image;
 }
 
-[[noreturn]] void fail_write(const std::string& path, const std::string& what, int error) {
-  throw InputError(
-      path, 0,
-      what + " (" + std::strerror(error) + "); check that the folder exists and can be written");
-}
-
-// Writes `bytes` next to `path` under a fresh temporary name, then renames it over `path`, so a
-// reader never sees a half-written file and a failed write leaves the old file in place.
-void write_file_atomically(const std::string& path, const std::vector<unsigned char>& bytes) {
-  static const char alphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
-  std::random_device seed;
-  std::mt19937 random(seed());
-  std::string temp;
-  int fd = -1;
-  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    temp = path + ".tmp-";
-    for (int i = 0; i < 6; ++i) temp += alphabet[random() % (sizeof(alphabet) - 1)];
-    fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) fail_write(path, "cannot create a file beside it", errno);
-  }
-  if (fd < 0) fail_write(path, "cannot find a free temporary name beside it", EEXIST);
-
-  std::size_t written = 0;
-  while (written < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int error = n < 0 ? errno : EIO;
-      ::close(fd);
-      ::unlink(temp.c_str());
-      fail_write(path, "cannot write the PNG", error);
-    }
-    written += std::size_t(n);
-  }
-  if (::close(fd) != 0) {
-    const int error = errno;
-    ::unlink(temp.c_str());
-    fail_write(path, "cannot write the PNG", error);
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    ::unlink(temp.c_str());
-    fail_write(path, "cannot replace the file with the new PNG", error);
-  }
-}
-
 }  // namespace
 
-Image load_image(const std::string& path) {
-  const std::string bytes = read_file_bytes(path, "an image");
+namespace {
+
+enum class Format { ppm, stb };
+
+// Told apart by the first bytes; throws InputError when the file is none of them.
+Format format_of(const std::string& bytes, const std::string& path) {
   if (bytes.empty()) {
     throw InputError(path, 0, "the image file is empty (0 bytes); re-export or replace it");
   }
   // Any netpbm magic goes to our reader, which explains which variants it accepts.
   if (bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] >= '1' && bytes[1] <= '7') {
-    return read_ppm_from_memory(bytes, path);
+    return Format::ppm;
   }
   if (starts_with_bytes(bytes, "\x89PNG") || starts_with_bytes(bytes, "\xFF\xD8")) {
-    return decode_with_stb(bytes, path);
+    return Format::stb;
   }
   throw InputError(path, 0,
                    "not a PNG, JPEG or PPM image (unrecognised first bytes); convert it to PNG");
+}
+
+}  // namespace
+
+Image load_image_from_memory(const std::string& bytes, const std::string& name) {
+  return format_of(bytes, name) == Format::ppm ? read_ppm_from_memory(bytes, name)
+                                               : decode_with_stb(bytes, name);
+}
+
+Image load_image(const std::string& path) {
+  return load_image_from_memory(read_file_bytes(path, "an image"), path);
+}
+
+ImageSize read_image_size(const std::string& path) {
+  const std::string bytes = read_file_bytes(path, "an image");
+  if (format_of(bytes, path) == Format::stb) return stb_size(bytes, path);
+  const auto [width, height] = ppm_size_from_memory(bytes, path);
+  return {width, height};
 }
 
 void save_png(const std::string& path, const Image& image) {
@@ -154,7 +132,8 @@ void save_png(const std::string& path, const Image& image) {
                               image.width * 4)) {
     throw InputError(path, 0, "cannot encode the image as PNG (out of memory?)");
   }
-  write_file_atomically(path, png);
+  write_file_atomically(path,
+                        std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace pipediff

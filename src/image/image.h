@@ -23,6 +23,14 @@ struct Image {
 
 // Throws InputError naming the file when it is missing, a directory, unreadable or malformed.
 Image load_image(const std::string& path);
+// The same on the bytes of a file; `name` is the file in messages.
+Image load_image_from_memory(const std::string& bytes, const std::string& name);
+
+// Width and height from the header alone, checked as load_image checks them.
+struct ImageSize {
+  int width = 0, height = 0;
+};
+ImageSize read_image_size(const std::string& path);
 
 // Throws InputError naming the file when it cannot be written.
 void save_png(const std::string& path, const Image& image);

@@ -36,6 +36,11 @@ std::string read_file_bytes(const std::string& path, std::string_view kind) {
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
   in.seekg(0, std::ios::beg);
+  if (size > max_input_file_bytes) {
+    throw InputError(path, 0,
+                     "is " + std::to_string(size) + " bytes; pipediff reads " + std::string(kind) +
+                         " whole, and files of at most 2 GiB");
+  }
   if (size > 0) {
     bytes.resize(std::size_t(size));
     in.read(bytes.data(), size);
@@ -45,6 +50,9 @@ std::string read_file_bytes(const std::string& path, std::string_view kind) {
     in.clear();
     in.seekg(0, std::ios::beg);
     bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (std::streamoff(bytes.size()) > max_input_file_bytes) {
+      throw InputError(path, 0, "holds more than 2 GiB; pipediff reads files of at most 2 GiB");
+    }
     if (in.bad()) {
       throw InputError(path, 0, "cannot be read (I/O error); check the file and its disk");
     }
@@ -117,7 +125,15 @@ std::uint8_t scale_to_8_bits(std::uint32_t v, std::uint32_t maxval) {
 
 }  // namespace
 
-Image read_ppm_from_memory(std::string_view bytes, const std::string& name) {
+namespace {
+
+// The header: magic, width, height and maxval, each checked; `scan` is left after maxval.
+struct PpmHeader {
+  bool ascii;
+  std::uint64_t width, height, maxval;
+};
+
+PpmHeader read_header(std::string_view bytes, PpmScanner& scan, const std::string& name) {
   if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '3' && bytes[1] != '6')) {
     const bool other_netpbm =
         bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] >= '1' && bytes[1] <= '7';
@@ -127,7 +143,6 @@ Image read_ppm_from_memory(std::string_view bytes, const std::string& name) {
                                   : "not a PPM file (it does not start with P3 or P6)");
   }
   const bool ascii = bytes[1] == '3';
-  PpmScanner scan(bytes, name);
   scan.advance();
   scan.advance();
   if (!scan.at_end() && scan.peek() != '#' &&
@@ -150,6 +165,20 @@ Image read_ppm_from_memory(std::string_view bytes, const std::string& name) {
   if (maxval == 0 || maxval > 65535) {
     scan.fail("maxval " + std::to_string(maxval) + " is out of range; it must be 1 to 65535");
   }
+  return {ascii, width, height, maxval};
+}
+
+}  // namespace
+
+std::pair<int, int> ppm_size_from_memory(std::string_view bytes, const std::string& name) {
+  PpmScanner scan(bytes, name);
+  const PpmHeader header = read_header(bytes, scan, name);
+  return {int(header.width), int(header.height)};
+}
+
+Image read_ppm_from_memory(std::string_view bytes, const std::string& name) {
+  PpmScanner scan(bytes, name);
+  const auto [ascii, width, height, maxval] = read_header(bytes, scan, name);
 
   const std::size_t sample_count = std::size_t(width) * height * 3;
   Image image;

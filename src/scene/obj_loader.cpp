@@ -231,7 +231,14 @@ class ObjParser {
 
   void read_face(std::string_view rest) {
     corners_.clear();
-    for (std::string_view token; next_value(rest, token);) corners_.push_back(read_corner(token));
+    for (std::string_view token; next_value(rest, token);) {
+      if (int(corners_.size()) == max_face_corners) {
+        fail("a face of more than " + std::to_string(max_face_corners) +
+             " corners; pipediff triangulates faces of up to " + std::to_string(max_face_corners) +
+             ": split it into smaller faces");
+      }
+      corners_.push_back(read_corner(token));
+    }
     if (corners_.size() < 3) {
       fail("a face needs at least 3 corners, this one has " + std::to_string(corners_.size()) +
            "; use `l` for a line or `p` for a point");

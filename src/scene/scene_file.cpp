@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
+#include "image/ppm.h"
 #include "scene/camera.h"
 #include "scene/obj_loader.h"
 #include "scene/scene_info.h"
@@ -44,10 +45,12 @@ class Reader {
     return v;
   }
 
-  int integer(const json& j, const std::string& key) const {
+  long long integer(const json& j, const std::string& key) const {
     if (!j.is_number_integer()) fail("'" + key + "' must be a whole number");
-    const long long v = j.get<long long>();
-    return int(std::clamp<long long>(v, -(1ll << 30), 1ll << 30));
+    if (j.is_number_unsigned() && j.get<unsigned long long>() > (1ull << 62)) {
+      fail("'" + key + "' is out of range");
+    }
+    return j.get<long long>();
   }
 
   glm::vec3 vec3(const json& j, const std::string& key) const {
@@ -110,9 +113,21 @@ void read_camera(const json& j, Scene& scene, const Reader& read) {
     const json& o = j["orientation"];
     if (!o.is_array() || o.size() != 3)
       read.fail("camera.orientation must be [r, u, f], three vectors");
-    camera.orientation =
-        glm::mat3(read.vec3(o[0], "camera.orientation"), read.vec3(o[1], "camera.orientation"),
-                  read.vec3(o[2], "camera.orientation"));
+    const glm::vec3 r = read.vec3(o[0], "camera.orientation"),
+                    u = read.vec3(o[1], "camera.orientation"),
+                    f = read.vec3(o[2], "camera.orientation");
+    // notes 2.2: unit vectors at right angles with f = r x u; anything else skews or mirrors
+    // the picture (or, degenerate, draws nothing).
+    constexpr float tolerance = 1e-3f;
+    const auto unit = [&](glm::vec3 v) { return std::abs(glm::length(v) - 1.0f) < tolerance; };
+    if (!unit(r) || !unit(u) || !unit(f) || std::abs(glm::dot(r, u)) > tolerance ||
+        std::abs(glm::dot(r, f)) > tolerance || std::abs(glm::dot(u, f)) > tolerance ||
+        glm::dot(glm::cross(r, u), f) < 0.0f) {
+      read.fail(
+          "camera.orientation [r, u, f] must be unit vectors at right angles with f = r x u "
+          "(notes 2.2); or give 'look_at'");
+    }
+    camera.orientation = glm::mat3(r, u, f);
   }
   if (j.contains("focal_length"))
     camera.focal_length = read.number(j["focal_length"], "focal_length");
@@ -151,19 +166,22 @@ Shading parse_shading(const std::string& name, const Reader& read) {
   read.fail("unknown shading '" + name + "'; use flat, gouraud or phong");
 }
 
-std::string read_text(const std::string& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(path, 0, "is a directory, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the scene file (does it exist?)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+// nlohmann's description without its "[json.exception.x.n] " tag and "parse error at ...: ".
+std::string json_reason(const json::exception& e) {
+  std::string what = e.what();
+  if (const auto tag = what.find("] "); what.starts_with("[json.exception") && tag != what.npos) {
+    what.erase(0, tag + 2);
+  }
+  if (what.starts_with("parse error")) {
+    if (const auto reason = what.find(": "); reason != what.npos) what.erase(0, reason + 2);
+  }
+  return what;
 }
 
-Scene load_scene_file(const std::string& path) {
+}  // namespace
+
+Scene load_scene_text(std::string_view text, const std::string& path) {
   const Reader read(path);
-  const std::string text = read_text(path);
   json j;
   try {
     j = json::parse(text);
@@ -171,11 +189,10 @@ Scene load_scene_file(const std::string& path) {
     // Point at the line; keep nlohmann's description of what it expected.
     const std::size_t end = std::min<std::size_t>(e.byte, text.size());
     const int line = 1 + int(std::count(text.begin(), text.begin() + end, '\n'));
-    const std::string what = e.what();
-    const auto reason = what.find(": ");
-    throw InputError(
-        path, line,
-        "not valid JSON: " + (reason == std::string::npos ? what : what.substr(reason + 2)));
+    throw InputError(path, line, "not valid JSON: " + json_reason(e));
+  } catch (const json::exception& e) {
+    // A number out of range (1e400) and the like: no position, but the file and the reason.
+    throw InputError(path, 0, "not valid JSON: " + json_reason(e));
   }
   read.expect_keys(j, "the scene",
                    {"models", "camera", "lights", "shading", "ambient", "width", "height",
@@ -201,9 +218,12 @@ Scene load_scene_file(const std::string& path) {
     settings.shading = parse_shading(read.string(j["shading"], "shading"), read);
   if (j.contains("ambient")) settings.ambient = read.number(j["ambient"], "ambient");
   if (j.contains("background")) settings.background = read.vec3(j["background"], "background");
-  if (j.contains("width")) settings.width = read.integer(j["width"], "width");
-  if (j.contains("height")) settings.height = read.integer(j["height"], "height");
-  check_image_size(settings.width, settings.height, path);
+  const long long width = j.contains("width") ? read.integer(j["width"], "width") : settings.width;
+  const long long height =
+      j.contains("height") ? read.integer(j["height"], "height") : settings.height;
+  check_image_size(width, height, path);
+  settings.width = int(width);
+  settings.height = int(height);
 
   if (j.contains("camera")) {
     read_camera(j["camera"], scene, read);
@@ -216,6 +236,12 @@ Scene load_scene_file(const std::string& path) {
     add_default_light(scene);
   }
   return scene;
+}
+
+namespace {
+
+Scene load_scene_file(const std::string& path) {
+  return load_scene_text(read_file_bytes(path, "a scene file"), path);
 }
 
 Scene load_bare_model(const std::string& path) {
@@ -295,13 +321,13 @@ void add_default_light(Scene& scene) {
   scene.lights.push_back(light);
 }
 
-void check_image_size(int width, int height, const std::string& where) {
-  constexpr long long max_side = 16384, max_pixels = 64ll << 20;
-  if (width < 1 || height < 1 || width > max_side || height > max_side ||
-      (long long)width * height > max_pixels) {
+void check_image_size(long long width, long long height, const std::string& where) {
+  if (width < 1 || height < 1 || width > max_image_side || height > max_image_side ||
+      width * height > max_image_pixels) {
     throw InputError(where, 0,
                      "image size " + std::to_string(width) + "x" + std::to_string(height) +
-                         " is out of range: each side 1 to 16384, at most 64 Mi pixels");
+                         " is out of range: each side 1 to " + std::to_string(max_image_side) +
+                         ", at most 64 Mi pixels");
   }
 }
 

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
+#include "image/ppm.h"
 #include "scene/scene.h"
 
 namespace pipediff {
@@ -17,6 +19,10 @@ std::vector<std::string> builtin_scene_names();
 // Throws InputError naming the file (and line) on any bad input.
 Scene load_scene(const std::string& spec);
 
+// A JSON scene file's text; `path` names it in messages, and its folder is where the models'
+// relative paths start.
+Scene load_scene_text(std::string_view text, const std::string& path);
+
 // Points the camera at the scene's bounds from the front, slightly above and to the right, so
 // that the whole bounding sphere fits the image height. Used when a scene has no camera.
 void fit_camera_to_bounds(Scene& scene);
@@ -25,7 +31,9 @@ void fit_camera_to_bounds(Scene& scene);
 // centre receive about full intensity under the notes' inverse-square falloff.
 void add_default_light(Scene& scene);
 
-// The largest image pipediff renders: each side at most 16384, at most 64 Mi pixels in all.
-void check_image_size(int width, int height, const std::string& where);
+// The largest image pipediff renders: each side at most max_image_side (16384, as the largest
+// image it reads), at most max_image_pixels (64 Mi) in all.
+inline constexpr long long max_image_pixels = 64ll << 20;
+void check_image_size(long long width, long long height, const std::string& where);
 
 }  // namespace pipediff

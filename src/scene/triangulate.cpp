@@ -49,9 +49,8 @@ std::vector<std::array<int, 3>> triangulate_polygon(const std::vector<glm::vec3>
   std::vector<std::array<int, 3>> triangles;
   if (n < 3) return triangles;
   const std::vector<glm::vec2> flat = flatten(polygon);
-  // Ear clipping costs O(n^3) at worst: a hostile face of a million corners gets a fan.
-  constexpr int most_clipped = 1024;
-  if (n == 3 || n > most_clipped || is_convex(flat)) {
+  // Ear clipping costs O(n^3) at worst: past the limit (which the OBJ loader enforces) a fan.
+  if (n == 3 || n > max_face_corners || is_convex(flat)) {
     for (int i = 1; i + 1 < n; ++i) triangles.push_back({0, i, i + 1});
     return triangles;
   }

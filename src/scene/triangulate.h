@@ -10,7 +10,13 @@
 
 namespace pipediff {
 
-// Index triples into `polygon`, counter-clockwise about the polygon's own (Newell) normal.
+// The most corners a polygon may have: ear clipping costs up to the cube of the corners, and a
+// face of very many corners drawn as thin triangles costs corners times pixels. The OBJ loader
+// refuses larger faces (one line naming the file and line).
+inline constexpr int max_face_corners = 1024;
+
+// Index triples into `polygon` (at most max_face_corners corners), counter-clockwise about the
+// polygon's own (Newell) normal.
 std::vector<std::array<int, 3>> triangulate_polygon(const std::vector<glm::vec3>& polygon);
 
 }  // namespace pipediff

@@ -25,6 +25,18 @@ run() {
 
 errors() { grep -v ': warning: ' "$work/err" | grep -v ': note: ' ; }
 
+# circle_face FILE N: an OBJ of one convex face of N corners on the unit circle.
+circle_face() {
+  python3 -c '
+import math, sys
+n = int(sys.argv[2])
+with open(sys.argv[1], "w") as out:
+    for i in range(n):
+        out.write("v %.6f %.6f 0\n" % (math.cos(2 * math.pi * i / n), math.sin(2 * math.pi * i / n)))
+    out.write("f " + " ".join(str(i + 1) for i in range(n)) + "\n")
+' "$1" "$2"
+}
+
 # expect_error NAME NEEDLE ARGS...: exit 2, exactly one line of error naming NEEDLE, no output file.
 expect_error() {
   local name=$1 needle=$2
@@ -154,6 +166,55 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
     else
       fail "unreadable model: exit $rc: $(cat "$work/err")"
     fi
+    # Issue 11's findings, each reproduced.
+    # 1. Extents at the ends of the float range once crashed cpu-ray's BVH binning.
+    for scene in huge_extent.obj tiny_extent.obj scaled_huge.json; do
+      for pipeline in cpu-ray cpu-raster; do
+        run render --scene "$data/$scene" --pipeline "$pipeline" --size 64x64 -o "$work/extent.png"
+        size=$(identify -format '%wx%h' "$work/extent.png" 2>/dev/null)
+        if [ "$rc" -eq 0 ] && [ "$size" = 64x64 ]; then pass "$pipeline renders $scene"; else fail "$pipeline $scene: exit $rc, '$size': $(errors | head -c 300)"; fi
+        rm -f "$work/extent.png"
+      done
+    done
+    # 2. A number JSON cannot hold, named with the file.
+    expect_error "JSON number overflow" "number_overflow.json: not valid JSON: number overflow" render --scene "$data/number_overflow.json" -o "$work/x.png"
+    # 3. Control characters of an input file reach the terminal escaped.
+    run render --scene "$data/control_chars.obj" --size 32x32 -o "$work/c.png"
+    if [ "$rc" -eq 0 ] && grep -qF '\x1B[31mred' "$work/err" && ! LC_ALL=C grep -q $'[\x01-\x09\x0b-\x1f\x7f]' "$work/err"; then
+      pass "control characters of an OBJ are escaped in warnings"
+    else
+      fail "control characters: exit $rc: $(cat -v "$work/err" | head -c 300)"
+    fi
+    expect_error "control characters in an error" '\x1B[2J' render --scene "$work/"$'\033'"[2Jnowhere.obj" -o "$work/x.png"
+    # 4. A face of more corners than pipediff triangulates is refused at its line.
+    circle_face "$work/million.obj" 1000000
+    expect_error "a face of a million corners" "million.obj:1000001: a face of more than 1024 corners" render --scene "$work/million.obj" --size 64x64 -o "$work/x.png"
+    circle_face "$work/limit.obj" 1024
+    run render --scene "$work/limit.obj" --size 64x64 -o "$work/limit.png"
+    expect_picture "a face of 1024 corners renders" "$work/limit.png" 64x64
+    # 5. Output folders are all or nothing.
+    mkdir -p "$work/user" && echo mine > "$work/user/notes.txt"
+    expect_error "diff refuses a folder of other files" "holds 'notes.txt'" diff --scene cornell --size 32x32 --out "$work/user"
+    [ "$(ls "$work/user")" = notes.txt ] && pass "the user's folder is left as it was" || fail "diff touched $work/user: $(ls "$work/user")"
+    expect_error "diff --out names a file" "(Not a directory)" diff --scene cornell --size 32x32 --out "$work/user/notes.txt"
+    run diff --scene cornell --size 32x32 --out "$work/twice"
+    run diff --scene cornell --size 48x48 --out "$work/twice"
+    sizes=$(identify -format '%w ' "$work/twice"/a.png "$work/twice"/b.png "$work/twice"/heatmap.png "$work/twice"/mask.png)
+    if [ "$rc" -le 1 ] && [ "$sizes" = "48 48 48 48 " ] && ! ls -a "$work" | grep -q 'twice\.'; then pass "a second diff replaces the first whole, leaving nothing beside it"; else fail "diff twice: '$sizes', $(ls -a "$work")"; fi
+    "$pipediff" diff --scene cornell --size 32x32 --out "$work/race" >/dev/null 2>&1 &
+    "$pipediff" diff --scene cornell --size 40x40 --out "$work/race" >/dev/null 2>&1
+    wait
+    sizes=$(identify -format '%w ' "$work/race"/a.png "$work/race"/b.png "$work/race"/mask.png)
+    width=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["width"])' "$work/race/report.json")
+    if [ "$sizes" = "$width $width $width " ]; then pass "two diffs into one folder leave one run's files ($width)"; else fail "two diffs mixed: '$sizes' against $width"; fi
+    # 7. The smaller findings.
+    expect_error "--light-radius nan" "--light-radius: must be a positive finite number" render --scene cornell --pipeline cpu-ray --soft-shadows 2 --light-radius nan -o "$work/x.png"
+    expect_error "--size past int" "2147483648x1" render --scene cornell --size 2147483648x1 -o "$work/x.png"
+    expect_error "-o empty, before rendering" "-o: an empty file name" render --scene bunnies -o ""
+    expect_error "degenerate camera orientation" "camera.orientation [r, u, f] must be unit vectors" render --scene "$data/degenerate_orientation.json" -o "$work/x.png"
+    head -c 300 "$here/../../images/cornell-flat.png" > "$work/truncated.png"
+    expect_error "truncated PNG names a reason" "truncated.png: cannot" compare "$work/truncated.png" "$work/truncated.png"
+    if grep -q '()' "$work/err"; then fail "an empty reason: $(cat "$work/err")"; else pass "no empty reason"; fi
     # Rendering is the right answer here: the texture is missing or broken, the faces are not.
     for obj in missing_texture truncated_texture huge_texture; do
       run render --scene "$data/$obj.obj" -o "$work/$obj.png"

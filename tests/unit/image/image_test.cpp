@@ -216,6 +216,22 @@ TEST(LoadImageTest, PngRoundTrip) {
   EXPECT_EQ(files, 1);
 }
 
+TEST(LoadImageTest, SizesComeFromTheHeaderAlone) {
+  TempDir dir;
+  save_png(dir.file("wide.png"), Image(7, 3));
+  const ImageSize png = read_image_size(dir.file("wide.png"));
+  EXPECT_EQ(png.width, 7);
+  EXPECT_EQ(png.height, 3);
+  // A PPM whose pixels are missing altogether: its header still says its size.
+  write_file(dir.file("header.ppm"), "P6\n5 4\n255\n");
+  const ImageSize ppm = read_image_size(dir.file("header.ppm"));
+  EXPECT_EQ(ppm.width, 5);
+  EXPECT_EQ(ppm.height, 4);
+  EXPECT_THROW(load_image(dir.file("header.ppm")), InputError);
+  write_file(dir.file("huge.ppm"), "P6\n20000 4\n255\n");
+  EXPECT_THROW(read_image_size(dir.file("huge.ppm")), InputError);
+}
+
 TEST(LoadImageTest, SavePngIntoMissingFolderThrows) {
   TempDir dir;
   const std::string path = dir.file("no_such_folder/out.png");

@@ -256,22 +256,28 @@ TEST(ObjLoaderTest, Utf16BothByteOrders) {
 }
 
 TEST(ObjLoaderTest, VeryLongFace) {
-  // One polygon of 20000 corners on one line: a fan of 19998 triangles.
-  std::string text;
-  for (int i = 0; i < 20000; ++i) {
-    text += "v ";
-    text += std::to_string(i);
-    text += " 0 0\n";
-  }
-  text += "f";
-  for (int i = 1; i <= 20000; ++i) {
-    text += ' ';
-    text += std::to_string(i);
-  }
-  text += "\n";
-  const Mesh mesh = load_text(text);
-  ASSERT_EQ(mesh.triangles.size(), 19998u);
-  EXPECT_EQ(positions_of(mesh.triangles.back()), (std::vector<int>{0, 19998, 19999}));
+  // One polygon of max_face_corners (1024) corners on one line: a fan of 1022 triangles. One
+  // corner more is refused at its line: ear clipping costs up to the cube of the corners.
+  auto face_of = [](int corners) {
+    std::string text;  // appended piece by piece: GCC 12 warns wrongly on "v " + std::to_string
+    for (int i = 0; i < corners; ++i) {
+      text += "v ";
+      text += std::to_string(i);
+      text += " 0 0\n";
+    }
+    text += "f";
+    for (int i = 1; i <= corners; ++i) {
+      text += ' ';
+      text += std::to_string(i);
+    }
+    text += '\n';
+    return text;
+  };
+  const Mesh mesh = load_text(face_of(1024));
+  ASSERT_EQ(mesh.triangles.size(), 1022u);
+  EXPECT_EQ(positions_of(mesh.triangles.back()), (std::vector<int>{0, 1022, 1023}));
+  const std::string message = expect_error_at(face_of(1025), 1026);
+  EXPECT_NE(message.find("more than 1024 corners"), std::string::npos) << message;
 }
 
 // --- errors with line numbers ---------------------------------------------------------------

@@ -117,6 +117,37 @@ TEST(SceneFile, BadScenesNameTheFileAndTheProblem) {
   EXPECT_NE(error_of(::testing::TempDir() + "/").find("not a scene"), std::string::npos);
 }
 
+TEST(SceneFile, NumbersOutOfRangeAndBadOrientationsNameTheFile) {
+  write_temp("point.obj", "v 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n");
+  // nlohmann refuses 1e400 with out_of_range, not a parse error: still one line, the file named.
+  const std::string overflow =
+      write_temp("overflow.json", R"({"models": [{"file": "point.obj"}], "ambient": 1e400})");
+  EXPECT_NE(error_of(overflow).find("overflow.json: not valid JSON: number overflow"),
+            std::string::npos)
+      << error_of(overflow);
+  const std::string wide = write_temp(
+      "wide.json", R"({"models": [{"file": "point.obj"}], "width": 2147483648, "height": 1})");
+  EXPECT_NE(error_of(wide).find("2147483648x1 is out of range"), std::string::npos)
+      << error_of(wide);
+  // notes 2.2: [r, u, f] unit, at right angles, f = r x u. A repeated, a scaled and a mirrored
+  // basis are refused; a rotated one (about y by 90 degrees, by hand) is taken as it is.
+  for (const char* orientation : {"[[1,0,0],[1,0,0],[0,0,1]]", "[[2,0,0],[0,1,0],[0,0,1]]",
+                                  "[[1,0,0],[0,1,0],[0,0,-1]]", "[[0,0,0],[0,0,0],[0,0,0]]"}) {
+    const std::string bad = write_temp(
+        "orientation.json", std::string(R"({"models": [{"file": "point.obj"}], "camera": )") +
+                                R"({"position": [0, 0, 4], "orientation": )" + orientation + "}}");
+    EXPECT_NE(error_of(bad).find("camera.orientation [r, u, f] must be unit vectors"),
+              std::string::npos)
+        << orientation << ": " << error_of(bad);
+  }
+  const std::string turned = write_temp(
+      "turned.json", R"({"models": [{"file": "point.obj"}], "camera": {"position": [4, 0, 0],
+                        "orientation": [[0,0,-1],[0,1,0],[1,0,0]]}})");
+  const Scene scene = load_scene(turned);
+  EXPECT_EQ(scene.camera.orientation[0], glm::vec3(0, 0, -1));
+  EXPECT_EQ(scene.camera.orientation[2], glm::vec3(1, 0, 0));
+}
+
 TEST(SceneFile, UnknownKeysAreReported) {
   write_temp("point.obj", "v 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n");
   const std::string json =

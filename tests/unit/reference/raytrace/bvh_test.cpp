@@ -205,3 +205,42 @@ TEST(Bvh, StatsDescribeTheTree) {
   for (std::size_t i = 0; i < triangles.size(); ++i)
     EXPECT_EQ(bvh.vertices[i], triangles[std::size_t(bvh.original_index[i])]);
 }
+
+TEST(Bvh, ExtentsAtTheEndsOfTheFloatRangeBuildAndMatchBruteForce) {
+  // Centroids 6e38 apart overflow the extent to infinity, 1e-44 apart make the bins' scale
+  // infinite: (c - lo) * scale is then NaN for some centroids, which once became bin INT_MIN
+  // (a crash). Each case: two triangles (the reproducer) and 200 spread from -x to x, with
+  // rays that hit them a short way off. At the tiny extents the triangles nearly coincide, so
+  // only the distance to the nearest hit is compared, not which of the coincident ones it is.
+  // (Hits farther than about 1e29 along a ray can be lost: a ray parallel to a slab is given a
+  // direction of 1e-30 there, see slab_test.h.)
+  for (const float x : {3e38f, 1e30f, 1e-38f, 1e-44f}) {
+    SCOPED_TRACE(x);
+    std::vector<TriangleVertices> two = {{{{-x, 0, 0}, {-x, 1, 0}, {-x, 0, 1}}},
+                                         {{{x, 0, 0}, {x, 1, 0}, {x, 0, 1}}}};
+    std::vector<TriangleVertices> many;
+    std::vector<Ray> rays;
+    for (int i = 0; i < 200; ++i) {
+      const float at = x * (float(i) / 99.5f - 1.0f);  // from -x to x
+      many.push_back({{{at, 0, 0}, {at + 1, 0, 0}, {at, 1, 0}}});
+      rays.push_back({{at + 0.25f, 0.25f, 2.0f}, {0, 0, -1}});
+    }
+    for (float y : {0.1f, 0.25f, 0.5f}) {  // along the row of triangles, where it is short
+      if (x > 1.0f) break;
+      rays.push_back({{-2 * x - 1, y, 0.25f}, {1, 0, 0}});
+      rays.push_back({{x + 1, y, 0.25f}, {-1, 0, 0}});
+    }
+    for (const std::vector<TriangleVertices>* triangles : {&two, &many}) {
+      const Bvh bvh = build_bvh(*triangles);
+      for (const Ray& ray : rays) {
+        const auto got = bvh.closest_hit(ray, INFINITY);
+        const auto expected =
+            brute_force(*triangles, ray, INFINITY, IntersectMethod::moller_trumbore);
+        ASSERT_EQ(got.has_value(), expected.has_value());
+        if (got) {
+          EXPECT_EQ(got->t, expected->t);
+        }
+      }
+    }
+  }
+}

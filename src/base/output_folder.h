@@ -1,0 +1,41 @@
+// OutputFolder: a folder of outputs (diff's pictures and reports, explain's steps) written whole
+// or not at all. Files go into a fresh folder beside the target; commit() renames it into place,
+// replacing what an earlier run of pipediff left there; a folder never committed is removed. So
+// a failure leaves nothing new, and two runs into one folder leave one run's files, never a mix.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace pipediff {
+
+class OutputFolder {
+ public:
+  // Throws InputError naming `path` and the reason when it is a file, holds anything but
+  // pipediff's own outputs (which it would replace: see replaceable_output_name), or the folder
+  // beside it cannot be made. Missing parent folders are made.
+  explicit OutputFolder(std::string path);
+  ~OutputFolder();
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+
+  // Where to write the output `name` before commit, in staging(): the folder beside the target
+  // that the outputs are written into until commit.
+  std::string file(std::string_view name) const;
+  const std::string& staging() const { return staging_; }
+  const std::string& path() const { return path_; }
+
+  // Moves the written folder into place (InputError if it cannot).
+  void commit();
+
+ private:
+  std::string path_, staging_;
+  bool committed_ = false;
+};
+
+// Whether an entry of an existing output folder is one pipediff writes there, which a new run
+// may replace: diff's a.png, b.png, heatmap.png, mask.png, composite.png, report.json and
+// report.html, explain's step-NN-*.png.
+bool replaceable_output_name(std::string_view name);
+
+}  // namespace pipediff
