@@ -192,6 +192,10 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
     circle_face "$work/limit.obj" 1024
     run render --scene "$work/limit.obj" --size 64x64 -o "$work/limit.png"
     expect_picture "a face of 1024 corners renders" "$work/limit.png" 64x64
+    # Files past 2 GiB are refused before a byte is read (a sparse file: no disk is used).
+    truncate -s 2049M "$work/vast.obj"
+    expect_error "a model of more than 2 GiB" "vast.obj: is 2148532224 bytes" render --scene "$work/vast.obj" -o "$work/x.png"
+    rm -f "$work/vast.obj"
     # 5. Output folders are all or nothing.
     mkdir -p "$work/user" && echo mine > "$work/user/notes.txt"
     expect_error "diff refuses a folder of other files" "holds 'notes.txt'" diff --scene cornell --size 32x32 --out "$work/user"
