@@ -152,6 +152,20 @@ target_link_libraries(pipediff_gl PUBLIC pipediff_pipeline PRIVATE PkgConfig::EG
 add_library(pipediff_registry STATIC src/registry/registry.cpp)
 target_link_libraries(pipediff_registry PUBLIC pipediff_pipeline PRIVATE pipediff_reference pipediff_gl)
 
+# sweep: random views of many models against the 1-step target (pipediff sweep, the conformance
+# sweep test, and later the suite).
+add_library(pipediff_sweep STATIC
+  src/sweep/case_scene.cpp
+  src/sweep/generated_models.cpp
+  src/sweep/random_view.cpp
+  src/sweep/sweep.cpp
+  src/sweep/sweep_models.cpp
+)
+target_compile_definitions(pipediff_sweep PRIVATE
+  PIPEDIFF_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/third_party/models")
+target_link_libraries(pipediff_sweep PUBLIC pipediff_registry pipediff_compare
+  PRIVATE nlohmann_json::nlohmann_json)
+
 # The command-line tool.
 add_executable(pipediff
   src/app/main.cpp
@@ -162,8 +176,9 @@ add_executable(pipediff
   src/app/policy_options.cpp
   src/app/render_command.cpp
   src/app/render_options.cpp
+  src/app/sweep_command.cpp
 )
-target_link_libraries(pipediff PRIVATE pipediff_registry pipediff_compare CLI11::CLI11
+target_link_libraries(pipediff PRIVATE pipediff_registry pipediff_compare pipediff_sweep CLI11::CLI11
   nlohmann_json::nlohmann_json)
 
 include(CTest)

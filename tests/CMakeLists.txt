@@ -67,11 +67,15 @@ pipediff_test_binary(pipediff_pipeline_tests
     unit/registry/lighting_glsl_test.cpp
     unit/registry/persistent_renderer_test.cpp
     unit/registry/rule_checklist_test.cpp
+    unit/sweep/case_scene_test.cpp
+    unit/sweep/generated_models_test.cpp
+    unit/sweep/random_view_test.cpp
+    unit/sweep/sweep_test.cpp
     conformance/conformance_test.cpp
-  LIBRARIES pipediff_registry pipediff_reference pipediff_gl pipediff_compare)
+  LIBRARIES pipediff_registry pipediff_reference pipediff_gl pipediff_compare pipediff_sweep)
 
 # Command-line tests: real models from Debian's assimp-testmodels and our own hostile inputs.
-foreach(group help builtin ray models invalid hostile gl compare)
+foreach(group help builtin ray models invalid hostile gl compare sweep)
   add_test(NAME cli.${group}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:pipediff> ${group})
 endforeach()

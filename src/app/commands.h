@@ -18,5 +18,6 @@ Command add_info_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_diff_command(CLI::App& app);
 Command add_explain_command(CLI::App& app);
+Command add_sweep_command(CLI::App& app);
 
 }  // namespace pipediff

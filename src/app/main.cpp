@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   const pipediff::Command commands[] = {
       pipediff::add_render_command(app), pipediff::add_compare_command(app),
       pipediff::add_diff_command(app),   pipediff::add_explain_command(app),
-      pipediff::add_info_command(app),
+      pipediff::add_info_command(app),   pipediff::add_sweep_command(app),
   };
 
   try {

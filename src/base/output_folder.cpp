@@ -26,9 +26,16 @@ void check_replaceable(const std::string& path) {
     fail(path, "is not a folder; --out names a folder for the outputs",
          std::make_error_code(std::errc::not_a_directory));
   }
+  // A sweep's folders (models/, failures/) are replaceable only beside the sweep.json it wrote:
+  // a user's own models/ folder is never taken for pipediff's.
+  const bool sweep_folder = fs::is_regular_file(fs::path(path) / "sweep.json", ec);
   for (const fs::directory_entry& entry : fs::directory_iterator(path, ec)) {
     const std::string name = entry.path().filename().string();
-    if (!entry.is_regular_file() || !replaceable_output_name(name)) {
+    const bool replaceable = entry.is_regular_file()
+                                 ? replaceable_output_name(name)
+                                 : entry.is_directory() && !entry.is_symlink() && sweep_folder &&
+                                       (name == "models" || name == "failures");
+    if (!replaceable) {
       throw InputError(path, 0,
                        "holds '" + name +
                            "', which pipediff did not write; give --out a new or empty folder, "
@@ -42,7 +49,7 @@ void check_replaceable(const std::string& path) {
 
 bool replaceable_output_name(std::string_view name) {
   for (std::string_view known : {"a.png", "b.png", "heatmap.png", "mask.png", "composite.png",
-                                 "report.json", "report.html"}) {
+                                 "report.json", "report.html", "sweep.json", "summary.txt"}) {
     if (name == known) return true;
   }
   // step-NN-RULE.png

@@ -35,7 +35,8 @@ class OutputFolder {
 
 // Whether an entry of an existing output folder is one pipediff writes there, which a new run
 // may replace: diff's a.png, b.png, heatmap.png, mask.png, composite.png, report.json and
-// report.html, explain's step-NN-*.png.
+// report.html, explain's step-NN-*.png, sweep's sweep.json and summary.txt (and, beside a
+// sweep.json, its folders models/ and failures/).
 bool replaceable_output_name(std::string_view name);
 
 }  // namespace pipediff

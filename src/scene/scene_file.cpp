@@ -275,19 +275,23 @@ std::vector<std::string> builtin_scene_names() {
   return names;
 }
 
-Scene load_scene(const std::string& spec) {
-  if (ends_with(spec, ".obj")) return load_bare_model(spec);
-  if (ends_with(spec, ".json")) return load_scene_file(spec);
+std::string scene_spec_file(const std::string& spec) {
+  if (ends_with(spec, ".obj") || ends_with(spec, ".json")) return spec;
   const fs::path builtin = fs::path(scenes_dir()) / (spec + ".json");
   std::error_code ec;
   if (spec.find('/') == std::string::npos && fs::is_regular_file(builtin, ec)) {
-    return load_scene_file(builtin.string());
+    return builtin.string();
   }
   std::string names;
   for (const auto& name : builtin_scene_names()) names += (names.empty() ? "" : ", ") + name;
   throw InputError(
       spec, 0,
       "not a scene: give a built-in name (" + names + "), a .json scene file or an .obj model");
+}
+
+Scene load_scene(const std::string& spec) {
+  const std::string file = scene_spec_file(spec);
+  return ends_with(file, ".obj") ? load_bare_model(file) : load_scene_file(file);
 }
 
 void fit_camera_to_bounds(Scene& scene) {

@@ -19,6 +19,10 @@ std::vector<std::string> builtin_scene_names();
 // Throws InputError naming the file (and line) on any bad input.
 Scene load_scene(const std::string& spec);
 
+// The file a scene spec names: the .obj or .json given, or a built-in scene's file. Throws
+// InputError listing the built-in names for anything else.
+std::string scene_spec_file(const std::string& spec);
+
 // A JSON scene file's text; `path` names it in messages, and its folder is where the models'
 // relative paths start.
 Scene load_scene_text(std::string_view text, const std::string& path);

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Command-line tests of pipediff: usage: cli_test.sh PIPEDIFF GROUP
 # Groups: help, builtin, ray, models (every OBJ of Debian's assimp-testmodels), invalid (its invalid
-# folder), hostile (our own bad inputs). Each check prints one line; the script fails if any does.
+# folder), hostile (our own bad inputs), sweep (random views). Each check prints one line; the script fails if any does.
 # Outputs are checked with independent tools (ImageMagick's identify, python3's json).
 set -uo pipefail
 pipediff=$1
@@ -313,6 +313,50 @@ print(c)
     run render --scene bunnies --pipeline cpu-ray --verbose -o "$work/bunnies.png"
     seconds=$(echo "$(date +%s.%N) - $start" | bc)
     expect_picture "render bunnies (1,058,112 triangles) with cpu-ray in ${seconds}s: $(grep '^cpu-ray:' "$work/err" | cut -c1-160)" "$work/bunnies.png" 1920x1080
+    ;;
+  sweep)
+    run sweep --help
+    [ "$rc" -eq 0 ] && grep -q -- "--models" "$work/out" && grep -q "generated" "$work/out" && pass "sweep --help names the model sets" || fail "sweep --help: exit $rc"
+    run sweep --models sphere generated --cases 12 --seed 9 --out "$work/sweep" --quiet
+    if [ "$rc" -le 1 ] && grep -q "^all " "$work/out" && grep -q "failing cases by cause" "$work/out"; then pass "sweep ends with its table (exit $rc)"; else fail "sweep: exit $rc $(head -c 300 "$work/err")"; fi
+    # Each failing case's command draws it again with the figures sweep.json gives (read by
+    # python3 from both outputs, not by pipediff). Seed 9 fails two of its cases today (vertex
+    # colours, flat); with none failing the check says so and passes.
+    if python3 - "$pipediff" "$work/sweep" <<'PY'
+import json, os, shlex, subprocess, sys
+pipediff, folder = sys.argv[1], sys.argv[2]
+d = json.load(open(os.path.join(folder, "sweep.json")))
+assert len(d["cases"]) == 12 and [c["index"] for c in d["cases"]] == list(range(12))
+assert len(d["models"]) == 8, d["models"]
+failing = [c for c in d["cases"] if not c["pass"]]
+folders = sorted(os.listdir(os.path.join(folder, "failures"))) if failing else []
+assert folders == ["case-%04d" % c["index"] for c in failing], (folders, failing)
+for c in failing:
+    command = shlex.split(open(os.path.join(folder, "failures", "case-%04d" % c["index"], "command.txt")).read())
+    assert command[0] == "pipediff" and command[1] == "diff"
+    ran = subprocess.run([pipediff] + command[1:], capture_output=True, text=True)
+    assert ran.returncode in (0, 1), (command, ran.stderr)
+    report = json.load(open(command[command.index("--out") + 1] + "/report.json"))
+    assert report["max_abs"] == c["max_abs"], (c, report["max_abs"])
+    assert report["pixels_differing"] == c["pixels_differing"], (c, report["pixels_differing"])
+    assert report["causes"]["coverage"] == c["coverage"]
+print(len(failing), "failing cases drawn again")
+PY
+    then pass "sweep: every failing case's command draws the same figures again"; else fail "sweep: a failing case's command draws other figures"; fi
+    cp "$work/sweep/sweep.json" "$work/first.json"
+    run sweep --models sphere generated --cases 12 --seed 9 --out "$work/sweep" --quiet
+    cmp -s "$work/sweep/sweep.json" "$work/first.json" && pass "sweep: the same seed draws the same cases into the same folder" || fail "sweep: a second run differs"
+    run sweep --models sphere --cases 4 --seed 10 --out "$work/other" --quiet
+    python3 -c '
+import json, sys
+a, b = (json.load(open(f))["cases"] for f in sys.argv[1:])
+assert [c["width"] for c in a[:4]] != [c["width"] for c in b]
+' "$work/first.json" "$work/other/sweep.json" && pass "sweep: another seed draws other cases" || fail "sweep: seeds 9 and 10 drew the same cases"
+    expect_error "sweep: a model that is not there" "nosuch.obj" sweep --models "$work/nosuch.obj" --cases 2 --out "$work/bad1"
+    expect_error "sweep: no cases" "--cases" sweep --models sphere --cases 0 --out "$work/bad2"
+    mkdir -p "$work/mine/models"
+    expect_error "sweep: a folder of the user's own models" "models" sweep --models sphere --cases 1 --out "$work/mine"
+    [ -d "$work/mine/models" ] && pass "sweep: the user's models/ is left alone" || fail "sweep: the user's models/ is gone"
     ;;
   compare)
     run render --scene cornell --size 96x64 -o "$work/a.png"

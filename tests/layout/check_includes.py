@@ -20,7 +20,8 @@ allowed = {
     "src/pipeline": ["src/base", "src/image", "src/scene"],
     "src/compare": ["src/base", "src/image", "src/scene", "src/pipeline"],
     "src/registry": core + ["reference", "gl"],
-    "src/app": core + ["src/registry"],
+    "src/sweep": core + ["src/registry"],
+    "src/app": core + ["src/registry", "src/sweep"],
     "reference": core[:4],
     "gl": core[:4],
 }

@@ -90,10 +90,31 @@ TEST(OutputFolder, RefusesFilesAndFoldersOfOtherFiles) {
   EXPECT_TRUE(fs::is_directory(dir.file("a/b/c")));
 }
 
+TEST(OutputFolder, ASweepsFoldersAreReplaceableOnlyBesideItsSweepJson) {
+  TempDir dir;
+  auto touch = [](const std::string& path) { std::ofstream(path) << "x"; };
+  // A user's own models/ folder is not pipediff's, even beside pipediff's files.
+  fs::create_directories(dir.file("mine/models"));
+  touch(dir.file("mine/summary.txt"));
+  EXPECT_THROW(OutputFolder(dir.file("mine")), InputError);
+  // An earlier sweep's folder: sweep.json, models/ and failures/ are all replaced.
+  fs::create_directories(dir.file("sweep/models"));
+  fs::create_directories(dir.file("sweep/failures/case-0001"));
+  touch(dir.file("sweep/sweep.json"));
+  touch(dir.file("sweep/failures/case-0001/scene.json"));
+  OutputFolder again(dir.file("sweep"));
+  touch(again.file("sweep.json"));
+  again.commit();
+  EXPECT_EQ(entries(dir.file("sweep")), (std::set<std::string>{"sweep.json"}));
+  // Other folder names are refused even there.
+  fs::create_directories(dir.file("sweep/photos"));
+  EXPECT_THROW(OutputFolder(dir.file("sweep")), InputError);
+}
+
 TEST(OutputFolder, ReplaceableNamesArePipediffsOwn) {
   for (const char* name :
        {"a.png", "b.png", "heatmap.png", "mask.png", "composite.png", "report.json", "report.html",
-        "step-01-coverage.png", "step-12-transform.png"}) {
+        "step-01-coverage.png", "step-12-transform.png", "sweep.json", "summary.txt"}) {
     EXPECT_TRUE(replaceable_output_name(name)) << name;
   }
   for (const char* name : {"c.png", "report.txt", "step-1-x.png", "step-01-.pn", "notes.txt",
