@@ -36,6 +36,7 @@ SceneGeometry build_scene_geometry(const Scene& scene, const std::vector<bool>& 
       const Material& material = material_of(scene, triangle.material);
       const glm::vec3 face = face_normal(p[0], p[1], p[2]);
       const glm::vec3 centroid = (p[0] + p[1] + p[2]) / 3.0f;
+      const glm::vec3 face_base = face_mean_base(material, mesh, triangle);
       for (int k = 0; k < 3; ++k) {
         const Corner& corner = triangle.corners[k];
         GlVertex v;
@@ -46,7 +47,8 @@ SceneGeometry build_scene_geometry(const Scene& scene, const std::vector<bool>& 
         v.face_normal = face;
         v.centroid = centroid;
         v.uv = corner.uv >= 0 ? mesh.uvs[corner.uv] : glm::vec2(0.0f);
-        v.base = material.diffuse * vertex_colour(mesh, corner.position);
+        v.base = corner_base(material, mesh, corner);
+        v.face_base = face_base;
         v.primitive = id;
         geometry.vertices.push_back(v);
       }

@@ -21,6 +21,7 @@ struct GlVertex {
   glm::vec3 centroid{0.0f};     // flat shading lights the face here, as cpu-raster does
   glm::vec2 uv{0.0f};
   glm::vec3 base{1.0f};         // Kd times the vertex colour
+  glm::vec3 face_base{1.0f};    // flat shading at the centroid: the mean of the corners' bases
   std::uint32_t primitive = 0;  // the triangle's scene-wide index
 };
 

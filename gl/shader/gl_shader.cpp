@@ -39,14 +39,15 @@ void describe_vertices(const GlFunctions& gl) {
   const Attribute attributes[] = {
       {3, offsetof(GlVertex, position)},    {3, offsetof(GlVertex, normal)},
       {3, offsetof(GlVertex, face_normal)}, {3, offsetof(GlVertex, centroid)},
-      {2, offsetof(GlVertex, uv)},          {3, offsetof(GlVertex, base)}};
-  for (GLuint i = 0; i < 6; ++i) {
+      {2, offsetof(GlVertex, uv)},          {3, offsetof(GlVertex, base)},
+      {3, offsetof(GlVertex, face_base)}};
+  for (GLuint i = 0; i < 7; ++i) {
     gl.EnableVertexAttribArray(i);
     gl.VertexAttribPointer(i, attributes[i].size, GL_FLOAT, GL_FALSE, sizeof(GlVertex),
                            reinterpret_cast<const void*>(attributes[i].offset));
   }
-  gl.EnableVertexAttribArray(6);
-  gl.VertexAttribIPointer(6, 1, GL_UNSIGNED_INT, sizeof(GlVertex),
+  gl.EnableVertexAttribArray(7);
+  gl.VertexAttribIPointer(7, 1, GL_UNSIGNED_INT, sizeof(GlVertex),
                           reinterpret_cast<const void*>(offsetof(GlVertex, primitive)));
   check_gl(gl, "glVertexAttribPointer");
 }
@@ -80,7 +81,7 @@ class GlShaderRenderer final : public Renderer {
         it->second = std::make_unique<Program>(
             scene_.gl(), shader_sources::raster_vert, shader_sources::raster_frag, defines,
             std::vector<const char*>{"position", "normal", "face_normal", "face_centre", "uv",
-                                     "base", "primitive_id"});
+                                     "base", "face_base", "primitive_id"});
       } catch (...) {
         programs_.erase(it);
         throw;

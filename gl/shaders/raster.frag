@@ -19,6 +19,7 @@ uniform sampler2D diffuse_texture;  // uploaded top row first: t = 1 - v
 flat in uint v_primitive;
 flat in vec3 v_flat_primary;
 flat in vec3 v_flat_secondary;
+flat in vec3 v_flat_base;
 
 layout(location = 0) out uvec4 colour;
 layout(location = 1) out uint primitive;
@@ -42,11 +43,12 @@ void main() {
 #if SHADING == 0
   vec3 primary = v_flat_primary;
   vec3 secondary = v_flat_secondary;
+  vec3 base = v_flat_base * texel();
 #else
   vec3 primary = v_primary / v_weight;
   vec3 secondary = v_secondary / v_weight;
-#endif
   vec3 base = v_base / v_weight * texel();
+#endif
   vec3 lit;
 #if SHADING == 2
   LightTerms light = light_point(v_world / v_weight, v_normal / v_weight, shininess);

@@ -14,6 +14,7 @@ in vec3 face_normal;
 in vec3 face_centre;
 in vec2 uv;
 in vec3 base;
+in vec3 face_base;     // the mean of the triangle's corners' bases (flat at the centroid)
 in uint primitive_id;  // the triangle's scene-wide index
 
 uniform vec3 camera_position;
@@ -40,6 +41,7 @@ out vec3 v_secondary;  // flat and Gouraud: specular light (or Ks * it, clamped)
 flat out uint v_primitive;
 flat out vec3 v_flat_primary;  // flat shading: the provoking (last) vertex's values
 flat out vec3 v_flat_secondary;
+flat out vec3 v_flat_base;
 out float v_weight;  // w for affine interpolation, else 1
 
 void main() {
@@ -53,6 +55,13 @@ void main() {
                      depth_ab.x * c.z + depth_ab.y, w);
 #endif
   vec3 primary = vec3(0.0), secondary = vec3(0.0);
+  // Flat shading colours the face once too: with the provoking vertex's base (GL_FLAT), or
+  // with the corners' mean at the centroid. Gouraud and Phong colour each vertex.
+#if SHADING == 0 && FLAT_AT_VERTEX == 0
+  vec3 shading_base = face_base;
+#else
+  vec3 shading_base = base;
+#endif
 #if SHADING == 1
   LightTerms light = light_point(position, normal, shininess);  // notes 5.5
 #elif SHADING == 0 && FLAT_AT_VERTEX == 1
@@ -64,7 +73,7 @@ void main() {
   primary = light.diffuse;
   secondary = light.specular;
 #if CLAMP_PER_VERTEX == 1
-  primary = clamp(base * light.diffuse, 0.0, 1.0);
+  primary = clamp(shading_base * light.diffuse, 0.0, 1.0);
   secondary = clamp(material_specular * light.specular, 0.0, 1.0);
 #endif
 #endif
@@ -78,4 +87,5 @@ void main() {
   v_primitive = primitive_id;
   v_flat_primary = primary;
   v_flat_secondary = secondary;
+  v_flat_base = shading_base;
 }

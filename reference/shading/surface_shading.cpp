@@ -59,18 +59,21 @@ ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
     Varyings& v = out.corners[k];
     v.world = out.positions[k];
     v.uv = corner.uv >= 0 ? mesh.uvs[corner.uv] : glm::vec2(0.0f);
-    v.base = material.diffuse * vertex_colour(mesh, corner.position);
+    v.base = corner_base(material, mesh, corner);
   }
   const auto& positions = out.positions;
   const glm::vec3 face = face_normal(positions[0], positions[1], positions[2]);
   if (shading == Shading::flat) {
-    // Flat: one lighting of the face with the face normal, at its centroid or (as GL_FLAT) at
-    // its last vertex.
-    const glm::vec3 point = rules.flat == FlatPoint::centroid
-                                ? (positions[0] + positions[1] + positions[2]) / 3.0f
-                                : positions[2];
+    // Flat: one lighting of the face with the face normal and one base colour, at its
+    // centroid (the mean of the corners' colours) or, as GL_FLAT, at its last vertex (that
+    // vertex's colour: GL takes every flat value from the provoking vertex).
+    const bool centroid = rules.flat == FlatPoint::centroid;
+    const glm::vec3 point =
+        centroid ? (positions[0] + positions[1] + positions[2]) / 3.0f : positions[2];
+    const glm::vec3 base = centroid ? face_mean_base(material, mesh, triangle) : out.corners[2].base;
     const LightTerms light = light_point(lighting, point, face, material.shininess);
     for (Varyings& v : out.corners) {
+      v.base = base;
       v.diffuse_light = light.diffuse;
       v.specular_light = light.specular;
     }

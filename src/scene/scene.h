@@ -121,4 +121,19 @@ inline glm::vec3 vertex_colour(const Mesh& mesh, int position) {
   return mesh.colours.empty() ? glm::vec3(1.0f) : mesh.colours[position];
 }
 
+// A corner's base colour: the material's Kd times the vertex colour.
+inline glm::vec3 corner_base(const Material& material, const Mesh& mesh, const Corner& corner) {
+  return material.diffuse * vertex_colour(mesh, corner.position);
+}
+
+// Flat shading gives a face one colour as well as one lighting: at its centroid (the notes'
+// flat rule) the mean of its corners' base colours, computed here for every pipeline alike.
+inline glm::vec3 face_mean_base(const Material& material, const Mesh& mesh,
+                                const Triangle& triangle) {
+  return (corner_base(material, mesh, triangle.corners[0]) +
+          corner_base(material, mesh, triangle.corners[1]) +
+          corner_base(material, mesh, triangle.corners[2])) /
+         3.0f;
+}
+
 }  // namespace pipediff

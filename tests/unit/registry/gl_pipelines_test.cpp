@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 
 #include "base/error.h"
 #include "compare/compare.h"
@@ -329,5 +330,50 @@ TEST(GlPipelines, NearFacesAndColourRulesHaveTheirEffectOnBothSides) {
       EXPECT_GT(pixels_differing(previous_gl, gl), 50u);
     }
     previous_gl = gl;
+  }
+}
+
+TEST(GlPipelines, FlatShadingTakesOneColourAFaceFromTheVertexItLights) {
+  // Colours per vertex: red-orange on the last (provoking) corner, pure green and blue on the
+  // others. GL_FLAT takes every value from the last vertex, so the whole face is the lit colour
+  // of (1, 0.5, 0.25): no green or blue from the other corners may leak in. The notes' flat
+  // rule lights the centroid and colours it with the corners' mean, (1, 1.5, 1.25) / 3. White
+  // light, Ks 0: each pixel is the base colour times one light level, so its channels keep the
+  // base's ratios (to the rounding of 8 bits).
+  Scene scene = one_triangle({glm::vec3(-1, -1, -3), glm::vec3(1, -1, -3), glm::vec3(0, 1, -3)});
+  scene.meshes[0].colours = {{0, 1, 0}, {0, 0, 1}, {1, 0.5f, 0.25f}};
+  scene.settings.ambient = 0.0f;
+  scene.lights[0].strength = 400.0f;  // about 0.6 of full light on the face, under either falloff
+  scene.lights[0].attenuation = gl_attenuation_for(400.0f);
+  RenderRequest request;
+  request.width = request.height = 64;
+  request.shading = Shading::flat;
+  request.rules = gl_rules();
+
+  auto one_colour = [](const Frame& f) {
+    std::set<std::uint32_t> colours;
+    for (std::size_t i = 0; i < f.colour.size(); ++i) {
+      if (f.primitive[i] == Frame::no_primitive) continue;
+      const Rgba8 c = f.colour[i];
+      colours.insert(std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b);
+    }
+    EXPECT_EQ(colours.size(), 1u);
+    const std::uint32_t c = colours.empty() ? 0 : *colours.begin();
+    return glm::vec3(float(c >> 16), float(c >> 8 & 255), float(c & 255));
+  };
+  auto expect_ratios = [](glm::vec3 colour, glm::vec3 base, const char* what) {
+    const glm::vec3 expected = base / base.x * colour.x;  // scaled to the red channel
+    for (int k = 1; k < 3; ++k) EXPECT_NEAR(colour[k], expected[k], 1.01f) << what << " channel " << k;
+  };
+
+  for (const char* pipeline : {"cpu-raster", "gl-shader", "gl-fixed"}) {
+    const glm::vec3 colour = one_colour(render_with(pipeline, scene, request));
+    EXPECT_GT(colour.x, 100.0f) << pipeline;
+    expect_ratios(colour, {1.0f, 0.5f, 0.25f}, pipeline);
+  }
+  request.rules.flat = FlatPoint::centroid;
+  for (const char* pipeline : {"cpu-raster", "gl-shader"}) {
+    const glm::vec3 colour = one_colour(render_with(pipeline, scene, request));
+    expect_ratios(colour, glm::vec3(1.0f, 1.5f, 1.25f) / 3.0f, pipeline);
   }
 }
