@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 
 #include "base/error.h"
 #include "gl_scene.h"
@@ -13,6 +14,15 @@ namespace {
 
 constexpr float four_pi = 4.0f * 3.14159265358979f;
 constexpr float max_gl_shininess = 128.0f;  // GL 2.1's limit on GL_SHININESS
+
+// GL_SHININESS for an MTL's Ns. Mesa's fixed-function program (ffvertex_prog.c) takes another
+// path for a shininess of exactly 0: it replicates N.L into every input of LIT, so an attenuated
+// light's highlight becomes (N.L)^(N.L) instead of 1. The smallest normal float keeps Mesa on
+// the general path, where pow(N.H, 1e-38) is exactly 1 for any positive N.H in float and 0 at 0:
+// the highlight of the lighting equation for n = 0 (reference/shading/lighting.cpp).
+float gl_shininess(float ns) {
+  return ns > 0.0f ? std::min(ns, max_gl_shininess) : std::numeric_limits<float>::min();
+}
 
 // GL_LIGHT0 .. for the scene's lights, the rest off (the context is shared: an earlier render
 // may have turned them on).
@@ -152,7 +162,7 @@ class GlFixedRenderer final : public Renderer {
       const Material& m = material_of(scene, run.material);
       const GLfloat specular[4] = {m.specular.r, m.specular.g, m.specular.b, 1.0f};
       gl.Materialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
-      gl.Materialf(GL_FRONT_AND_BACK, GL_SHININESS, std::min(m.shininess, max_gl_shininess));
+      gl.Materialf(GL_FRONT_AND_BACK, GL_SHININESS, gl_shininess(m.shininess));
       if (m.diffuse_texture >= 0) {
         gl.Enable(GL_TEXTURE_2D);
         scene_.textures().bind(scene, m.diffuse_texture, rules.texture);

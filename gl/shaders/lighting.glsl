@@ -16,6 +16,9 @@ struct LightTerms {
   vec3 specular;  // multiplies Ks
 };
 
+// notes 5.3: cos^n, none where the cosine is not positive (n = 0 included).
+float highlight(float cosine, float n) { return cosine > 0.0 ? pow(cosine, n) : 0.0; }
+
 float proximity(int i, float distance) {
 #if FALLOFF_RULE == 1
   vec3 k = light_attenuation[i];
@@ -37,17 +40,17 @@ LightTerms light_point(vec3 position, vec3 normal, float shininess) {
     float falloff = proximity(i, distance);
     float n_dot_l = dot(n, l);
     terms.diffuse += light_colour[i] * (falloff * max(0.0, n_dot_l));  // notes 5.2
-    float highlight = 0.0;
+    float shine = 0.0;
 #if SPECULAR_RULE == 0
     vec3 r = -l - 2.0 * dot(-l, n) * n;  // notes 5.3: r = i - 2 (i.n) n
-    highlight = pow(max(0.0, dot(r, to_eye)), shininess);
+    shine = highlight(dot(r, to_eye), shininess);
 #else
     if (n_dot_l > 0.0) {
       vec3 h = normalize(l + to_eye);
-      highlight = pow(max(0.0, dot(n, h)), shininess);
+      shine = highlight(dot(n, h), shininess);
     }
 #endif
-    terms.specular += light_colour[i] * (falloff * highlight);
+    terms.specular += light_colour[i] * (falloff * shine);
   }
 #if AMBIENT_RULE == 0
   terms.diffuse = max(terms.diffuse, vec3(ambient));  // notes 5.4: a floor

@@ -21,6 +21,12 @@ float proximity(const Light& light, float distance, Falloff falloff) {
   return light.strength / (4.0f * pi * distance * distance);
 }
 
+// notes 5.3: the highlight, cos^n of the angle, and none where the cosine is not positive. That
+// is max(0, cos)^n for every n > 0; it also decides n = 0 (an MTL's `Ns 0`), where max(0, cos)^0
+// would light the far side of the highlight as fully as its centre and GLSL leaves pow(0, 0)
+// undefined.
+float highlight(float cosine, float n) { return cosine > 0.0f ? std::pow(cosine, n) : 0.0f; }
+
 }  // namespace
 
 glm::vec3 reflect_ray(glm::vec3 incident, glm::vec3 normal) {
@@ -46,16 +52,16 @@ LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3
     // notes 5.2: angle of incidence; none through the surface.
     terms.diffuse += light.colour * (falloff * std::max(0.0f, n_dot_l));
 
-    float highlight = 0.0f;
+    float shine = 0.0f;
     if (model.specular == Specular::reflected_ray) {
       // notes 5.3: the incident ray runs from the light to the surface.
       const glm::vec3 r = reflect_ray(-l, n);
-      highlight = std::pow(std::max(0.0f, glm::dot(r, to_eye)), shininess);
+      shine = highlight(glm::dot(r, to_eye), shininess);
     } else if (n_dot_l > 0.0f) {
       const glm::vec3 h = glm::normalize(l + to_eye);
-      highlight = std::pow(std::max(0.0f, glm::dot(n, h)), shininess);
+      shine = highlight(glm::dot(n, h), shininess);
     }
-    terms.specular += light.colour * (falloff * highlight);
+    terms.specular += light.colour * (falloff * shine);
   }
 
   // notes 5.4: ambient light as a floor under the diffuse light, or added to it.

@@ -70,7 +70,8 @@ ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
     const bool centroid = rules.flat == FlatPoint::centroid;
     const glm::vec3 point =
         centroid ? (positions[0] + positions[1] + positions[2]) / 3.0f : positions[2];
-    const glm::vec3 base = centroid ? face_mean_base(material, mesh, triangle) : out.corners[2].base;
+    const glm::vec3 base =
+        centroid ? face_mean_base(material, mesh, triangle) : out.corners[2].base;
     const LightTerms light = light_point(lighting, point, face, material.shininess);
     for (Varyings& v : out.corners) {
       v.base = base;

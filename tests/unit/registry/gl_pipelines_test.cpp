@@ -363,7 +363,8 @@ TEST(GlPipelines, FlatShadingTakesOneColourAFaceFromTheVertexItLights) {
   };
   auto expect_ratios = [](glm::vec3 colour, glm::vec3 base, const char* what) {
     const glm::vec3 expected = base / base.x * colour.x;  // scaled to the red channel
-    for (int k = 1; k < 3; ++k) EXPECT_NEAR(colour[k], expected[k], 1.01f) << what << " channel " << k;
+    for (int k = 1; k < 3; ++k)
+      EXPECT_NEAR(colour[k], expected[k], 1.01f) << what << " channel " << k;
   };
 
   for (const char* pipeline : {"cpu-raster", "gl-shader", "gl-fixed"}) {
@@ -375,5 +376,38 @@ TEST(GlPipelines, FlatShadingTakesOneColourAFaceFromTheVertexItLights) {
   for (const char* pipeline : {"cpu-raster", "gl-shader"}) {
     const glm::vec3 colour = one_colour(render_with(pipeline, scene, request));
     expect_ratios(colour, glm::vec3(1.0f, 1.5f, 1.25f) / 3.0f, pipeline);
+  }
+}
+
+TEST(GlPipelines, AShininessOfZeroLightsTheHighlightFullyOnEverySide) {
+  // MTL files often say `Ns 0` (assimp-testmodels' box_mat_with_spaces, regr01). The highlight
+  // is then 1 wherever the surface faces it: Ks times the light. Mesa's fixed function takes a
+  // shortcut for a shininess of 0 that would make it (N.L)^(N.L) (gl_fixed.cpp).
+  Scene scene = one_triangle({glm::vec3(-1, -1, -3), glm::vec3(1, -1, -3), glm::vec3(0, 1, -3)});
+  scene.settings.ambient = 0.0f;
+  scene.lights[0].position = {0.5f, 0.5f, 0.0f};  // off the axis: N.L varies across the face
+  scene.lights[0].strength = 400.0f;
+  scene.lights[0].attenuation = gl_attenuation_for(400.0f);
+  Material material;
+  material.diffuse = glm::vec3(0.2f);
+  material.specular = glm::vec3(0.6f);
+  material.shininess = 0.0f;
+  scene.materials.push_back(material);
+  scene.meshes[0].triangles[0].material = 0;
+  RenderRequest request;
+  request.width = request.height = 64;
+  request.rules = gl_rules();
+  for (Shading shading : {Shading::flat, Shading::gouraud}) {
+    request.shading = shading;
+    const Frame cpu = render_with("cpu-raster", scene, request);
+    for (const char* pipeline : {"gl-fixed", "gl-shader"}) {
+      const CompareResult r = compare(cpu, render_with(pipeline, scene, request), ComparePolicy{});
+      EXPECT_LE(r.max_abs_overall, 1) << pipeline << " " << int(shading);
+    }
+    // The highlight is there: without Ks the face is darker by Ks times the light.
+    scene.materials[0].specular = glm::vec3(0.0f);
+    const Frame matte = render_with("cpu-raster", scene, request);
+    scene.materials[0].specular = glm::vec3(0.6f);
+    EXPECT_GT(mean_abs_difference(cpu, matte), 5.0) << int(shading);
   }
 }

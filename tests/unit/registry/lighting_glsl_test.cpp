@@ -87,9 +87,11 @@ TEST(LightingGlsl, AgreesWithTheCppEquationUnderEveryRuleCombination) {
   }
   std::vector<ProbeInput> inputs;
   for (int i = 0; i < 500; ++i) {
+    // Every tenth probe has an exponent of 0 (an MTL's `Ns 0`, common in real files), where
+    // GLSL's pow(0, 0) is undefined: the highlight must still agree.
     inputs.push_back({{coordinate(random), coordinate(random) * 0.5f, coordinate(random)},
                       {coordinate(random), coordinate(random), coordinate(random)},
-                      1.0f + 100.0f * unit(random)});
+                      i % 10 == 0 ? 0.0f : 1.0f + 100.0f * unit(random)});
   }
 
   const auto context = create_gl_context("egl", GlProfile::core_33);
