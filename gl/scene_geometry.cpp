@@ -13,6 +13,12 @@ namespace pipediff {
 SceneGeometry build_scene_geometry(const Scene& scene, const std::vector<bool>& culled) {
   SceneGeometry geometry;
   std::uint32_t scene_index = 0;
+  // Lines and points take the ids after every triangle's, instance by instance (cpu_raster.cpp);
+  // their vertices go after the triangles'.
+  std::uint32_t other_index = 0;
+  for (const Instance& instance : scene.instances)
+    other_index += std::uint32_t(scene.meshes[instance.mesh].triangles.size());
+  std::vector<GlVertex> others;
   for (const Instance& instance : scene.instances) {
     const Mesh& mesh = scene.meshes[instance.mesh];
     const glm::mat4& m = instance.model_to_world;
@@ -53,7 +59,29 @@ SceneGeometry build_scene_geometry(const Scene& scene, const std::vector<bool>& 
         geometry.vertices.push_back(v);
       }
     }
+
+    auto unlit_vertex = [&](int position, std::uint32_t id) {
+      GlVertex v;
+      v.position = world[position];
+      v.base = v.face_base = default_material().diffuse * vertex_colour(mesh, position);
+      v.primitive = id;
+      others.push_back(v);
+    };
+    if (!mesh.lines.empty()) {
+      geometry.unlit.push_back({true, int(others.size()), int(2 * mesh.lines.size())});
+      for (const auto& segment : mesh.lines) {
+        const std::uint32_t id = other_index++;
+        unlit_vertex(segment[0], id);
+        unlit_vertex(segment[1], id);
+      }
+    }
+    if (!mesh.points.empty()) {
+      geometry.unlit.push_back({false, int(others.size()), int(mesh.points.size())});
+      for (int position : mesh.points) unlit_vertex(position, other_index++);
+    }
   }
+  for (UnlitRun& run : geometry.unlit) run.first_vertex += int(geometry.vertices.size());
+  geometry.vertices.insert(geometry.vertices.end(), others.begin(), others.end());
   return geometry;
 }
 

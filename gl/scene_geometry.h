@@ -1,6 +1,7 @@
 // The scene as OpenGL draws it: every triangle as three corners in world space, in scene order,
-// in runs that share a material. The near-plane rule `cull` drops a triangle with a vertex behind
-// the camera here, by the test every pipeline uses (near_cull.h, notes 3.5).
+// in runs that share a material, then the OBJ lines and points. The near-plane rule `cull` drops a
+// triangle with a vertex behind the camera here, by the test every pipeline uses (near_cull.h,
+// notes 3.5).
 #pragma once
 
 #include <cstdint>
@@ -31,9 +32,18 @@ struct MaterialRun {
   int triangle_count = 0;
 };
 
+// OBJ `l` and `p` elements: drawn unlit in the default material's colour (times the vertex
+// colours), as cpu-raster draws them, after every triangle, in cpu-raster's order.
+struct UnlitRun {
+  bool lines = true;  // GL_LINES (two vertices a segment), else GL_POINTS
+  int first_vertex = 0;
+  int vertex_count = 0;
+};
+
 struct SceneGeometry {
-  std::vector<GlVertex> vertices;  // three per triangle
-  std::vector<MaterialRun> runs;
+  std::vector<GlVertex> vertices;  // three per triangle, then the lines' and points' vertices
+  std::vector<MaterialRun> runs;   // the triangles
+  std::vector<UnlitRun> unlit;     // the lines and points
 };
 
 // `culled`: the triangles to leave out, by scene-wide index (triangles_culled_by_near_rule).

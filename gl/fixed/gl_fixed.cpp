@@ -85,6 +85,12 @@ void clear(const GlFunctions& gl, glm::vec3 colour) {
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
+void draw_lines_and_points(const GlFunctions& gl, const SceneGeometry& geometry) {
+  for (const UnlitRun& run : geometry.unlit) {
+    gl.DrawArrays(run.lines ? GL_LINES : GL_POINTS, run.first_vertex, run.vertex_count);
+  }
+}
+
 // Each vertex's colour in the id pass: its triangle's id + 1 as four bytes (0 is the background).
 std::vector<Rgba8> id_colours(const SceneGeometry& geometry) {
   std::vector<Rgba8> colours(geometry.vertices.size());
@@ -172,6 +178,12 @@ class GlFixedRenderer final : public Renderer {
       gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
     }
     check_gl(gl, "glDrawArrays (colour pass)");
+    // The OBJ lines and points: unlit, their colours interpolated along them (cpu_raster.cpp).
+    gl.Disable(GL_LIGHTING);
+    gl.Disable(GL_TEXTURE_2D);
+    gl.ShadeModel(GL_SMOOTH);
+    draw_lines_and_points(gl, geometry);
+    check_gl(gl, "glDrawArrays (lines and points)");
     Frame frame = scene_.target().read_frame();  // colour and depth; ids come from the second pass
 
     // Pass 2: each triangle in a colour that encodes its id + 1 (0 is the background).
@@ -186,6 +198,7 @@ class GlFixedRenderer final : public Renderer {
     for (const MaterialRun& run : geometry.runs) {
       gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
     }
+    draw_lines_and_points(gl, geometry);
     check_gl(gl, "glDrawArrays (id pass)");
     const std::vector<Rgba8> ids = scene_.target().read_colour();
     frame.primitive.resize(ids.size());

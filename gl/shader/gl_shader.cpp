@@ -16,8 +16,8 @@ namespace {
 
 // The defines of raster.vert and raster.frag (and lighting.glsl) for one request: its shading
 // mode and the rules the shaders follow (all but the interpolation rule, a uniform: see
-// raster.vert). One program is compiled per distinct set.
-std::string program_defines(const RenderRequest& request) {
+// raster.vert), and UNLIT 1 for the OBJ lines and points. One program is compiled per set.
+std::string program_defines(const RenderRequest& request, bool unlit) {
   const PipelineRules& rules = request.rules;
   auto define = [](const char* name, int value) {
     return std::string("#define ") + name + " " + std::to_string(value) + "\n";
@@ -27,7 +27,7 @@ std::string program_defines(const RenderRequest& request) {
          define("FLAT_AT_VERTEX", rules.flat == FlatPoint::provoking_vertex) +
          define("CLAMP_PER_VERTEX", rules.colour_out == ColourOut::clamp_round_even) +
          define("COLOUR_RULE", int(rules.colour_out)) + define("TEXTURE_RULE", int(rules.texture)) +
-         lighting_defines(rules);
+         define("UNLIT", unlit) + lighting_defines(rules);
 }
 
 // The attribute layout of GlVertex in the vertex array (locations as Program binds them).
@@ -73,8 +73,8 @@ class GlShaderRenderer final : public Renderer {
  private:
   void on_load(const Scene&) override { scene_.load(); }
 
-  const Program& program_for(const RenderRequest& request) {
-    const std::string defines = program_defines(request);
+  const Program& program_for(const RenderRequest& request, bool unlit) {
+    const std::string defines = program_defines(request, unlit);
     auto [it, added] = programs_.try_emplace(defines);
     if (added) {
       try {
@@ -91,13 +91,11 @@ class GlShaderRenderer final : public Renderer {
     return *it->second;
   }
 
-  Frame draw(const Scene& scene, const RenderRequest& request) override {
-    scene_.prepare(scene, request);
+  // The program for the triangles (or the lines and points), in use with this frame's uniforms.
+  const Program& use_program(const Scene& scene, const RenderRequest& request, bool unlit) {
     const GlFunctions& gl = scene_.gl();
-    const PipelineRules& rules = request.rules;
     const ClipMapping clip = clip_mapping(scene, request.width, request.height);
-
-    const Program& program = program_for(request);
+    const Program& program = program_for(request, unlit);
     program.use();
     program.set_lighting(scene);
     program.set("camera_position", scene.camera.position);
@@ -110,8 +108,15 @@ class GlShaderRenderer final : public Renderer {
     const glm::mat4 mvp = model_view_projection(scene, clip);
     gl.UniformMatrix4fv(program.uniform("model_view_projection"), 1, GL_FALSE, &mvp[0][0]);
     program.set("diffuse_texture", 0);
-    program.set("affine", rules.interpolation == Interpolation::affine ? 1 : 0);
+    program.set("affine", request.rules.interpolation == Interpolation::affine ? 1 : 0);
     check_gl(gl, "glUniform");
+    return program;
+  }
+
+  Frame draw(const Scene& scene, const RenderRequest& request) override {
+    scene_.prepare(scene, request);
+    const GlFunctions& gl = scene_.gl();
+    const PipelineRules& rules = request.rules;
 
     const Rgba8 bg = to_rgba8_truncate(scene.settings.background);
     const GLuint clear_colour[4] = {bg.r, bg.g, bg.b, 255};
@@ -133,6 +138,7 @@ class GlShaderRenderer final : public Renderer {
     gl.ActiveTexture(GL_TEXTURE0);
     check_gl(gl, "clearing and state");
 
+    const Program& program = use_program(scene, request, false);
     for (const MaterialRun& run : scene_.geometry().runs) {
       const Material& material = material_of(scene, run.material);
       program.set("shininess", material.shininess);
@@ -143,6 +149,14 @@ class GlShaderRenderer final : public Renderer {
       gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
     }
     check_gl(gl, "glDrawArrays");
+    if (!scene_.geometry().unlit.empty()) {
+      const Program& unlit = use_program(scene, request, true);
+      unlit.set("has_texture", 0);
+      for (const UnlitRun& run : scene_.geometry().unlit) {
+        gl.DrawArrays(run.lines ? GL_LINES : GL_POINTS, run.first_vertex, run.vertex_count);
+      }
+      check_gl(gl, "glDrawArrays (lines and points)");
+    }
 
     Frame frame = scene_.target().read_frame();
     frame.device = scene_.device();

@@ -3,7 +3,8 @@
 // gl_PrimitiveID: Mesa 22.3's softpipe draws nothing when a fragment shader reads that.
 // Each varying arrives times v_weight (see raster.vert); divide it out first. Defines as in
 // raster.vert, and TEXTURE_RULE 0 the notes' floor(uv * size), 1 GL nearest, 2 GL bilinear;
-// COLOUR_RULE 0 clamp and truncate, 1 clamp and round to nearest even.
+// COLOUR_RULE 0 clamp and truncate, 1 clamp and round to nearest even; UNLIT 1 for OBJ lines and
+// points, drawn in their base colour.
 in vec3 v_world;
 in vec3 v_normal;
 in vec2 v_uv;
@@ -50,7 +51,9 @@ void main() {
   vec3 base = v_base / v_weight * texel();
 #endif
   vec3 lit;
-#if SHADING == 2
+#if UNLIT == 1
+  lit = v_base / v_weight;  // OBJ lines and points: their colour, unlit (cpu_raster.cpp)
+#elif SHADING == 2
   LightTerms light = light_point(v_world / v_weight, v_normal / v_weight, shininess);
   lit = base * light.diffuse + material_specular * light.specular;
 #elif CLAMP_PER_VERTEX == 1

@@ -43,7 +43,9 @@ std::string unusable(const std::string& spec) {
   try {
     WarningCapture quiet;  // the corpus's own oddities are not the sweep's business
     const SceneStats stats = scene_stats(load_scene(spec));
-    if (stats.triangles == stats.degenerate_triangles) return "no triangles to draw";
+    if (stats.triangles == stats.degenerate_triangles && stats.lines == 0 && stats.points == 0) {
+      return "nothing to draw";
+    }
     return {};
   } catch (const InputError& e) {
     return e.what();

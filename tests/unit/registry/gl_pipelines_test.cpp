@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <set>
 
 #include "base/error.h"
@@ -409,5 +410,36 @@ TEST(GlPipelines, AShininessOfZeroLightsTheHighlightFullyOnEverySide) {
     const Frame matte = render_with("cpu-raster", scene, request);
     scene.materials[0].specular = glm::vec3(0.6f);
     EXPECT_GT(mean_abs_difference(cpu, matte), 5.0) << int(shading);
+  }
+}
+
+TEST(GlPipelines, ObjLinesAndPointsAreDrawnUnlitOnEverySide) {
+  // An OBJ's `l` and `p` elements (assimp-testmodels' testmixed): drawn in the default
+  // material's colour times the vertex colours, unlit, with the ids after every triangle's, as
+  // cpu-raster draws them; GL draws them as GL_LINES and GL_POINTS.
+  Scene scene = one_triangle({glm::vec3(-1, -1, -3), glm::vec3(1, -1, -3), glm::vec3(0, 1, -3)});
+  Mesh& mesh = scene.meshes[0];
+  mesh.positions.insert(
+      mesh.positions.end(),
+      {{-1.2f, 0.8f, -2.5f}, {1.1f, -0.9f, -2.0f}, {0.7f, 0.7f, -2.2f}, {-0.6f, -0.3f, -2.1f}});
+  mesh.colours = {glm::vec3(1), glm::vec3(1), glm::vec3(1), {1, 0, 0},
+                  {0, 0, 1},    {0, 1, 0},    {1, 1, 0}};
+  mesh.lines = {{3, 4}};
+  mesh.points = {5, 6};
+  RenderRequest request;
+  request.width = request.height = 96;
+  request.shading = Shading::gouraud;
+  request.rules = gl_rules();
+  const Frame cpu = render_with("cpu-raster", scene, request);
+  std::map<std::uint32_t, std::size_t> drawn;  // pixels of each primitive
+  for (std::uint32_t id : cpu.primitive) ++drawn[id];
+  EXPECT_GT(drawn[1], 60u);  // the line, across the picture, in front of the triangle
+  EXPECT_EQ(drawn[2], 1u);   // each point is one pixel
+  EXPECT_EQ(drawn[3], 1u);
+  for (const char* pipeline : {"gl-shader", "gl-fixed"}) {
+    const CompareResult r = compare(cpu, render_with(pipeline, scene, request), ComparePolicy{});
+    EXPECT_EQ(r.causes->coverage, 0u) << pipeline;
+    EXPECT_EQ(r.causes->visibility, 0u) << pipeline;
+    EXPECT_LE(r.max_abs_overall, 1) << pipeline;
   }
 }
