@@ -35,6 +35,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # Debian builds the stb implementations into libstb
+# Decoders of files from anywhere: libpng and libjpeg-turbo (src/image/decoders.h says why).
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 
 # core: src/ by concept, a library each, the arrows between them in their links. No GL, no
 # renderer: nothing here includes reference/ or gl/ (tests/layout checks it).
@@ -47,15 +50,18 @@ add_library(pipediff_base STATIC
 )
 target_include_directories(pipediff_base PUBLIC src)
 target_compile_definitions(pipediff_base PUBLIC GLM_FORCE_CTOR_INIT)
-#   image: RGBA8 images, PNG and PPM, colours, colour maps, text
+#   image: RGBA8 images, PNG, JPEG and PPM, colours, colour maps, text
 add_library(pipediff_image STATIC
   src/image/colour.cpp
   src/image/colour_map.cpp
   src/image/image.cpp
+  src/image/jpeg_decoder.cpp
+  src/image/png_decoder.cpp
   src/image/ppm.cpp
   src/image/text.cpp
 )
-target_link_libraries(pipediff_image PUBLIC pipediff_base glm::glm PRIVATE PkgConfig::STB)
+target_link_libraries(pipediff_image PUBLIC pipediff_base glm::glm
+  PRIVATE PkgConfig::STB PkgConfig::PNG PkgConfig::TURBOJPEG)
 #   scene: the scene model, OBJ/MTL and scene files, triangulation, normals, the camera
 add_library(pipediff_scene STATIC
   src/scene/camera.cpp

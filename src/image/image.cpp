@@ -1,33 +1,24 @@
-// Image loading (PNG and JPEG through stb_image, PPM through ppm.h, told apart by their magic
-// bytes, never by extension) and PNG saving through a temporary file renamed over the target.
+// Image loading (PNG and JPEG through decoders.h, PPM through ppm.h, told apart by their magic
+// bytes, never by extension) and PNG saving (stb_image_write, of our own pixels) through a
+// temporary file renamed over the target.
 #include "image/image.h"
 
 #include <cstring>
 #include <string_view>
 
-#include <stb_image.h>
 #include <stb_image_write.h>
 
 #include "base/error.h"
 #include "base/output_file.h"
+#include "image/decoders.h"
 #include "image/ppm.h"
 
 namespace pipediff {
 
-static_assert(sizeof(Rgba8) == 4, "Rgba8 must be 4 packed bytes: stb reads and writes it as RGBA");
+static_assert(sizeof(Rgba8) == 4,
+              "Rgba8 must be 4 packed bytes: the decoders and stb write it as RGBA");
 
-namespace {
-
-bool starts_with_bytes(const std::string& bytes, std::string_view magic) {
-  return bytes.size() >= magic.size() && std::string_view(bytes).substr(0, magic.size()) == magic;
-}
-
-std::string stb_reason() {
-  const char* reason = stbi_failure_reason();
-  return reason && *reason ? reason : "no reason given";
-}
-
-void check_size(const std::string& path, long long width, long long height) {
+void check_decoded_size(const std::string& path, long long width, long long height) {
   if (width <= 0 || height <= 0 || width > max_image_side || height > max_image_side) {
     throw InputError(path, 0,
                      "the image size " + std::to_string(width) + "x" + std::to_string(height) +
@@ -36,49 +27,13 @@ void check_size(const std::string& path, long long width, long long height) {
   }
 }
 
-// A PNG's or JPEG's size from its header, refused when absurd, before anything is allocated.
-ImageSize stb_size(const std::string& bytes, const std::string& path) {
-  const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
-  // stb refuses very large PNGs only as an "unknown image type": read the IHDR chunk (width
-  // and height, big-endian, at bytes 16 and 20) ourselves so the message says what is wrong.
-  if (bytes.size() >= 24 && bytes.compare(12, 4, "IHDR") == 0) {
-    const auto be32 = [&](std::size_t at) {
-      return (long long)data[at] << 24 | data[at + 1] << 16 | data[at + 2] << 8 | data[at + 3];
-    };
-    check_size(path, be32(16), be32(20));
-  }
-  int width = 0, height = 0, channels = 0;
-  if (!stbi_info_from_memory(data, int(bytes.size()), &width, &height, &channels)) {
-    throw InputError(
-        path, 0,
-        "cannot read the image header (" + stb_reason() + "); the file is damaged or truncated");
-  }
-  check_size(path, width, height);
-  return {width, height};
-}
-
-Image decode_with_stb(const std::string& bytes, const std::string& path) {
-  const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
-  const int size = int(bytes.size());
-  auto [width, height] = stb_size(bytes, path);
-  int channels = 0;
-  stbi_uc* pixels = stbi_load_from_memory(data, size, &width, &height, &channels, 4);
-  if (!pixels) {
-    throw InputError(
-        path, 0,
-        "cannot decode the image (" + stb_reason() + "); the file is damaged or truncated");
-  }
-  Image image(width, height);
-  std::memcpy(image.pixels.data(), pixels, image.pixels.size() * sizeof(Rgba8));
-  stbi_image_free(pixels);
-  return image;
-}
-
-}  // namespace
-
 namespace {
 
-enum class Format { ppm, stb };
+bool starts_with_bytes(const std::string& bytes, std::string_view magic) {
+  return bytes.size() >= magic.size() && std::string_view(bytes).substr(0, magic.size()) == magic;
+}
+
+enum class Format { ppm, png, jpeg };
 
 // Told apart by the first bytes; throws InputError when the file is none of them.
 Format format_of(const std::string& bytes, const std::string& path) {
@@ -89,9 +44,8 @@ Format format_of(const std::string& bytes, const std::string& path) {
   if (bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] >= '1' && bytes[1] <= '7') {
     return Format::ppm;
   }
-  if (starts_with_bytes(bytes, "\x89PNG") || starts_with_bytes(bytes, "\xFF\xD8")) {
-    return Format::stb;
-  }
+  if (starts_with_bytes(bytes, "\x89PNG")) return Format::png;
+  if (starts_with_bytes(bytes, "\xFF\xD8")) return Format::jpeg;
   throw InputError(path, 0,
                    "not a PNG, JPEG or PPM image (unrecognised first bytes); convert it to PNG");
 }
@@ -99,8 +53,12 @@ Format format_of(const std::string& bytes, const std::string& path) {
 }  // namespace
 
 Image load_image_from_memory(const std::string& bytes, const std::string& name) {
-  return format_of(bytes, name) == Format::ppm ? read_ppm_from_memory(bytes, name)
-                                               : decode_with_stb(bytes, name);
+  switch (format_of(bytes, name)) {
+    case Format::png: return decode_png(bytes, name);
+    case Format::jpeg: return decode_jpeg(bytes, name);
+    case Format::ppm: break;
+  }
+  return read_ppm_from_memory(bytes, name);
 }
 
 Image load_image(const std::string& path) {
@@ -109,7 +67,9 @@ Image load_image(const std::string& path) {
 
 ImageSize read_image_size(const std::string& path) {
   const std::string bytes = read_file_bytes(path, "an image");
-  if (format_of(bytes, path) == Format::stb) return stb_size(bytes, path);
+  const Format format = format_of(bytes, path);
+  if (format == Format::png) return png_size(bytes, path);
+  if (format == Format::jpeg) return jpeg_size(bytes, path);
   const auto [width, height] = ppm_size_from_memory(bytes, path);
   return {width, height};
 }

@@ -219,8 +219,10 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
     head -c 300 "$here/../../images/cornell-flat.png" > "$work/truncated.png"
     expect_error "truncated PNG names a reason" "truncated.png: cannot" compare "$work/truncated.png" "$work/truncated.png"
     if grep -q '()' "$work/err"; then fail "an empty reason: $(cat "$work/err")"; else pass "no empty reason"; fi
+    # A truncated progressive JPEG (found by the image fuzzer) read out of bounds in stb_image.
+    expect_error "truncated progressive JPEG" "truncated_progressive.jpg: cannot decode the JPEG" compare "$data/truncated_progressive.jpg" "$data/truncated_progressive.jpg"
     # Rendering is the right answer here: the texture is missing or broken, the faces are not.
-    for obj in missing_texture truncated_texture huge_texture; do
+    for obj in missing_texture truncated_texture truncated_jpeg_texture huge_texture; do
       run render --scene "$data/$obj.obj" -o "$work/$obj.png"
       if grep -q "warning" "$work/err"; then
         expect_picture "$obj renders with a warning" "$work/$obj.png"
@@ -384,6 +386,24 @@ assert d["width"] == 96 and d["height"] == 64 and d["pass"] is False and d["iden
 assert set(d["worst"]) == {"x", "y", "a", "b"}
 ' "$work/out"; then pass "compare --json - prints the metric keys"; else fail "compare --json: $(head -c 400 "$work/out")"; fi
     identify "$work/heat.png" >/dev/null 2>&1 && pass "compare --heatmap writes a PNG" || fail "compare --heatmap"
+
+    # PNGs of every layout decode to the stored values (ImageMagick writes them from one PPM):
+    # palette, grey, 16 bits, Adam7 interlacing, and a gAMA chunk that must not be applied.
+    run render --scene cornell --size 40x30 --shading flat -o "$work/src.png"
+    convert "$work/src.png" "$work/src.ppm"
+    convert "$work/src.png" -colorspace gray "$work/grey.ppm"
+    convert "$work/src.ppm" PNG8:"$work/palette.png"
+    convert "$work/palette.png" "$work/palette.ppm"
+    convert "$work/grey.ppm" -define png:color-type=0 "$work/grey.png"
+    convert "$work/src.ppm" -depth 16 PNG48:"$work/deep.png"
+    convert "$work/src.ppm" -interlace PNG "$work/interlaced.png"
+    convert "$work/src.ppm" -gamma 1 -define png:include-chunk=gAMA -set gamma 0.8 "$work/gamma.png"
+    for pair in "src.ppm palette.ppm:palette.png" "grey.ppm:grey.png" "src.ppm:deep.png" "src.ppm:interlaced.png" "src.ppm:gamma.png"; do
+      pair=${pair##* }
+      run compare "$work/${pair%%:*}" "$work/${pair##*:}"
+      [ "$rc" -eq 0 ] && pass "compare: ${pair##*:} decodes to the values of ${pair%%:*}" || fail "compare ${pair##*:}: exit $rc $(head -c 300 "$work/out" "$work/err")"
+    done
+    identify -verbose "$work/gamma.png" | grep -qi "gamma: 0.8" && pass "gamma.png carries its gAMA chunk" || fail "gamma.png has no gAMA chunk"
 
     run diff --scene cornell --a cpu-raster --b gl-shader --size 128x128 --out "$work/diff"
     missing=""

@@ -249,22 +249,15 @@ TEST(LoadImageTest, SavePngOverADirectoryThrowsAndLeavesNoTemporary) {
   EXPECT_EQ(files, 1);  // just the folder
 }
 
-TEST(LoadImageTest, JpegThroughStb) {
+TEST(LoadImageTest, JpegThroughLibjpegTurbo) {
   // 249x250 as reported by ImageMagick (`identify SpiderTex.jpg`) and by `file` from the JPEG
   // header; pixels (0, 0) = (53, 45, 26) and (100, 100) = (240, 227, 174) from
-  // `convert SpiderTex.jpg -crop 1x1+X+Y txt:` (libjpeg). Decoders may differ slightly in
-  // their IDCT and chroma upsampling, hence the tolerance.
+  // `convert SpiderTex.jpg -crop 1x1+X+Y txt:`, which decodes with libjpeg-turbo too.
   const Image image = load_image("/usr/share/assimp/models/OBJ/SpiderTex.jpg");
   ASSERT_EQ(image.width, 249);
   ASSERT_EQ(image.height, 250);
-  const auto near = [](Rgba8 got, int r, int g, int b) {
-    EXPECT_NEAR(got.r, r, 4);
-    EXPECT_NEAR(got.g, g, 4);
-    EXPECT_NEAR(got.b, b, 4);
-    EXPECT_EQ(got.a, 255);
-  };
-  near(image.at(0, 0), 53, 45, 26);
-  near(image.at(100, 100), 240, 227, 174);
+  EXPECT_EQ(image.at(0, 0), (Rgba8{53, 45, 26, 255}));
+  EXPECT_EQ(image.at(100, 100), (Rgba8{240, 227, 174, 255}));
 }
 
 TEST(LoadImageTest, MissingFileThrows) {
