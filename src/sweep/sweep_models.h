@@ -26,8 +26,9 @@ std::string assimp_models_dir();
 
 // Resolves `names` (sets and specs) in order, without repeats. Generated meshes are written into
 // `generated_folder` when a set asks for them. A model of the assimp set that does not load or
-// has nothing to draw (no triangles of any area, lines or points) is left out and named in `left_out` with the reason (that corpus holds
-// malformed files on purpose); a spec given by name that does not load throws InputError.
+// has nothing to draw (no triangles of any area, lines or points) is left out and named in
+// `left_out` with the reason (that corpus holds malformed files on purpose); a spec given by name
+// that does not load throws InputError.
 std::vector<SweepModel> resolve_sweep_models(const std::vector<std::string>& names,
                                              const std::string& generated_folder,
                                              std::vector<std::string>& left_out);
