@@ -1,6 +1,8 @@
 // Uploading the scene's textures once, filtered as the texture rule asks at each bind.
 #include "scene_textures.h"
 
+#include <vector>
+
 namespace pipediff {
 
 void SceneTextures::clear() {
@@ -13,10 +15,16 @@ void SceneTextures::bind(const Scene& scene, int index, TextureFilter filter) {
   if (added) {
     gl_.GenTextures(1, &it->second);
     gl_.BindTexture(GL_TEXTURE_2D, it->second);
+    // GL's first row is t = 0, the image's bottom: uploaded bottom row first, t is v itself,
+    // with no 1 - v in any pipeline's arithmetic to round differently.
     const Image& image = scene.textures[index].image;
+    std::vector<Rgba8> bottom_first;
+    bottom_first.reserve(image.pixels.size());
+    for (int y = image.height - 1; y >= 0; --y)
+      bottom_first.insert(bottom_first.end(), &image.at(0, y), &image.at(0, y) + image.width);
     gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA,
-                   GL_UNSIGNED_BYTE, image.pixels.data());
+                   GL_UNSIGNED_BYTE, bottom_first.data());
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     ++uploads_;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdio>
 #include <limits>
 
 #include "base/error.h"
@@ -85,10 +86,14 @@ void clear(const GlFunctions& gl, glm::vec3 colour) {
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
+// Points as squares one pixel across, as GL's core profile (and gl-shader) draws every point,
+// not GL 2.1's pixel that holds the point (llvmpipe/points.h).
 void draw_lines_and_points(const GlFunctions& gl, const SceneGeometry& geometry) {
+  gl.Enable(GL_POINT_SPRITE);
   for (const UnlitRun& run : geometry.unlit) {
     gl.DrawArrays(run.lines ? GL_LINES : GL_POINTS, run.first_vertex, run.vertex_count);
   }
+  gl.Disable(GL_POINT_SPRITE);
 }
 
 // Each vertex's colour in the id pass: its triangle's id + 1 as four bytes (0 is the background).
@@ -116,7 +121,17 @@ class GlFixedRenderer final : public Renderer {
   }
 
  private:
-  void on_load(const Scene&) override { scene_.load(); }
+  void on_load(const Scene& scene) override {
+    scene_.load();
+    for (const Material& m : scene.materials) {
+      if (m.shininess <= max_gl_shininess) continue;
+      char ns[32];
+      std::snprintf(ns, sizeof ns, "%g", double(m.shininess));
+      warn("gl-fixed: material '" + printable(m.name) + "' has Ns " + ns +
+           "; fixed-function GL's GL_SHININESS goes to 128, so it is drawn with 128: use "
+           "gl-shader to draw it as given");
+    }
+  }
 
   Frame draw(const Scene& scene, const RenderRequest& request) override {
     const GlFunctions& gl = scene_.gl();
@@ -135,8 +150,7 @@ class GlFixedRenderer final : public Renderer {
     const glm::mat4 projection = projection_matrix(clip);
     gl.LoadMatrixf(&projection[0][0]);
     gl.MatrixMode(GL_TEXTURE);
-    const GLfloat flip_v[16] = {1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1, 0, 0, 1, 0, 1};  // t = 1 - v
-    gl.LoadMatrixf(flip_v);
+    gl.LoadIdentity();  // t = v: textures are uploaded bottom row first (scene_textures.cpp)
     gl.MatrixMode(GL_MODELVIEW);
     const glm::mat4 view = world_to_camera_matrix(scene.camera);  // notes 2.3 and 2.4
     gl.LoadMatrixf(&view[0][0]);
@@ -246,6 +260,7 @@ const PipelineCapabilities& gl_fixed_capabilities() {
         .shadows_limit = "only cpu-ray casts shadows; gl-fixed lights every point from every light",
         .rules = rules,
         .gl_context = true,
+        .max_shininess = max_gl_shininess,
     };
   }();
   return capabilities;

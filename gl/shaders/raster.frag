@@ -16,7 +16,7 @@ in float v_weight;
 uniform float shininess;
 uniform vec3 material_specular;
 uniform int has_texture;            // per material
-uniform sampler2D diffuse_texture;  // uploaded top row first: t = 1 - v
+uniform sampler2D diffuse_texture;  // uploaded bottom row first: t = v
 flat in uint v_primitive;
 flat in vec3 v_flat_primary;
 flat in vec3 v_flat_secondary;
@@ -32,10 +32,10 @@ vec3 texel() {
 #if TEXTURE_RULE == 0
   ivec2 size = textureSize(diffuse_texture, 0);
   vec2 wrapped = fract(uv);
-  ivec2 xy = min(ivec2(vec2(wrapped.x, 1.0 - wrapped.y) * vec2(size)), size - 1);
-  return texelFetch(diffuse_texture, xy, 0).rgb;
+  ivec2 from_top = min(ivec2(vec2(wrapped.x, 1.0 - wrapped.y) * vec2(size)), size - 1);
+  return texelFetch(diffuse_texture, ivec2(from_top.x, size.y - 1 - from_top.y), 0).rgb;
 #else
-  return texture(diffuse_texture, vec2(uv.x, 1.0 - uv.y)).rgb;
+  return texture(diffuse_texture, uv).rgb;
 #endif
 }
 

@@ -14,6 +14,7 @@
 #include "raster/llvmpipe/coverage.h"
 #include "raster/llvmpipe/depth.h"
 #include "raster/llvmpipe/lines.h"
+#include "raster/llvmpipe/points.h"
 #include "raster/llvmpipe/varyings.h"
 #include "raster/llvmpipe/vertex_transform.h"
 #include "raster/pixel_rounding.h"
@@ -137,6 +138,18 @@ void draw_point(const RasterContext& context, const ScreenPrimitive& p, Rows row
   }
 }
 
+// GL's point, a square one pixel across, as llvmpipe draws it (llvmpipe/points.h); its
+// attributes are the vertex's, as llvmpipe's constant planes give them.
+template <class Fragments>
+void draw_point_gl(const RasterContext& context, const ScreenPrimitive& p, Rows rows) {
+  const RasterVertex& c = p.corners[0];
+  const glm::ivec2 pixel = gl_point_pixel(c.window);
+  const int y = context.frame.height - 1 - pixel.y;
+  if (pixel.x >= 0 && pixel.x < context.frame.width && pixel.y >= 0 && rows.contain(y)) {
+    plot_into<Fragments>(context, p, rows)(pixel.x, y, c);
+  }
+}
+
 // How a line from a to b is drawn: `lines=dda` or `lines=gl`.
 using Stroke = void (*)(const RasterContext&, const ScreenPrimitive&, const RasterVertex&,
                         const RasterVertex&, Rows);
@@ -253,7 +266,7 @@ RasterStage raster_stage_into(const RenderRequest& request) {
   const PipelineRules& rules = request.rules;
   const bool gl_lines = rules.lines == Lines::gl;
   RasterStage stage;
-  stage.point = draw_point<Fragments>;
+  stage.point = gl_lines ? draw_point_gl<Fragments> : draw_point<Fragments>;
   stage.line = gl_lines ? draw_line_primitive<stroke_gl<Fragments>>
                         : draw_line_primitive<stroke_dda<Fragments>>;
   if (request.wireframe) {

@@ -112,7 +112,10 @@ glm::vec3 shade_point(const Scene& scene, const LightingModel& lighting, const P
   const Material& material = *surface.material;
   glm::vec3 texel(1.0f);
   if (material.diffuse_texture >= 0) {
-    texel = sample_texture(scene.textures[material.diffuse_texture].image, v.uv, rules.texture);
+    // GL looks a texture up projectively, at (s, t) / q with q = 1 interpolated as every varying
+    // is: after the perspective divide, q is 1 or an ulp from it (one_over_w times w).
+    const glm::vec2 st = rules.texture == TextureFilter::notes_nearest ? v.uv : v.uv / v.one_over_w;
+    texel = sample_texture(scene.textures[material.diffuse_texture].image, st, rules.texture);
   }
   if (surface.lit_per_pixel) {
     // notes 5.6: light each pixel with the interpolated normal.

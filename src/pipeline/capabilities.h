@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,6 +58,10 @@ struct PipelineCapabilities {
   std::string_view shadows_limit = {};
   RuleSupport rules;
   bool gl_context = false;  // renders through a GL context (--context egl|osmesa)
+  // The largest specular exponent (MTL Ns) drawn as given; larger ones are drawn with this one.
+  float max_shininess = std::numeric_limits<float>::infinity();
+
+  bool draws_shininess(float ns) const { return ns <= max_shininess; }
 
   bool can_shade(Shading shading) const { return shadings[std::size_t(shading)]; }
 };

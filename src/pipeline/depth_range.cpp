@@ -10,20 +10,24 @@ namespace pipediff {
 DepthRange scene_depth_range(const Scene& scene) {
   bool any = false;
   float nearest = 0.0f, farthest = 0.0f;
+  auto include = [&](const Instance& instance, const glm::vec3& position) {
+    const glm::vec3 world = glm::vec3(instance.model_to_world * glm::vec4(position, 1.0f));
+    const glm::vec3 c = world_to_camera(scene.camera, world);
+    if (behind_camera(c)) return;
+    const float d = -c.z;
+    nearest = any ? std::min(nearest, d) : d;
+    farthest = any ? std::max(farthest, d) : d;
+    any = true;
+  };
+  // Every vertex drawn: triangles' corners, and the ends of OBJ lines and points, which GL's
+  // clipper would otherwise cut at a plane that cpu-raster does not have.
   for (const Instance& instance : scene.instances) {
     const Mesh& mesh = scene.meshes[instance.mesh];
-    for (const Triangle& t : mesh.triangles) {
-      for (const Corner& corner : t.corners) {
-        const glm::vec3 world =
-            glm::vec3(instance.model_to_world * glm::vec4(mesh.positions[corner.position], 1.0f));
-        const glm::vec3 c = world_to_camera(scene.camera, world);
-        if (behind_camera(c)) continue;
-        const float d = -c.z;
-        nearest = any ? std::min(nearest, d) : d;
-        farthest = any ? std::max(farthest, d) : d;
-        any = true;
-      }
-    }
+    for (const Triangle& t : mesh.triangles)
+      for (const Corner& corner : t.corners) include(instance, mesh.positions[corner.position]);
+    for (const auto& line : mesh.lines)
+      for (int end : line) include(instance, mesh.positions[end]);
+    for (int point : mesh.points) include(instance, mesh.positions[point]);
   }
   if (!any) return {};
   // Room either side, so that no corner lands on the range's ends.

@@ -7,7 +7,7 @@
 namespace pipediff {
 
 struct DepthRange {
-  float near_distance = 0.5f;  // half the nearest triangle corner in front of the camera
+  float near_distance = 0.5f;  // half the nearest vertex drawn in front of the camera
   float far_distance = 4.0f;   // twice the farthest
 };
 

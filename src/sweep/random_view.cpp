@@ -39,7 +39,8 @@ SweepCase random_case(std::uint64_t seed, int index, const CaseLimits& limits) {
       limits.frame.empty ? 1.0 : 0.5 * double(glm::length(limits.frame.max - limits.frame.min)),
       1e-6);
 
-  c.pipeline = limits.gl_fixed && random.chance(0.5) ? "gl-fixed" : "gl-shader";
+  const bool fixed_function = random.chance(0.5);  // drawn always: the rest of the case stays
+  c.pipeline = limits.gl_fixed && fixed_function ? "gl-fixed" : "gl-shader";
   c.shading = Shading(random.integer(0, c.pipeline == "gl-fixed" ? 1 : 2));
   c.faces = random.chance(0.5) ? Faces::cull_back : Faces::all;
   c.width = random.integer(160, 480);

@@ -32,7 +32,7 @@ struct SweepCase {
 struct CaseLimits {
   Bounds frame;          // the part of the model that every view keeps in the picture
   int max_lights = 2;    // 1 to max_lights lights
-  bool gl_fixed = true;  // gl-fixed is one of the pipelines to draw against
+  bool gl_fixed = true;  // gl-fixed is one of the pipelines to draw against (it draws the model)
 };
 
 // Elevation within +-60 degrees, 1.6 to 4 radii from the frame's centre, the target jittered by

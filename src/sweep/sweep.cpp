@@ -83,9 +83,17 @@ SweepResult run_sweep(const SweepOptions& options) {
     CaseLimits limits;
     limits.frame = model.frame ? *model.frame : scene_stats(scene).bounds;
     limits.max_lights = model.max_lights;
+    // A model gl-fixed cannot draw as given goes to gl-shader only.
+    limits.gl_fixed =
+        std::all_of(scene.materials.begin(), scene.materials.end(), [&](const Material& material) {
+          return fixed->capabilities().draws_shininess(material.shininess);
+        });
     cpu->load(scene);
     shader->load(scene);
-    fixed->load(scene);
+    {
+      WarningCapture quiet;  // what gl-fixed cannot draw as given goes to gl-shader (above)
+      fixed->load(scene);
+    }
 
     for (int index = m; index < options.cases; index += model_count) {
       CaseOutcome& outcome = result.cases[std::size_t(index)];

@@ -67,3 +67,25 @@ TEST(ClipSpace, MatrixDivideAndViewportLandWhereTheNotesProjectionDoes) {
     EXPECT_NEAR(0.5 * clip.z / clip.w + 0.5, window_depth(depth, float(f), float(c[2])), 1e-5);
   }
 }
+
+TEST(DepthRange, EveryVertexDrawnSetsItLinesAndPointsToo) {
+  // A camera at the origin looking down -z; vertices 3 to 12 units in front. The range is half
+  // the nearest to twice the farthest: [1.5, 24] by hand, whichever primitives hold them.
+  Scene scene = scene_with_camera({0, 0, 0}, {0, 0, -1});
+  Mesh& mesh = scene.meshes[0];
+  mesh.positions = {{0, 0, -5}, {1, 0, -5}, {0, 1, -5}, {0, 0, -3}, {2, 1, -12}, {1, 1, -7}};
+  mesh.triangles = {{{Corner{0}, Corner{1}, Corner{2}}, -1}};
+  auto expect_range = [&](float nearest, float farthest) {
+    const DepthRange range = scene_depth_range(scene);
+    EXPECT_FLOAT_EQ(range.near_distance, 0.5f * nearest);
+    EXPECT_FLOAT_EQ(range.far_distance, 2.0f * farthest);
+  };
+  expect_range(5.0f, 5.0f * 1.001f);  // the triangle alone: no range of zero width
+  mesh.lines = {{3, 4}};
+  expect_range(3.0f, 12.0f);
+  mesh.triangles.clear();  // lines alone
+  expect_range(3.0f, 12.0f);
+  mesh.lines.clear();
+  mesh.points = {5};  // a point alone
+  expect_range(7.0f, 7.0f * 1.001f);
+}

@@ -7,9 +7,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <random>
 #include <set>
+#include <vector>
 
 #include "base/error.h"
+#include "base/warnings.h"
 #include "compare/compare.h"
 #include "platform/framebuffer.h"
 #include "platform/gl_context.h"
@@ -263,6 +266,12 @@ Scene one_triangle(std::array<glm::vec3, 3> corners) {
   return scene;
 }
 
+// The scene's first triangle in `material`, a new one.
+void paint_first_triangle(Scene& scene, const Material& material) {
+  scene.materials.push_back(material);
+  scene.meshes[0].triangles[0].material = int(scene.materials.size()) - 1;
+}
+
 std::size_t covered(const Frame& f) {
   std::size_t n = 0;
   for (std::uint32_t id : f.primitive) n += id != Frame::no_primitive;
@@ -393,8 +402,7 @@ TEST(GlPipelines, AShininessOfZeroLightsTheHighlightFullyOnEverySide) {
   material.diffuse = glm::vec3(0.2f);
   material.specular = glm::vec3(0.6f);
   material.shininess = 0.0f;
-  scene.materials.push_back(material);
-  scene.meshes[0].triangles[0].material = 0;
+  paint_first_triangle(scene, material);
   RenderRequest request;
   request.width = request.height = 64;
   request.rules = gl_rules();
@@ -442,4 +450,133 @@ TEST(GlPipelines, ObjLinesAndPointsAreDrawnUnlitOnEverySide) {
     EXPECT_EQ(r.causes->visibility, 0u) << pipeline;
     EXPECT_LE(r.max_abs_overall, 1) << pipeline;
   }
+}
+
+TEST(GlPipelines, NearestTexelsAtTheEdgesOfTexturesOfAnySizeAreGlsOnEverySide) {
+  // A tilted quad in textures of sizes that are and are not powers of two (llvmpipe wraps the
+  // former by a mask, the others by their fraction), its texture coordinates spread from below
+  // 0 to past 2, or held on a texel edge along the whole quad: v = 0 or 1, u = 1 or -1, as
+  // models' seams have them. Lit by ambient 1 alone with Kd 1, each pixel is its texel; every
+  // pipeline must take the same texel at every pixel. On a held edge the lookup turns on the
+  // last bit of the coordinate: GL's is (s, t) / q with q = 1 interpolated (texture_sampling.h).
+  Scene scene = one_triangle({glm::vec3(-3, -3, -2.5f), glm::vec3(3, -3, -4), glm::vec3(3, 3, -4)});
+  Mesh& mesh = scene.meshes[0];
+  mesh.positions.push_back({-3, 3, -2.5f});
+  mesh.triangles = {{{Corner{0, 0}, Corner{1, 1}, Corner{2, 2}}, 0},
+                    {{Corner{0, 0}, Corner{2, 2}, Corner{3, 3}}, 0}};
+  scene.settings.ambient = 1.0f;
+  scene.lights[0].strength = 0.0f;
+  Material material;
+  material.diffuse = glm::vec3(1.0f);
+  material.specular = glm::vec3(0.0f);
+  material.diffuse_texture = 0;
+  scene.materials.push_back(material);
+  const std::vector<std::vector<glm::vec2>> uv_sets = {
+      {{-1.3f, -0.7f}, {2.2f, -0.7f}, {2.2f, 1.9f}, {-1.3f, 1.9f}},  // spread
+      {{-1.3f, 0.0f}, {2.2f, 0.0f}, {2.2f, 0.0f}, {-1.3f, 0.0f}},    // v = 0 throughout
+      {{0.2f, 1.0f}, {0.9f, 1.0f}, {0.9f, 1.0f}, {0.2f, 1.0f}},      // v = 1
+      {{1.0f, -0.6f}, {1.0f, -0.6f}, {1.0f, 2.1f}, {1.0f, 2.1f}},    // u = 1
+      {{-1.0f, 0.0f}, {-1.0f, 0.0f}, {-1.0f, 3.0f}, {-1.0f, 3.0f}},  // u = -1, v 0 to 3
+  };
+  RenderRequest request;
+  request.width = 161;
+  request.height = 123;
+  request.rules = gl_rules();
+  for (glm::ivec2 size : {glm::ivec2(7, 5), glm::ivec2(13, 11), glm::ivec2(16, 8)}) {
+    Image texels(size.x, size.y);
+    for (int y = 0; y < size.y; ++y)  // every texel its own colour
+      for (int x = 0; x < size.x; ++x)
+        texels.at(x, y) = {std::uint8_t(x * 17), std::uint8_t(y * 19), 90, 255};
+    scene.textures = {Texture{"texels", texels}};
+    for (std::size_t set = 0; set < uv_sets.size(); ++set) {
+      mesh.uvs = uv_sets[set];
+      for (Shading shading : {Shading::flat, Shading::gouraud}) {
+        request.shading = shading;
+        const Frame cpu = render_with("cpu-raster", scene, request);
+        EXPECT_GT(covered(cpu), cpu.primitive.size() * 9 / 10);
+        for (const char* pipeline : {"gl-shader", "gl-fixed"}) {
+          EXPECT_EQ(pixels_differing(cpu, render_with(pipeline, scene, request)), 0u)
+              << pipeline << ", " << size.x << "x" << size.y << ", coordinates " << set
+              << ", shading " << int(shading);
+        }
+      }
+    }
+  }
+}
+
+TEST(GlPipelines, PointsAndLinesAloneLandOnTheSamePixelsOnEverySide) {
+  // 3000 points scattered in front of the camera, many within 1/512 pixel of a pixel's edge,
+  // where llvmpipe's 1/256 snap decides (llvmpipe/points.h), and 60 lines reaching from 3 to
+  // 14 units away: with no triangle, their own ends must set the depth range, or GL's clipper
+  // cuts the lines at a far plane cpu-raster does not have (depth_range.cpp).
+  Scene scene = one_triangle({glm::vec3(-1, -1, -3), glm::vec3(1, -1, -3), glm::vec3(0, 1, -3)});
+  Mesh& mesh = scene.meshes[0];
+  mesh.triangles.clear();
+  std::mt19937 random(12);
+  std::uniform_real_distribution<float> across(-1.0f, 1.0f), away(3.0f, 14.0f);
+  for (int i = 0; i < 3000; ++i) {
+    const float d = away(random);
+    mesh.positions.push_back({across(random) * d * 0.5f, across(random) * d * 0.5f, -d});
+    mesh.points.push_back(int(mesh.positions.size()) - 1);
+  }
+  for (int i = 0; i < 60; ++i) {
+    mesh.positions.push_back({across(random), across(random), -3.0f});
+    mesh.positions.push_back({across(random) * 7.0f, across(random) * 7.0f, -14.0f});
+    const int end = int(mesh.positions.size()) - 1;
+    mesh.lines.push_back({end - 1, end});
+  }
+  mesh.colours.assign(mesh.positions.size(), glm::vec3(1.0f));
+  RenderRequest request;
+  request.width = 203;
+  request.height = 157;
+  request.shading = Shading::gouraud;
+  request.rules = gl_rules();
+  auto same_primitives_everywhere = [&](const char* what) {
+    const Frame cpu = render_with("cpu-raster", scene, request);
+    EXPECT_GT(covered(cpu), 1000u) << what;
+    for (const char* pipeline : {"gl-shader", "gl-fixed"}) {
+      const Frame gl = render_with(pipeline, scene, request);
+      std::size_t other_primitive = 0;
+      for (std::size_t i = 0; i < cpu.primitive.size(); ++i)
+        other_primitive += cpu.primitive[i] != gl.primitive[i];
+      EXPECT_EQ(other_primitive, 0u) << what << " on " << pipeline;
+    }
+  };
+  same_primitives_everywhere("points and lines");
+  mesh.points.clear();
+  same_primitives_everywhere("lines alone");
+}
+
+TEST(GlPipelines, GlFixedSaysWhenItDrawsAShininessPastGlsLimit) {
+  // GL_SHININESS goes to 128 (GL 2.1, glMaterial); an MTL may say Ns 200 (assimp's
+  // cube_usemtl). gl-fixed says so when the scene is loaded, and draws what it says: 128.
+  // A small triangle, seen close, all within a few degrees of its highlight's peak.
+  Scene scene = one_triangle(
+      {glm::vec3(-0.1f, -0.1f, -3), glm::vec3(0.1f, -0.1f, -3), glm::vec3(0, 0.1f, -3)});
+  scene.camera.plane_height = 0.12f;
+  Material material;
+  material.name = "shiny";
+  material.specular = glm::vec3(0.6f);
+  material.shininess = 200.0f;
+  paint_first_triangle(scene, material);
+  RenderRequest request;
+  request.width = request.height = 64;
+  request.shading = Shading::gouraud;
+  request.rules = gl_rules();
+  EXPECT_FALSE(find_pipeline("gl-fixed").draws_shininess(200.0f));
+  EXPECT_TRUE(find_pipeline("gl-fixed").draws_shininess(128.0f));
+  EXPECT_TRUE(find_pipeline("gl-shader").draws_shininess(200.0f));
+  Frame fixed;
+  {
+    WarningCapture warnings;
+    fixed = render_with("gl-fixed", scene, request);
+    ASSERT_EQ(warnings.messages.size(), 1u);
+    EXPECT_NE(warnings.messages[0].find("'shiny' has Ns 200"), std::string::npos);
+    EXPECT_NE(warnings.messages[0].find("128"), std::string::npos);
+  }
+  const Frame shader_200 = render_with("gl-shader", scene, request);
+  scene.materials[0].shininess = 128.0f;
+  const Frame cpu_128 = render_with("cpu-raster", scene, request);
+  EXPECT_LE(compare(cpu_128, fixed, ComparePolicy{}).max_abs_overall, 1);
+  EXPECT_GT(pixels_differing(shader_200, fixed), 50u);  // and 200 is not 128
 }

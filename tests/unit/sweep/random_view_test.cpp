@@ -132,3 +132,22 @@ TEST(RandomCase, KeepsTheWholeFrameInThePicture) {
     }
   }
 }
+
+TEST(RandomCase, AModelGlFixedCannotDrawGoesToGlShaderInTheSameView) {
+  // A model with a specular exponent past fixed-function GL's 128: every case is gl-shader's,
+  // and the rest of each case is what it would have been (the same numbers are drawn).
+  CaseLimits both, shader_only;
+  both.frame = shader_only.frame = box({-1, -1, -1}, {1, 1, 1});
+  shader_only.gl_fixed = false;
+  int fixed = 0;
+  for (int i = 0; i < 200; ++i) {
+    const SweepCase a = random_case(5, i, both), b = random_case(5, i, shader_only);
+    fixed += a.pipeline == "gl-fixed";
+    EXPECT_EQ(b.pipeline, "gl-shader");
+    EXPECT_EQ(a.position, b.position);
+    EXPECT_EQ(a.width, b.width);
+    EXPECT_EQ(a.lights.size(), b.lights.size());
+    EXPECT_EQ(a.ambient, b.ambient);
+  }
+  EXPECT_GT(fixed, 60);  // about half, with both allowed
+}

@@ -1,5 +1,10 @@
-// Texture lookups, nearest and bilinear, worked by hand on a 2 x 2 texture.
+// Texture lookups, nearest and bilinear, worked by hand on 2 x 2 and 7 x 5 textures.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+
+#include <utility>
 
 #include "shading/texture_sampling.h"
 
@@ -42,5 +47,29 @@ TEST(TextureSampling, BilinearWeighsTheFourTexelsAroundTheCentre) {
   // At u = 0 on the top row: halfway from the last texel (green, wrapped) to the first (red).
   expect_colour(sample_bilinear(t, {0.0f, 0.75f}), {0.5f, 0.5f, 0.0f});
   expect_colour(sample_texture(t, {0.5f, 0.5f}, TextureFilter::gl_bilinear), {0.5f, 0.5f, 0.5f});
-  expect_colour(sample_texture(t, {0.5f, 0.5f}, TextureFilter::gl_nearest), {1, 1, 1});
+  // GL's nearest at (0.5, 0.5): i = floor(0.5 * 2) = 1, j = 1 counted from the bottom: the
+  // top right texel. The notes' (1 - v) H counts from the top and takes the bottom right.
+  expect_colour(sample_texture(t, {0.5f, 0.5f}, TextureFilter::gl_nearest), {0, 1, 0});
+  expect_colour(sample_texture(t, {0.5f, 0.5f}, TextureFilter::notes_nearest), {1, 1, 1});
+}
+
+TEST(TextureSampling, GlNearestTakesTheTexelGlNamesAtItsEdges) {
+  // A 7 x 5 texture whose texel (i, j) from the bottom holds red i and green j, so that a
+  // lookup names its texel. Expected: GL 4.6 section 8.14.2, i = floor(s W) mod W, worked by hand.
+  Image t(7, 5);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 7; ++x) t.at(x, 4 - y) = {std::uint8_t(x), std::uint8_t(y), 0, 255};
+  auto texel_of = [&](float s, float v) {
+    const glm::vec3 c = sample_gl_nearest(t, {s, v}) * 255.0f;
+    return std::pair(int(std::lround(c.r)), int(std::lround(c.g)));
+  };
+  EXPECT_EQ(texel_of(0.0f, 0.0f), std::pair(0, 0));      // the bottom left corner
+  EXPECT_EQ(texel_of(1.0f, 1.0f), std::pair(0, 0));      // floor(7) mod 7, floor(5) mod 5
+  EXPECT_EQ(texel_of(0.5f, 0.5f), std::pair(3, 2));      // floor(3.5), floor(2.5)
+  EXPECT_EQ(texel_of(-1e-9f, -1e-9f), std::pair(6, 4));  // floor(-7e-9) = -1: the last texel
+  EXPECT_EQ(texel_of(-0.25f, 2.3f), std::pair(5, 1));    // floor(-1.75) = -2; floor(11.5) = 11
+  // Below an integer by less than half an ulp of 1, s - floor(s) rounds to 1; GL still means
+  // floor(s W) mod W = W - 1 there, the last texel, not the first.
+  const float just_below_3 = std::nextafter(3.0f, 0.0f);
+  EXPECT_EQ(texel_of(-std::ldexp(1.0f, -30), just_below_3), std::pair(6, 4));
 }
