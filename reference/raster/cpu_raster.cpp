@@ -210,12 +210,15 @@ void fill_by_pixel_centres(const RasterContext& context, const ScreenPrimitive& 
 template <class Fragments>
 void fill_by_llvmpipe_planes(const RasterContext& context, const ScreenPrimitive& p, Rows rows) {
   const auto& c = p.corners;
-  const LlvmpipeVaryings varyings(c, context.frame.height);
+  const int height = context.frame.height;
+  const LlvmpipeVaryings varyings(c, height);
   auto covered = [&](int x, int y) {
     if (rows.contain(y)) Fragments::write(context, x, y, p, varyings.at(x, y));
   };
-  for_each_covered_pixel_centre(c[0].pixel, c[1].pixel, c[2].pixel, context.frame.width,
-                                context.frame.height, covered, rows.begin, rows.end);
+  for_each_covered_pixel_centre(snapped_pixel_of_window(c[0].window, height),
+                                snapped_pixel_of_window(c[1].window, height),
+                                snapped_pixel_of_window(c[2].window, height), context.frame.width,
+                                height, covered, rows.begin, rows.end);
 }
 
 // ---- The fragment stage: the depth test and write, then the colour.

@@ -43,6 +43,15 @@ inline bool owns_ties(glm::vec2 a, glm::vec2 b) {
 // rule decides exactly the centres that lie on an edge.
 inline float snap_to_subpixel(float v) { return float(std::nearbyint(double(v) * 256.0) / 256.0); }
 
+// A position in GL's window coordinates (y up, centres at halves) snapped as llvmpipe snaps it,
+// (p - 1/2) 256 rounded in GL's frame, then turned into pixel space (y down) exactly. Flipping
+// first, H - y in float, can round away the last bits of y that decide a half.
+inline glm::vec2 snapped_pixel_of_window(glm::vec2 window, int height) {
+  const double x = std::nearbyint(double(window.x - 0.5f) * 256.0);
+  const double y = std::nearbyint(double(window.y - 0.5f) * 256.0);
+  return {float(x / 256.0), float((double(height - 1) * 256.0 - y) / 256.0)};
+}
+
 // visit(x, y) for every pixel centre the triangle (p0, p1, p2), in pixel space, covers inside a
 // width x height image, in rows [row_begin, row_end) only (the default: all). Either winding.
 template <class Visit>

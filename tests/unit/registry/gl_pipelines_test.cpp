@@ -18,6 +18,7 @@
 #include "platform/gl_context.h"
 #include "registry/registry.h"
 #include "render_once.h"
+#include "scene/camera.h"
 #include "scene/scene_file.h"
 
 using namespace pipediff;
@@ -579,4 +580,41 @@ TEST(GlPipelines, GlFixedSaysWhenItDrawsAShininessPastGlsLimit) {
   const Frame cpu_128 = render_with("cpu-raster", scene, request);
   EXPECT_LE(compare(cpu_128, fixed, ComparePolicy{}).max_abs_overall, 1);
   EXPECT_GT(pixels_differing(shader_200, fixed), 50u);  // and 200 is not 128
+}
+
+TEST(GlPipelines, ThousandsOfSmallTrianglesCoverTheSamePixelsAtAnOddSize) {
+  // 20,000 triangles a few pixels across at 509x431, where W/2 and H/2 are not powers of two:
+  // many corners land within an ulp of half a 1/256 step, where the snap decides a pixel on
+  // an edge. Every pixel is the same triangle's on every side.
+  Scene scene = one_triangle({glm::vec3(-1, -1, -3), glm::vec3(1, -1, -3), glm::vec3(0, 1, -3)});
+  scene.camera.position = {0.3f, 0.2f, 0.1f};
+  look_at(scene.camera, {0.05f, -0.02f, -5.0f});
+  scene.camera.focal_length = 0.7f;
+  scene.camera.plane_height = 0.9f;
+  Mesh& mesh = scene.meshes[0];
+  mesh.positions.clear();
+  mesh.triangles.clear();
+  std::mt19937 random(2);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  for (int i = 0; i < 20000; ++i) {
+    const glm::vec3 centre{u(random) * 2.0f, u(random) * 2.0f, -5.0f + u(random) * 2.0f};
+    const int first = int(mesh.positions.size());
+    for (int k = 0; k < 3; ++k)
+      mesh.positions.push_back(centre + glm::vec3(u(random), u(random), u(random)) * 0.04f);
+    mesh.triangles.push_back({{Corner{first}, Corner{first + 1}, Corner{first + 2}}, -1});
+  }
+  RenderRequest request;
+  request.width = 509;
+  request.height = 431;
+  request.shading = Shading::gouraud;
+  request.rules = gl_rules();
+  const Frame cpu = render_with("cpu-raster", scene, request);
+  EXPECT_GT(covered(cpu), 20000u);
+  for (const char* pipeline : {"gl-shader", "gl-fixed"}) {
+    const Frame gl = render_with(pipeline, scene, request);
+    std::size_t other_primitive = 0;
+    for (std::size_t i = 0; i < cpu.primitive.size(); ++i)
+      other_primitive += cpu.primitive[i] != gl.primitive[i];
+    EXPECT_EQ(other_primitive, 0u) << pipeline;
+  }
 }

@@ -73,3 +73,15 @@ TEST(PixelCentres, ZeroAreaTrianglesCoverNothing) {
   fill(coverage, {1, 1}, {5, 5}, {9, 9});
   EXPECT_TRUE(coverage.empty());
 }
+
+TEST(PixelCentres, AWindowPositionSnapsInGlsFrameBeforeItIsFlipped) {
+  // y - 1/2 = 20097.498 / 256 in GL's window frame: 20097 steps of 1/256, by hand. Flipped
+  // first, 431 - y rounds to a multiple of 2^-15 (it lies in [256, 512)), which moves the
+  // position onto 20097.5 steps, and half-even snapping then takes 20098: a pixel llvmpipe
+  // covers on an edge through it (the sweep's cube_mtllib_after_g and sphere) was lost.
+  const float y = 0.5f + 20097.498f / 256.0f;
+  const glm::vec2 snapped = snapped_pixel_of_window({326.2f, y}, 431);
+  EXPECT_EQ(double(snapped.y), (430.0 * 256.0 - 20097.0) / 256.0);
+  EXPECT_EQ(double(snap_to_subpixel(431.0f - y - 0.5f)), (430.0 * 256.0 - 20098.0) / 256.0);
+  EXPECT_EQ(double(snapped.x), std::nearbyint((326.2 - 0.5) * 256.0) / 256.0);  // 83379 steps
+}
