@@ -5,11 +5,9 @@
 
 namespace pipediff {
 
-GlScene::GlScene(std::string_view platform, GlProfile profile, GLenum colour_format, bool with_ids,
-                 SetupCounts& counts)
+GlScene::GlScene(std::string_view platform, GlProfile profile, bool with_ids, SetupCounts& counts)
     : context_(shared_gl_context(platform, profile)),
       counts_(counts),
-      colour_format_(colour_format),
       with_ids_(with_ids),
       textures_(context_->gl(), counts.texture_uploads) {
   ++counts_.contexts;
@@ -31,11 +29,12 @@ void GlScene::load() {
   geometry_ = {};
 }
 
-bool GlScene::prepare(const Scene& scene, const RenderRequest& request) {
+bool GlScene::prepare(const Scene& scene, const RenderRequest& request, GLenum colour_format) {
   make_current();
-  if (!target_ || target_->width() != request.width || target_->height() != request.height) {
+  if (!target_ || target_->width() != request.width || target_->height() != request.height ||
+      target_->colour_format() != colour_format) {
     target_.reset();  // release the old one's memory first
-    target_.emplace(gl(), request.width, request.height, colour_format_, with_ids_);
+    target_.emplace(gl(), request.width, request.height, colour_format, with_ids_);
     ++counts_.framebuffers;
   }
   target_->bind();

@@ -21,10 +21,9 @@ namespace pipediff {
 class GlScene {
  public:
   // Takes the shared context of `platform` and `profile` (InputError when there is none).
-  // The framebuffer: `colour_format` (GL_RGBA8 or GL_RGBA8UI), with a primitive-id attachment
-  // or not. `counts` is the renderer's, to count what is set up.
-  GlScene(std::string_view platform, GlProfile profile, GLenum colour_format, bool with_ids,
-          SetupCounts& counts);
+  // The framebuffer has a primitive-id attachment or not. `counts` is the renderer's, to count
+  // what is set up.
+  GlScene(std::string_view platform, GlProfile profile, bool with_ids, SetupCounts& counts);
   ~GlScene();
   GlScene(const GlScene&) = delete;
   GlScene& operator=(const GlScene&) = delete;
@@ -36,9 +35,10 @@ class GlScene {
   // A new scene: its triangles and textures are built on the next prepare.
   void load();
 
-  // Before a frame: the context current, the framebuffer of the request's size bound, and the
-  // triangles the near rule keeps in vertex_buffer(). True when the buffer was refilled.
-  bool prepare(const Scene& scene, const RenderRequest& request);
+  // Before a frame: the context current, a framebuffer of the request's size and of
+  // `colour_format` (GL_RGBA8 or GL_RGBA8UI) bound, and the triangles the near rule keeps in
+  // vertex_buffer(). True when the buffer was refilled.
+  bool prepare(const Scene& scene, const RenderRequest& request, GLenum colour_format);
 
   const Framebuffer& target() const { return *target_; }
   const SceneGeometry& geometry() const { return geometry_; }
@@ -48,7 +48,6 @@ class GlScene {
  private:
   std::shared_ptr<GlContext> context_;  // first: destroyed last, after every object in it
   SetupCounts& counts_;
-  GLenum colour_format_;
   bool with_ids_;
   std::optional<Framebuffer> target_;
   SceneGeometry geometry_;

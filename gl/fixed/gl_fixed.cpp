@@ -111,7 +111,7 @@ class GlFixedRenderer final : public Renderer {
  public:
   explicit GlFixedRenderer(std::string_view context)
       : Renderer(gl_fixed_capabilities()),
-        scene_(context, GlProfile::compatibility_21, GL_RGBA8, false, counts_) {
+        scene_(context, GlProfile::compatibility_21, false, counts_) {
     scene_.gl().GenBuffers(1, &id_buffer_);
   }
 
@@ -135,7 +135,7 @@ class GlFixedRenderer final : public Renderer {
 
   Frame draw(const Scene& scene, const RenderRequest& request) override {
     const GlFunctions& gl = scene_.gl();
-    if (scene_.prepare(scene, request)) {
+    if (scene_.prepare(scene, request, GL_RGBA8)) {
       const std::vector<Rgba8> colours = id_colours(scene_.geometry());
       gl.BindBuffer(GL_ARRAY_BUFFER, id_buffer_);
       gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(colours.size() * sizeof(Rgba8)), colours.data(),
@@ -170,7 +170,7 @@ class GlFixedRenderer final : public Renderer {
     gl.ShadeModel(flat ? GL_FLAT : GL_SMOOTH);
 
     // Pass 1: the picture.
-    clear(gl, scene.settings.background);
+    clear(gl, to_float(to_rgba8_truncate(scene.settings.background)));  // as cpu-raster fills it
     gl.Enable(GL_LIGHTING);
     gl.Enable(GL_NORMALIZE);
     set_lights(gl, scene, rules);

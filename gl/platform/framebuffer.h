@@ -1,6 +1,7 @@
 // Framebuffer: the offscreen target every GL renderer draws into, read back with pipediff's
-// top-left origin. Colour RGBA8 (normalised, for fixed function) or RGBA8UI (the shader
-// writes exact bytes), an optional R32UI primitive-id attachment, and a 24-bit depth buffer.
+// top-left origin. Colour RGBA8 (normalised: GL converts the fragment's colour to bytes) or
+// RGBA8UI (the shader writes the bytes itself), an optional R32UI primitive-id attachment, and a
+// 24-bit depth buffer.
 #pragma once
 
 #include <cstdint>
@@ -22,6 +23,7 @@ class Framebuffer {
   int width() const { return width_; }
   int height() const { return height_; }
   int depth_bits() const { return depth_bits_; }
+  GLenum colour_format() const { return colour_format_; }
   // Binds it for drawing, with a viewport of its size (both are context state, which other
   // renderers sharing the context change).
   void bind() const;

@@ -17,7 +17,7 @@ namespace pipediff {
 #define PIPEDIFF_GL_FUNCTIONS(X)                                                                \
   /* state, clearing, reading */                                                              \
   X(GetError) X(GetString) X(GetIntegerv) X(Viewport) X(Enable) X(Disable) X(Clear)           \
-  X(ClearColor) X(ClearDepth) X(ClearBufferuiv) X(DepthFunc) X(DepthMask) X(CullFace)         \
+  X(ClearColor) X(ClearDepth) X(ClearBufferuiv) X(ClearBufferfv) X(DepthFunc) X(DepthMask) X(CullFace)         \
   X(FrontFace) X(PolygonMode) X(PixelStorei) X(ReadPixels) X(ReadBuffer) X(DrawBuffers)       \
   X(Finish) X(Hint)                                                                           \
   /* framebuffer objects */                                                                   \

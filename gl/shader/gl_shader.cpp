@@ -55,8 +55,7 @@ void describe_vertices(const GlFunctions& gl) {
 class GlShaderRenderer final : public Renderer {
  public:
   explicit GlShaderRenderer(std::string_view context)
-      : Renderer(gl_shader_capabilities()),
-        scene_(context, GlProfile::core_33, GL_RGBA8UI, true, counts_) {
+      : Renderer(gl_shader_capabilities()), scene_(context, GlProfile::core_33, true, counts_) {
     const GlFunctions& gl = scene_.gl();
     gl.GenVertexArrays(1, &vertex_array_);
     gl.BindVertexArray(vertex_array_);
@@ -114,14 +113,23 @@ class GlShaderRenderer final : public Renderer {
   }
 
   Frame draw(const Scene& scene, const RenderRequest& request) override {
-    scene_.prepare(scene, request);
-    const GlFunctions& gl = scene_.gl();
     const PipelineRules& rules = request.rules;
+    // GL's own conversion to bytes where the colour rule is GL's (round to nearest, on a
+    // normalised attachment); the notes' truncation only the shader can do, into integers.
+    const bool gl_converts = rules.colour_out == ColourOut::clamp_round_even;
+    scene_.prepare(scene, request, gl_converts ? GL_RGBA8 : GL_RGBA8UI);
+    const GlFunctions& gl = scene_.gl();
 
-    const Rgba8 bg = to_rgba8_truncate(scene.settings.background);
-    const GLuint clear_colour[4] = {bg.r, bg.g, bg.b, 255};
+    const Rgba8 bg = to_rgba8_truncate(scene.settings.background);  // as cpu-raster fills it
+    if (gl_converts) {
+      const glm::vec3 c = to_float(bg);  // converts back to the same bytes
+      const GLfloat clear_colour[4] = {c.r, c.g, c.b, 1.0f};
+      gl.ClearBufferfv(GL_COLOR, 0, clear_colour);
+    } else {
+      const GLuint clear_colour[4] = {bg.r, bg.g, bg.b, 255};
+      gl.ClearBufferuiv(GL_COLOR, 0, clear_colour);
+    }
     const GLuint clear_id[4] = {Frame::no_primitive, 0, 0, 0};
-    gl.ClearBufferuiv(GL_COLOR, 0, clear_colour);
     gl.ClearBufferuiv(GL_COLOR, 1, clear_id);
     gl.ClearDepth(0.0);  // greater is nearer: start infinitely far
     gl.Clear(GL_DEPTH_BUFFER_BIT);

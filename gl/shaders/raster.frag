@@ -3,8 +3,8 @@
 // gl_PrimitiveID: Mesa 22.3's softpipe draws nothing when a fragment shader reads that.
 // Each varying arrives times v_weight (see raster.vert); divide it out first. Defines as in
 // raster.vert, and TEXTURE_RULE 0 the notes' floor(uv * size), 1 GL nearest, 2 GL bilinear;
-// COLOUR_RULE 0 clamp and truncate, 1 clamp and round to nearest even; UNLIT 1 for OBJ lines and
-// points, drawn in their base colour.
+// COLOUR_RULE 0 clamp and truncate (here, into integers), 1 GL's own conversion (a normalised
+// attachment); UNLIT 1 for OBJ lines and points, drawn in their base colour.
 in vec3 v_world;
 in vec3 v_normal;
 in vec2 v_uv;
@@ -22,7 +22,11 @@ flat in vec3 v_flat_primary;
 flat in vec3 v_flat_secondary;
 flat in vec3 v_flat_base;
 
-layout(location = 0) out uvec4 colour;
+#if COLOUR_RULE == 1
+layout(location = 0) out vec4 colour;  // GL converts it to bytes: the attachment is normalised
+#else
+layout(location = 0) out uvec4 colour;  // the notes' truncation, into an integer attachment
+#endif
 layout(location = 1) out uint primitive;
 
 vec2 uv;
@@ -61,11 +65,10 @@ void main() {
 #else
   lit = base * primary + material_specular * secondary;
 #endif
-  vec3 scaled = clamp(lit, 0.0, 1.0) * 255.0;
-#if COLOUR_RULE == 0
-  colour = uvec4(uvec3(scaled), 255u);
+#if COLOUR_RULE == 1
+  colour = vec4(lit, 1.0);  // clamped to [0, 1] and rounded to bytes by GL (GL 4.6, 2.3.5.2)
 #else
-  colour = uvec4(uvec3(roundEven(scaled)), 255u);
+  colour = uvec4(uvec3(clamp(lit, 0.0, 1.0) * 255.0), 255u);
 #endif
   primitive = v_primitive;
 }
