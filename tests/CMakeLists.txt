@@ -73,6 +73,7 @@ pipediff_test_binary(pipediff_pipeline_tests
     unit/sweep/random_view_test.cpp
     unit/sweep/sweep_test.cpp
     conformance/conformance_test.cpp
+    conformance/sweep_conformance_test.cpp
   LIBRARIES pipediff_registry pipediff_reference pipediff_gl pipediff_compare pipediff_sweep)
 
 # Command-line tests: real models from Debian's assimp-testmodels and our own hostile inputs.

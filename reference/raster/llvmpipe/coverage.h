@@ -52,6 +52,21 @@ inline glm::vec2 snapped_pixel_of_window(glm::vec2 window, int height) {
   return {float(x / 256.0), float((double(height - 1) * 256.0 - y) / 256.0)};
 }
 
+// Whether llvmpipe's setup takes the triangle with these GL window corners as a front face
+// (counter-clockwise, y up): by the sign of its area in snapped fixed point (lp_setup_tri.c,
+// triangle_ccw and triangle_cw), not in float. A sliver can turn over in the snap; one of area 0
+// is drawn as neither.
+inline bool llvmpipe_front_facing(glm::vec2 w0, glm::vec2 w1, glm::vec2 w2, int height) {
+  const glm::vec2 p0 = snapped_pixel_of_window(w0, height),
+                  p1 = snapped_pixel_of_window(w1, height),
+                  p2 = snapped_pixel_of_window(w2, height);
+  // Pixel space has y down: counter-clockwise in GL's window is a negative area here. Exact in
+  // double: the corners are multiples of 1/256.
+  const double area =
+      (double(p1.x) - p0.x) * (double(p2.y) - p0.y) - (double(p1.y) - p0.y) * (double(p2.x) - p0.x);
+  return area < 0.0;
+}
+
 // visit(x, y) for every pixel centre the triangle (p0, p1, p2), in pixel space, covers inside a
 // width x height image, in rows [row_begin, row_end) only (the default: all). Either winding.
 template <class Visit>

@@ -7,6 +7,7 @@
 
 #include "pipeline/clip_space.h"
 #include "raster/llvmpipe/clipper.h"
+#include "raster/llvmpipe/coverage.h"
 #include "raster/projection.h"
 #include "raster/vertex_stage.h"
 
@@ -15,6 +16,17 @@ namespace {
 
 ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t) {
   return {pipediff::lerp(a.camera, b.camera, t), a.clip + t * (b.clip - a.clip), lerp(a.v, b.v, t)};
+}
+
+// A triangle on to llvmpipe's setup, which culls back faces by the snapped area's sign, not the
+// float one: a sliver the float area calls a back face can be drawn as a front face.
+void emit_to_setup(Faces faces, const std::array<RasterVertex, 3>& corners, int height,
+                   const Surface& surface, std::uint32_t primitive, ScreenPrimitives& out) {
+  if (faces == Faces::cull_back &&
+      !llvmpipe_front_facing(corners[0].window, corners[1].window, corners[2].window, height)) {
+    return;
+  }
+  emit_triangle(Faces::all, corners, surface, primitive, out);
 }
 
 }  // namespace
@@ -79,9 +91,9 @@ void MatrixVertexStage::triangle(const ShadedTriangle& shaded, std::uint32_t pri
   for (const ClipVertex& c : corners) clipmask |= llvmpipe_clipmask(c.clip);
   if (rules_.near_plane != NearPlane::clip) clipmask &= ~llvmpipe_near_plane_bit;
   if (clipmask == 0) {
-    emit_triangle(rules_.faces,
-                  {to_raster(corners[0]), to_raster(corners[1]), to_raster(corners[2])}, surface,
-                  primitive, out);
+    emit_to_setup(rules_.faces,
+                  {to_raster(corners[0]), to_raster(corners[1]), to_raster(corners[2])}, height_,
+                  surface, primitive, out);
     return;
   }
   auto interp = [](const ClipVertex& from, const ClipVertex& to, float t) {
@@ -111,8 +123,12 @@ void MatrixVertexStage::triangle(const ShadedTriangle& shaded, std::uint32_t pri
   const std::vector<ClipVertex> polygon = llvmpipe_clip_triangle(corners, clipmask, interp);
   std::vector<RasterVertex> raster;
   for (const ClipVertex& c : polygon) raster.push_back(to_raster(c));
+  // The draw module's cull stage takes each triangle of the fan by its float area, then
+  // llvmpipe's setup by its snapped one.
   for (std::size_t k = 0; k + 2 < raster.size(); ++k) {
-    emit_triangle(rules_.faces, llvmpipe_fan_triangle(raster, k), surface, primitive, out);
+    const std::array<RasterVertex, 3> fan = llvmpipe_fan_triangle(raster, k);
+    if (!culled(rules_.faces, fan))
+      emit_to_setup(rules_.faces, fan, height_, surface, primitive, out);
   }
 }
 

@@ -3,9 +3,11 @@
 // the effect the CPU side's choice has, and gl-fixed refuses what it cannot express.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <random>
 #include <set>
@@ -265,6 +267,33 @@ Scene one_triangle(std::array<glm::vec3, 3> corners) {
   scene.meshes.push_back(mesh);
   scene.instances.push_back({0, glm::mat4(1.0f)});
   return scene;
+}
+
+// one_triangle's camera and light with `count` triangles from `next` instead of its own.
+Scene scene_of_triangles(int count, const std::function<std::array<glm::vec3, 3>()>& next) {
+  Scene scene = one_triangle({glm::vec3(-1, -1, -3), glm::vec3(1, -1, -3), glm::vec3(0, 1, -3)});
+  Mesh& mesh = scene.meshes[0];
+  mesh.positions.clear();
+  mesh.triangles.clear();
+  for (int i = 0; i < count; ++i) {
+    const int first = int(mesh.positions.size());
+    for (const glm::vec3& corner : next()) mesh.positions.push_back(corner);
+    mesh.triangles.push_back({{Corner{first}, Corner{first + 1}, Corner{first + 2}}, -1});
+  }
+  return scene;
+}
+
+// Every pixel of cpu-raster's frame `cpu` is the same primitive's (or the background) on both GL
+// pipelines.
+void expect_the_same_primitives(const Frame& cpu, const Scene& scene,
+                                const RenderRequest& request) {
+  for (const char* pipeline : {"gl-shader", "gl-fixed"}) {
+    const Frame gl = render_with(pipeline, scene, request);
+    std::size_t other_primitive = 0;
+    for (std::size_t i = 0; i < cpu.primitive.size(); ++i)
+      other_primitive += cpu.primitive[i] != gl.primitive[i];
+    EXPECT_EQ(other_primitive, 0u) << pipeline;
+  }
 }
 
 // The scene's first triangle in `material`, a new one.
@@ -533,15 +562,10 @@ TEST(GlPipelines, PointsAndLinesAloneLandOnTheSamePixelsOnEverySide) {
   request.shading = Shading::gouraud;
   request.rules = gl_rules();
   auto same_primitives_everywhere = [&](const char* what) {
+    SCOPED_TRACE(what);
     const Frame cpu = render_with("cpu-raster", scene, request);
-    EXPECT_GT(covered(cpu), 1000u) << what;
-    for (const char* pipeline : {"gl-shader", "gl-fixed"}) {
-      const Frame gl = render_with(pipeline, scene, request);
-      std::size_t other_primitive = 0;
-      for (std::size_t i = 0; i < cpu.primitive.size(); ++i)
-        other_primitive += cpu.primitive[i] != gl.primitive[i];
-      EXPECT_EQ(other_primitive, 0u) << what << " on " << pipeline;
-    }
+    EXPECT_GT(covered(cpu), 1000u);
+    expect_the_same_primitives(cpu, scene, request);
   };
   same_primitives_everywhere("points and lines");
   mesh.points.clear();
@@ -586,23 +610,19 @@ TEST(GlPipelines, ThousandsOfSmallTrianglesCoverTheSamePixelsAtAnOddSize) {
   // 20,000 triangles a few pixels across at 509x431, where W/2 and H/2 are not powers of two:
   // many corners land within an ulp of half a 1/256 step, where the snap decides a pixel on
   // an edge. Every pixel is the same triangle's on every side.
-  Scene scene = one_triangle({glm::vec3(-1, -1, -3), glm::vec3(1, -1, -3), glm::vec3(0, 1, -3)});
+  std::mt19937 random(2);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  Scene scene = scene_of_triangles(20000, [&] {
+    const glm::vec3 centre{u(random) * 2.0f, u(random) * 2.0f, -5.0f + u(random) * 2.0f};
+    std::array<glm::vec3, 3> corners;
+    for (glm::vec3& corner : corners)
+      corner = centre + glm::vec3(u(random), u(random), u(random)) * 0.04f;
+    return corners;
+  });
   scene.camera.position = {0.3f, 0.2f, 0.1f};
   look_at(scene.camera, {0.05f, -0.02f, -5.0f});
   scene.camera.focal_length = 0.7f;
   scene.camera.plane_height = 0.9f;
-  Mesh& mesh = scene.meshes[0];
-  mesh.positions.clear();
-  mesh.triangles.clear();
-  std::mt19937 random(2);
-  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-  for (int i = 0; i < 20000; ++i) {
-    const glm::vec3 centre{u(random) * 2.0f, u(random) * 2.0f, -5.0f + u(random) * 2.0f};
-    const int first = int(mesh.positions.size());
-    for (int k = 0; k < 3; ++k)
-      mesh.positions.push_back(centre + glm::vec3(u(random), u(random), u(random)) * 0.04f);
-    mesh.triangles.push_back({{Corner{first}, Corner{first + 1}, Corner{first + 2}}, -1});
-  }
   RenderRequest request;
   request.width = 509;
   request.height = 431;
@@ -610,11 +630,30 @@ TEST(GlPipelines, ThousandsOfSmallTrianglesCoverTheSamePixelsAtAnOddSize) {
   request.rules = gl_rules();
   const Frame cpu = render_with("cpu-raster", scene, request);
   EXPECT_GT(covered(cpu), 20000u);
-  for (const char* pipeline : {"gl-shader", "gl-fixed"}) {
-    const Frame gl = render_with(pipeline, scene, request);
-    std::size_t other_primitive = 0;
-    for (std::size_t i = 0; i < cpu.primitive.size(); ++i)
-      other_primitive += cpu.primitive[i] != gl.primitive[i];
-    EXPECT_EQ(other_primitive, 0u) << pipeline;
-  }
+  expect_the_same_primitives(cpu, scene, request);
+}
+
+TEST(GlPipelines, SliversAreCulledByTheirSnappedAreaOnEverySide) {
+  // 20,000 slivers, each a long triangle whose middle corner lies a ten-thousandth to a tenth of
+  // a pixel off the line through the other two, with back faces culled: llvmpipe decides a face by
+  // the sign of its area after the corners snap to 1/256 pixel, where a sliver can turn over, not
+  // by its area in float (coverage.h, llvmpipe_front_facing).
+  std::mt19937 random(4);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  const Scene scene = scene_of_triangles(20000, [&] {
+    const glm::vec3 a{u(random) * 1.2f, u(random) * 1.2f, -3.0f + u(random) * 0.5f};
+    const glm::vec3 b = a + glm::vec3(u(random), u(random), u(random)) * 0.1f;
+    const glm::vec3 off =
+        glm::vec3(u(random), u(random), 0.0f) * 2e-5f * std::pow(10.0f, 2.0f * u(random));
+    return std::array<glm::vec3, 3>{a, 0.5f * (a + b) + off, b};
+  });
+  RenderRequest request;
+  request.width = 509;
+  request.height = 431;
+  request.shading = Shading::flat;
+  request.rules = gl_rules();
+  request.rules.faces = Faces::cull_back;
+  const Frame cpu = render_with("cpu-raster", scene, request);
+  EXPECT_GT(covered(cpu), 300u);  // about half the slivers are front faces; few cover a centre
+  expect_the_same_primitives(cpu, scene, request);
 }
