@@ -10,7 +10,7 @@ void SceneTextures::clear() {
   textures_.clear();
 }
 
-void SceneTextures::bind(const Scene& scene, int index, TextureFilter filter) {
+void SceneTextures::bind(const Scene& scene, int index, TextureFilter filter, bool clamp_to_edge) {
   auto [it, added] = textures_.try_emplace(index, 0);
   if (added) {
     gl_.GenTextures(1, &it->second);
@@ -25,12 +25,14 @@ void SceneTextures::bind(const Scene& scene, int index, TextureFilter filter) {
     gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA,
                    GL_UNSIGNED_BYTE, bottom_first.data());
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     ++uploads_;
   } else {
     gl_.BindTexture(GL_TEXTURE_2D, it->second);
   }
+  // Wrapping is the material's (an MTL's -clamp), filtering the rule's: set at every bind.
+  const GLint wrap = clamp_to_edge ? GL_CLAMP_TO_EDGE : GL_REPEAT;
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
   const GLint mode = filter == TextureFilter::gl_bilinear ? GL_LINEAR : GL_NEAREST;
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mode);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mode);

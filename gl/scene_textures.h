@@ -20,7 +20,7 @@ class SceneTextures {
   SceneTextures& operator=(const SceneTextures&) = delete;
 
   // Binds scene texture `index` to GL_TEXTURE_2D of the active unit, filtered as `filter` says.
-  void bind(const Scene& scene, int index, TextureFilter filter);
+  void bind(const Scene& scene, int index, TextureFilter filter, bool clamp_to_edge);
   // Releases every texture (the context must be current).
   void clear();
 

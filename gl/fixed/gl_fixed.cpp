@@ -185,7 +185,7 @@ class GlFixedRenderer final : public Renderer {
       gl.Materialf(GL_FRONT_AND_BACK, GL_SHININESS, gl_shininess(m.shininess));
       if (m.diffuse_texture >= 0) {
         gl.Enable(GL_TEXTURE_2D);
-        scene_.textures().bind(scene, m.diffuse_texture, rules.texture);
+        scene_.textures().bind(scene, m.diffuse_texture, rules.texture, m.clamp_texture);
       } else {
         gl.Disable(GL_TEXTURE_2D);
       }

@@ -153,7 +153,11 @@ class GlShaderRenderer final : public Renderer {
       program.set("material_specular", material.specular);
       const bool textured = material.diffuse_texture >= 0;
       program.set("has_texture", textured ? 1 : 0);
-      if (textured) scene_.textures().bind(scene, material.diffuse_texture, rules.texture);
+      program.set("clamp_texture", material.clamp_texture ? 1 : 0);
+      if (textured) {
+        scene_.textures().bind(scene, material.diffuse_texture, rules.texture,
+                               material.clamp_texture);
+      }
       gl.DrawArrays(GL_TRIANGLES, run.first_triangle * 3, run.triangle_count * 3);
     }
     check_gl(gl, "glDrawArrays");

@@ -16,6 +16,7 @@ in float v_weight;
 uniform float shininess;
 uniform vec3 material_specular;
 uniform int has_texture;            // per material
+uniform int clamp_texture;          // per material: coordinates held to [0, 1] (MTL -clamp on)
 uniform sampler2D diffuse_texture;  // uploaded bottom row first: t = v
 flat in uint v_primitive;
 flat in vec3 v_flat_primary;
@@ -35,7 +36,7 @@ vec3 texel() {
   if (has_texture == 0) return vec3(1.0);
 #if TEXTURE_RULE == 0
   ivec2 size = textureSize(diffuse_texture, 0);
-  vec2 wrapped = fract(uv);
+  vec2 wrapped = clamp_texture == 1 ? clamp(uv, 0.0, 1.0) : fract(uv);
   ivec2 from_top = min(ivec2(vec2(wrapped.x, 1.0 - wrapped.y) * vec2(size)), size - 1);
   return texelFetch(diffuse_texture, ivec2(from_top.x, size.y - 1 - from_top.y), 0).rgb;
 #else

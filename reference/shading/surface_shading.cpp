@@ -115,7 +115,9 @@ glm::vec3 shade_point(const Scene& scene, const LightingModel& lighting, const P
     // GL looks a texture up projectively, at (s, t) / q with q = 1 interpolated as every varying
     // is: after the perspective divide, q is 1 or an ulp from it (one_over_w times w).
     const glm::vec2 st = rules.texture == TextureFilter::notes_nearest ? v.uv : v.uv / v.one_over_w;
-    texel = sample_texture(scene.textures[material.diffuse_texture].image, st, rules.texture);
+    texel =
+        sample_texture(scene.textures[material.diffuse_texture].image, st, rules.texture,
+                       material.clamp_texture ? TextureWrap::clamp_to_edge : TextureWrap::repeat);
   }
   if (surface.lit_per_pixel) {
     // notes 5.6: light each pixel with the interpolated normal.

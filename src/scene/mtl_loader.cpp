@@ -203,13 +203,20 @@ bool is_number(std::string_view token) {
 
 // map_* options come before the file name: `-o u [v [w]]`, `-s ...`, `-t ...` take one to
 // three numbers, `-mm base gain` two, every other option (-bm, -blendu, -clamp, ...) one value.
-std::string_view skip_texture_options(std::string_view rest) {
+// The options of a texture statement that pipediff follows; the others are skipped.
+struct TextureOptions {
+  bool clamp = false;  // -clamp on
+};
+
+// Reads the options before a map statement's file name off `rest`, leaving the name.
+TextureOptions read_texture_options(std::string_view& rest) {
+  TextureOptions options;
   for (;;) {
     rest = trim(rest);
     std::string_view after = rest;
     const std::string_view option = next_token(after);
     // A file name rarely starts with '-'; a negative number is a stray value, not an option.
-    if (option.size() < 2 || option[0] != '-' || is_number(option)) return rest;
+    if (option.size() < 2 || option[0] != '-' || is_number(option)) return options;
     int required = 1, allowed = 1;
     if (option == "-o" || option == "-s" || option == "-t") allowed = 3;
     if (option == "-mm") required = allowed = 2;
@@ -217,6 +224,7 @@ std::string_view skip_texture_options(std::string_view rest) {
       std::string_view lookahead = after;
       const std::string_view value = next_token(lookahead);
       if (value.empty() || (i >= required && !is_number(value))) break;
+      if (option == "-clamp") options.clamp = value == "on";
       after = lookahead;
     }
     rest = after;
@@ -323,7 +331,8 @@ class MtlParser {
 
   void read_diffuse_texture(std::string_view rest) {
     Material& material = scene_.materials[current_];
-    const std::string_view file_name = trim(skip_texture_options(rest));
+    material.clamp_texture = read_texture_options(rest).clamp;
+    const std::string_view file_name = trim(rest);
     if (file_name.empty()) {
       warn(where() + ": map_Kd of material '" + material.name +
            "' names no file; the material renders without a texture");

@@ -42,10 +42,11 @@ struct Mesh {
 // The subset of an MTL material that the notes' lighting uses (notes 5).
 struct Material {
   std::string name;
-  glm::vec3 diffuse{0.8f};   // Kd
-  glm::vec3 specular{0.0f};  // Ks
-  float shininess = 32.0f;   // Ns: the specular exponent of notes 5.3
-  int diffuse_texture = -1;  // map_Kd: index into Scene::textures
+  glm::vec3 diffuse{0.8f};     // Kd
+  glm::vec3 specular{0.0f};    // Ks
+  float shininess = 32.0f;     // Ns: the specular exponent of notes 5.3
+  int diffuse_texture = -1;    // map_Kd: index into Scene::textures
+  bool clamp_texture = false;  // map_Kd -clamp on: coordinates held to [0, 1], not repeated
 };
 
 struct Texture {

@@ -124,17 +124,18 @@ std::string texel_ppm(int width, int height) {
   return ppm;
 }
 
-std::string material(const std::string& name, const std::string& texture) {
-  return "newmtl " + name + "\nKd 1 1 1\nKs 0.3 0.3 0.3\nNs 24\nmap_Kd " + texture + "\n";
+// `map` is the map_Kd statement's options and file: "texels.ppm", "-clamp on texels.ppm".
+std::string material(const std::string& name, const std::string& map) {
+  return "newmtl " + name + "\nKd 1 1 1\nKs 0.3 0.3 0.3\nNs 24\nmap_Kd " + map + "\n";
 }
 
-// A square grid in the plane y = 0 from (-half, -half) to (half, half), n x n cells, facing up,
-// with texture coordinates running from uv0 to uv1 across it.
-void textured_grid(ObjText& obj, double half, int n, double uv0, double uv1) {
+// A square grid in the plane y = 0 from (x - half, -half) to (x + half, half), n x n cells,
+// facing up, with texture coordinates running from uv0 to uv1 across it.
+void textured_grid(ObjText& obj, double half, int n, double uv0, double uv1, double x = 0.0) {
   const int first = obj.positions + 1, first_uv = obj.uvs + 1;
   for (int j = 0; j <= n; ++j) {
     for (int i = 0; i <= n; ++i) {
-      obj.position(-half + 2.0 * half * i / n, 0.0, half - 2.0 * half * j / n);
+      obj.position(x - half + 2.0 * half * i / n, 0.0, half - 2.0 * half * j / n);
       obj.uv(uv0 + (uv1 - uv0) * i / n, uv0 + (uv1 - uv0) * j / n);
     }
   }
@@ -176,16 +177,21 @@ std::vector<GeneratedModel> write_generated_models(const std::string& folder) {
     box(obj, 0.4, -0.8, -0.8, 2.0, 0.8, 0.8, true);
     write("vertex-colours", obj);
   }
-  {  // Textures of odd sizes, repeated (coordinates from -1.5 to 2.5), and a grid whose every
-     // corner lies on a texel edge of a 13 x 11 texture.
+  {  // Textures of odd sizes, repeated (coordinates from -1.5 to 2.5) and clamped (-0.6 to
+     // 1.6, MTL's -clamp on), and a grid whose every corner lies on a texel edge of a 13 x 11
+     // texture.
     write_file_atomically(folder + "/texels-7x5.ppm", texel_ppm(7, 5));
     write_file_atomically(folder + "/texels-13x11.ppm", texel_ppm(13, 11));
-    write_file_atomically(folder + "/textures.mtl", material("repeat", "texels-7x5.ppm") +
-                                                        material("edges", "texels-13x11.ppm"));
+    write_file_atomically(folder + "/textures.mtl",
+                          material("repeat", "texels-7x5.ppm") +
+                              material("edges", "texels-13x11.ppm") +
+                              material("clamped", "-clamp on texels-7x5.ppm"));
     ObjText obj;
     obj.line("mtllib textures.mtl");
     obj.line("usemtl repeat");
     textured_grid(obj, 1.0, 6, -1.5, 2.5);
+    obj.line("usemtl clamped");
+    textured_grid(obj, 0.6, 4, -0.6, 1.6, 1.7);
     obj.line("usemtl edges");
     const int first = obj.positions + 1, first_uv = obj.uvs + 1;
     constexpr int w = 13, h = 11;

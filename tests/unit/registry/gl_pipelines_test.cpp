@@ -484,11 +484,12 @@ TEST(GlPipelines, ObjLinesAndPointsAreDrawnUnlitOnEverySide) {
 
 TEST(GlPipelines, NearestTexelsAtTheEdgesOfTexturesOfAnySizeAreGlsOnEverySide) {
   // A tilted quad in textures of sizes that are and are not powers of two (llvmpipe wraps the
-  // former by a mask, the others by their fraction), its texture coordinates spread from below
-  // 0 to past 2, or held on a texel edge along the whole quad: v = 0 or 1, u = 1 or -1, as
-  // models' seams have them. Lit by ambient 1 alone with Kd 1, each pixel is its texel; every
-  // pipeline must take the same texel at every pixel. On a held edge the lookup turns on the
-  // last bit of the coordinate: GL's is (s, t) / q with q = 1 interpolated (texture_sampling.h).
+  // former by a mask, the others by their fraction), repeated or clamped to the edge, its
+  // texture coordinates spread from below 0 to past 2, or held on a texel edge along the whole
+  // quad: v = 0 or 1, u = 1 or -1, as models' seams have them. Lit by ambient 1 alone with Kd 1,
+  // each pixel is its texel; every pipeline must take the same texel at every pixel. On a held edge
+  // the lookup turns on the last bit of the coordinate: GL's is (s, t) / q with q = 1 interpolated
+  // (texture_sampling.h).
   Scene scene = one_triangle({glm::vec3(-3, -3, -2.5f), glm::vec3(3, -3, -4), glm::vec3(3, 3, -4)});
   Mesh& mesh = scene.meshes[0];
   mesh.positions.push_back({-3, 3, -2.5f});
@@ -520,14 +521,17 @@ TEST(GlPipelines, NearestTexelsAtTheEdgesOfTexturesOfAnySizeAreGlsOnEverySide) {
     scene.textures = {Texture{"texels", texels}};
     for (std::size_t set = 0; set < uv_sets.size(); ++set) {
       mesh.uvs = uv_sets[set];
-      for (Shading shading : {Shading::flat, Shading::gouraud}) {
-        request.shading = shading;
-        const Frame cpu = render_with("cpu-raster", scene, request);
-        EXPECT_GT(covered(cpu), cpu.primitive.size() * 9 / 10);
-        for (const char* pipeline : {"gl-shader", "gl-fixed"}) {
-          EXPECT_EQ(pixels_differing(cpu, render_with(pipeline, scene, request)), 0u)
-              << pipeline << ", " << size.x << "x" << size.y << ", coordinates " << set
-              << ", shading " << int(shading);
+      for (bool clamp : {false, true}) {  // GL_REPEAT, or GL_CLAMP_TO_EDGE (MTL -clamp on)
+        scene.materials[0].clamp_texture = clamp;
+        for (Shading shading : {Shading::flat, Shading::gouraud}) {
+          request.shading = shading;
+          const Frame cpu = render_with("cpu-raster", scene, request);
+          EXPECT_GT(covered(cpu), cpu.primitive.size() * 9 / 10);
+          for (const char* pipeline : {"gl-shader", "gl-fixed"}) {
+            EXPECT_EQ(pixels_differing(cpu, render_with(pipeline, scene, request)), 0u)
+                << pipeline << ", " << size.x << "x" << size.y << ", coordinates " << set
+                << (clamp ? ", clamped" : ", repeated") << ", shading " << int(shading);
+          }
         }
       }
     }

@@ -508,6 +508,23 @@ TEST(ObjMaterialTest, TextureInSubfolderWithSpacesAndBackslashes) {
   ASSERT_EQ(scene.textures.size(), 1u);
   EXPECT_EQ(scene.textures[0].image.at(0, 0), (Rgba8{1, 2, 3, 255}));
   EXPECT_EQ(scene.materials[0].diffuse_texture, 0);
+  EXPECT_TRUE(scene.materials[0].clamp_texture);  // -clamp on
+}
+
+TEST(ObjMaterialTest, ClampIsTheMapsOwnOption) {
+  TempDir dir;
+  write_file(dir.file("t.ppm"), "P3 1 1 255 1 2 3\n");
+  write_file(dir.file("m.mtl"),
+             "newmtl on\nmap_Kd -s 2 2 -clamp on t.ppm\nnewmtl off\nmap_Kd -clamp off t.ppm\n"
+             "newmtl plain\nmap_Kd t.ppm\n");
+  Scene scene;
+  load_obj_from_string("mtllib m.mtl\n", "m.obj", dir.str(), scene);
+  ASSERT_EQ(scene.materials.size(), 3u);
+  EXPECT_TRUE(scene.materials[0].clamp_texture);
+  EXPECT_FALSE(scene.materials[1].clamp_texture);
+  EXPECT_FALSE(scene.materials[2].clamp_texture);
+  ASSERT_EQ(scene.textures.size(), 1u);  // one image, wrapped two ways
+  for (const Material& m : scene.materials) EXPECT_EQ(m.diffuse_texture, 0);
 }
 
 TEST(ObjMaterialTest, BrokenTextureWarnsAndRendersWithout) {

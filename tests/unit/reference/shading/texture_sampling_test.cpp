@@ -6,6 +6,7 @@
 
 #include <utility>
 
+#include "image/colour.h"
 #include "shading/texture_sampling.h"
 
 using namespace pipediff;
@@ -72,4 +73,25 @@ TEST(TextureSampling, GlNearestTakesTheTexelGlNamesAtItsEdges) {
   // floor(s W) mod W = W - 1 there, the last texel, not the first.
   const float just_below_3 = std::nextafter(3.0f, 0.0f);
   EXPECT_EQ(texel_of(-std::ldexp(1.0f, -30), just_below_3), std::pair(6, 4));
+}
+
+TEST(TextureSampling, ClampedCoordinatesStopAtTheEdgeTexels) {
+  // GL_CLAMP_TO_EDGE (GL 4.6, 8.14.2): i = floor(s W) held to [0, W - 1], by hand on 7 x 5.
+  Image t(7, 5);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 7; ++x) t.at(x, 4 - y) = {std::uint8_t(x), std::uint8_t(y), 0, 255};
+  auto texel_of = [&](float s, float v) {
+    const glm::vec3 c = sample_gl_nearest(t, {s, v}, TextureWrap::clamp_to_edge) * 255.0f;
+    return std::pair(int(std::lround(c.r)), int(std::lround(c.g)));
+  };
+  EXPECT_EQ(texel_of(-0.3f, -2.0f), std::pair(0, 0));
+  EXPECT_EQ(texel_of(1.7f, 1.0f), std::pair(6, 4));                     // floor(5) = 5, held to 4
+  EXPECT_EQ(texel_of(0.5f, 0.5f), std::pair(3, 2));                     // inside, as repeat
+  EXPECT_EQ(sample_gl_nearest(t, {1.0f, 1.0f}), to_float(t.at(0, 4)));  // repeat: back to 0
+  // Bilinear at u = 0 on the 2 x 2 texture's top row: repeat blends in the wrapped texel, clamp
+  // the edge texel with itself. The notes' nearest below v = 0 keeps the bottom row.
+  const Image two = two_by_two();
+  expect_colour(sample_bilinear(two, {0.0f, 0.75f}, TextureWrap::clamp_to_edge), {1, 0, 0});
+  expect_colour(sample_nearest(two, {0.1f, -0.4f}, TextureWrap::clamp_to_edge), {0, 0, 1});
+  expect_colour(sample_nearest(two, {0.1f, -0.4f}), {1, 0, 0});  // repeat: v = 0.6, top row
 }
