@@ -124,7 +124,7 @@ class GlFixedRenderer final : public Renderer {
   void on_load(const Scene& scene) override {
     scene_.load();
     for (const Material& m : scene.materials) {
-      if (m.shininess <= max_gl_shininess) continue;
+      if (capabilities().draws_shininess(m.shininess)) continue;
       char ns[32];
       std::snprintf(ns, sizeof ns, "%g", double(m.shininess));
       warn("gl-fixed: material '" + printable(m.name) + "' has Ns " + ns +

@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "compare/compare.h"
+#include "expected_mesa.h"
 #include "registry/registry.h"
 #include "render_once.h"
 #include "scene/scene_file.h"
@@ -18,7 +19,7 @@ using namespace pipediff;
 
 namespace {
 
-constexpr const char* expected_mesa = "Mesa 22.3.6";
+using test::expected_mesa;
 
 struct ConformanceCase {
   const char* scene;

@@ -9,6 +9,7 @@
 
 #include <cstdio>
 
+#include "expected_mesa.h"
 #include "sweep/sweep.h"
 #include "sweep/sweep_models.h"
 #include "temp_dir.h"
@@ -17,7 +18,7 @@ using namespace pipediff;
 
 namespace {
 
-constexpr const char* expected_mesa = "Mesa 22.3.6";
+using test::expected_mesa;
 constexpr std::uint64_t seed = 20261218;
 constexpr int cases = 256;
 

@@ -62,9 +62,7 @@ inline bool llvmpipe_front_facing(glm::vec2 w0, glm::vec2 w1, glm::vec2 w2, int 
                   p2 = snapped_pixel_of_window(w2, height);
   // Pixel space has y down: counter-clockwise in GL's window is a negative area here. Exact in
   // double: the corners are multiples of 1/256.
-  const double area =
-      (double(p1.x) - p0.x) * (double(p2.y) - p0.y) - (double(p1.y) - p0.y) * (double(p2.x) - p0.x);
-  return area < 0.0;
+  return pixel_centres_detail::edge(p0, p1, p2.x, p2.y) < 0.0;
 }
 
 // visit(x, y) for every pixel centre the triangle (p0, p1, p2), in pixel space, covers inside a
