@@ -172,6 +172,14 @@ target_compile_definitions(pipediff_sweep PRIVATE
 target_link_libraries(pipediff_sweep PUBLIC pipediff_registry pipediff_compare
   PRIVATE nlohmann_json::nlohmann_json)
 
+# session: what the command line and the window share: the rendering and policy options, the
+# prepared sides and their renderers.
+add_library(pipediff_session STATIC
+  src/session/policy_options.cpp
+  src/session/render_options.cpp
+)
+target_link_libraries(pipediff_session PUBLIC pipediff_registry pipediff_compare CLI11::CLI11)
+
 # The command-line tool.
 add_executable(pipediff
   src/app/main.cpp
@@ -179,13 +187,10 @@ add_executable(pipediff
   src/app/diff_command.cpp
   src/app/explain_command.cpp
   src/app/info_command.cpp
-  src/app/policy_options.cpp
   src/app/render_command.cpp
-  src/app/render_options.cpp
   src/app/sweep_command.cpp
 )
-target_link_libraries(pipediff PRIVATE pipediff_registry pipediff_compare pipediff_sweep CLI11::CLI11
-  nlohmann_json::nlohmann_json)
+target_link_libraries(pipediff PRIVATE pipediff_session pipediff_sweep nlohmann_json::nlohmann_json)
 
 include(CTest)
 if(BUILD_TESTING)

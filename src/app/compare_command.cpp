@@ -7,7 +7,7 @@
 #include "commands.h"
 #include "compare/diff_pictures.h"
 #include "compare/report.h"
-#include "policy_options.h"
+#include "session/policy_options.h"
 
 namespace pipediff {
 

@@ -14,8 +14,8 @@
 #include "commands.h"
 #include "compare/diff_pictures.h"
 #include "compare/report.h"
-#include "policy_options.h"
-#include "render_options.h"
+#include "session/policy_options.h"
+#include "session/render_options.h"
 
 namespace pipediff {
 namespace {

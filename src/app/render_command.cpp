@@ -5,7 +5,7 @@
 
 #include "base/output_file.h"
 #include "commands.h"
-#include "render_options.h"
+#include "session/render_options.h"
 
 namespace pipediff {
 

@@ -21,7 +21,9 @@ allowed = {
     "src/compare": ["src/base", "src/image", "src/scene", "src/pipeline"],
     "src/registry": core + ["reference", "gl"],
     "src/sweep": core + ["src/registry"],
-    "src/app": core + ["src/registry", "src/sweep"],
+    "src/session": core + ["src/registry"],
+    "src/app": core + ["src/registry", "src/sweep", "src/session"],
+    "src/view": core + ["src/registry", "src/sweep", "src/session"],
     "reference": core[:4],
     "gl": core[:4],
 }

@@ -1,5 +1,5 @@
 // --policy, --tolerance, --max-fraction, --hard-fail, --radius, --alpha.
-#include "policy_options.h"
+#include "session/policy_options.h"
 
 #include "base/error.h"
 

@@ -1,5 +1,5 @@
 // Shared rendering options: parsing, validation and the verbose summary.
-#include "render_options.h"
+#include "session/render_options.h"
 
 #include <charconv>
 #include <cmath>
