@@ -81,6 +81,7 @@ add_library(pipediff_pipeline STATIC
   src/pipeline/clip_space.cpp
   src/pipeline/depth_range.cpp
   src/pipeline/near_cull.cpp
+  src/pipeline/primitive_ids.cpp
   src/pipeline/renderer.cpp
   src/pipeline/rules.cpp
 )
@@ -177,8 +178,12 @@ target_link_libraries(pipediff_sweep PUBLIC pipediff_registry pipediff_compare
 add_library(pipediff_session STATIC
   src/session/policy_options.cpp
   src/session/render_options.cpp
+  src/session/diff_folder.cpp
+  src/session/view_scene.cpp
+  src/session/explain.cpp
 )
-target_link_libraries(pipediff_session PUBLIC pipediff_registry pipediff_compare CLI11::CLI11)
+target_link_libraries(pipediff_session PUBLIC pipediff_registry pipediff_compare CLI11::CLI11
+  PRIVATE nlohmann_json::nlohmann_json)
 
 # The command-line tool.
 add_executable(pipediff
@@ -191,6 +196,29 @@ add_executable(pipediff
   src/app/sweep_command.cpp
 )
 target_link_libraries(pipediff PRIVATE pipediff_session pipediff_sweep nlohmann_json::nlohmann_json)
+
+# The window: GLFW and Dear ImGui (Debian's libimgui.a carries its GLFW and OpenGL 3 backends)
+# on libGL's GLX for display only; the pipelines render on a worker thread through the same
+# renderers as the command line (EGL or OSMesa).
+find_package(glfw3 3.3 REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(pipediff_view_model STATIC
+  src/view/frame_worker.cpp
+  src/view/orbit_camera.cpp
+  src/view/panel_layout.cpp
+  src/view/script.cpp
+)
+target_link_libraries(pipediff_view_model PUBLIC pipediff_session pipediff_sweep)
+add_executable(pipediff-view
+  src/view/main.cpp
+  src/view/display_texture.cpp
+  src/view/view_app.cpp
+  src/view/view_panels.cpp
+  src/view/view_pictures.cpp
+)
+target_link_libraries(pipediff-view PRIVATE pipediff_view_model PkgConfig::IMGUI glfw OpenGL::GL
+  nlohmann_json::nlohmann_json)
 
 include(CTest)
 if(BUILD_TESTING)

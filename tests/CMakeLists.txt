@@ -47,6 +47,7 @@ pipediff_test_binary(pipediff_reference_tests
     unit/reference/raster/rakes_test.cpp
     unit/reference/raster/cpu_raster_test.cpp
     unit/reference/raster/golden_test.cpp
+    unit/reference/raster/pixel_trace_test.cpp
     unit/reference/raster/llvmpipe/clipper_test.cpp
     unit/reference/raster/llvmpipe/coverage_test.cpp
     unit/reference/raster/llvmpipe/depth_test.cpp
@@ -72,9 +73,11 @@ pipediff_test_binary(pipediff_pipeline_tests
     unit/sweep/generated_models_test.cpp
     unit/sweep/random_view_test.cpp
     unit/sweep/sweep_test.cpp
+    unit/session/explain_test.cpp
     conformance/conformance_test.cpp
     conformance/sweep_conformance_test.cpp
-  LIBRARIES pipediff_registry pipediff_reference pipediff_gl pipediff_compare pipediff_sweep)
+  LIBRARIES pipediff_registry pipediff_reference pipediff_gl pipediff_compare pipediff_sweep
+    pipediff_session)
 
 # Command-line tests: real models from Debian's assimp-testmodels and our own hostile inputs.
 foreach(group help builtin ray models invalid hostile gl compare sweep)
@@ -86,3 +89,14 @@ endforeach()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layout.includes
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_includes.py ${PROJECT_SOURCE_DIR})
+
+# The window (pipediff-view): its model without a window, then the real window under Xvfb.
+pipediff_test_binary(pipediff_view_tests
+  SOURCES
+    view/view_model_test.cpp
+    view/view_window_test.cpp
+  LIBRARIES pipediff_view_model)
+target_include_directories(pipediff_view_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(pipediff_view_tests PRIVATE
+  PIPEDIFF_VIEW="$<TARGET_FILE:pipediff-view>" PIPEDIFF_CLI="$<TARGET_FILE:pipediff>")
+add_dependencies(pipediff_view_tests pipediff-view pipediff)

@@ -1,14 +1,18 @@
 // cpu-raster's stage loop: the request's rules pick the strategies of each stage once per render
 // (the notes' own, or GL's as llvmpipe computes them: llvmpipe/); then the vertex stage, the
-// raster stage in bands of rows, and the fragment stage (depth test and shading) run.
+// raster stage in bands of rows, and the fragment stage (depth test and shading) run. A pixel's
+// trace runs the same stages with a fragment stage that watches the one pixel.
 #include "raster/cpu_raster.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
+
+#include <glm/vec2.hpp>
 
 #include "raster/line.h"
 #include "raster/llvmpipe/coverage.h"
@@ -25,6 +29,7 @@
 #include "scene/scene.h"
 #include "shading/lighting.h"
 #include "shading/surface_shading.h"
+#include "shading/texture_sampling.h"
 
 namespace pipediff {
 namespace {
@@ -105,12 +110,15 @@ ScreenPrimitives run_vertex_stage(const Scene& scene, const RenderRequest& reque
 // ---- The raster stage: a strategy per kind of primitive, each drawing into one band of rows and
 // handing its pixels to the fragment stage (FragmentStage::write, below).
 
+struct PixelTracer;
+
 // What the raster and fragment stages of one render share.
 struct RasterContext {
   const Scene& scene;
   const PipelineRules& rules;
   const LightingModel& lighting;
   Frame& frame;
+  PixelTracer* tracer = nullptr;  // a pixel's trace only: the pixel the fragment stage watches
 };
 
 // Rows [begin, end) of the frame: the band one thread draws.
@@ -119,14 +127,20 @@ struct Rows {
   bool contain(long long y) const { return y >= begin && y < end; }
 };
 
+// Every drawer hands the fragment stage the pixel, its attributes and the sample: the point in
+// pixel space where the attributes were taken (a trace shows it; the render ignores it).
+
 // plot(x, y, vertex) for the notes' rasterisers: the vertex's attributes to the fragment stage,
-// in the band's rows only.
+// in the band's rows only; the sample is the vertex's own position (a rake's or a line's step).
 template <class Fragments>
 auto plot_into(const RasterContext& context, const ScreenPrimitive& p, Rows rows) {
   return [&context, &p, rows](int x, int y, const RasterVertex& r) {
-    if (rows.contain(y)) Fragments::write(context, x, y, p, r.v);
+    if (rows.contain(y)) Fragments::write(context, x, y, p, r.v, r.pixel);
   };
 }
+
+// The centre of pixel (x, y) in pixel space: where GL's rules sample.
+glm::vec2 pixel_centre(int x, int y) { return {float(x), float(y)}; }
 
 // A point: the pixel nearest it, as the notes round.
 template <class Fragments>
@@ -172,7 +186,7 @@ void stroke_gl(const RasterContext& context, const ScreenPrimitive& p, const Ras
   const LlvmpipeVaryings varyings(line, a, b, height);
   line.for_each_pixel(width, height, [&](int x, int gl_y) {
     const int y = height - 1 - gl_y;
-    if (rows.contain(y)) Fragments::write(context, x, y, p, varyings.at(x, y));
+    if (rows.contain(y)) Fragments::write(context, x, y, p, varyings.at(x, y), pixel_centre(x, y));
   });
 }
 
@@ -197,12 +211,15 @@ void fill_by_rakes(const RasterContext& context, const ScreenPrimitive& p, Rows 
                       plot_into<Fragments>(context, p, rows), rows.begin, rows.end);
 }
 
-// GL's pixel centres (llvmpipe/coverage.h), attributes affine as the rakes'.
+// GL's pixel centres (llvmpipe/coverage.h), attributes affine as the rakes', taken at the centre.
 template <class Fragments>
 void fill_by_pixel_centres(const RasterContext& context, const ScreenPrimitive& p, Rows rows) {
   const auto& c = p.corners;
-  fill_triangle_pixel_centres(c[0], c[1], c[2], context.frame.width, context.frame.height,
-                              plot_into<Fragments>(context, p, rows), rows.begin, rows.end);
+  auto covered = [&](int x, int y, const RasterVertex& r) {
+    if (rows.contain(y)) Fragments::write(context, x, y, p, r.v, pixel_centre(x, y));
+  };
+  fill_triangle_pixel_centres(c[0], c[1], c[2], context.frame.width, context.frame.height, covered,
+                              rows.begin, rows.end);
 }
 
 // GL's pixel centres with the attributes as llvmpipe interpolates them (llvmpipe/varyings.h),
@@ -213,7 +230,7 @@ void fill_by_llvmpipe_planes(const RasterContext& context, const ScreenPrimitive
   const int height = context.frame.height;
   const LlvmpipeVaryings varyings(c, height);
   auto covered = [&](int x, int y) {
-    if (rows.contain(y)) Fragments::write(context, x, y, p, varyings.at(x, y));
+    if (rows.contain(y)) Fragments::write(context, x, y, p, varyings.at(x, y), pixel_centre(x, y));
   };
   for_each_covered_pixel_centre(snapped_pixel_of_window(c[0].window, height),
                                 snapped_pixel_of_window(c[1].window, height),
@@ -226,23 +243,67 @@ void fill_by_llvmpipe_planes(const RasterContext& context, const ScreenPrimitive
 // notes 3.4.1's depth store: 1/|z| as it is (the `depth=window-z24` rule's: z24_depth).
 float inverse_depth_as_is(float inverse_depth) { return inverse_depth; }
 
-// The depth test of notes 3.4.1: larger is nearer (1/|z|, or GL's window z as the projection maps
-// it), kept as `store_depth` stores it; the colour shaded at the pixel and converted to 8 bits by
-// `to_rgba8` (the `colour` rule: truncate or round to even).
+// notes 3.4.1: larger is nearer (1/|z|, or GL's window z as the projection maps it); a fragment
+// no nearer than what the pixel holds (or NaN) is dropped.
+bool passes_depth_test(float depth, float stored) { return depth > stored; }
+
+// Perspective-correct attributes arrive times 1/w: divided back here (notes 3.3.1).
+Varyings divided_by_w(const Varyings& v) {
+  return v.one_over_w == 1.0f ? v : scaled(v, 1.0f / v.one_over_w);
+}
+
+// The depth test, against the depth kept as `store_depth` stores it; the colour shaded at the
+// pixel and converted to 8 bits by `to_rgba8` (the `colour` rule: truncate or round to even).
 template <float (*store_depth)(float), Rgba8 (*to_rgba8)(glm::vec3)>
 struct FragmentStage {
   static void write(const RasterContext& context, int x, int y, const ScreenPrimitive& p,
-                    const Varyings& v) {
+                    const Varyings& v, glm::vec2 /*sample: the trace's*/) {
     Frame& frame = context.frame;
     const std::size_t i = frame.index(x, y);
     const float depth = store_depth(v.inverse_depth);
-    if (!(depth > frame.depth[i])) return;
+    if (!passes_depth_test(depth, frame.depth[i])) return;
     frame.depth[i] = depth;
     frame.primitive[i] = p.id;
-    // Perspective-correct attributes arrive times 1/w: divided back here.
-    const Varyings pixel = v.one_over_w == 1.0f ? v : scaled(v, 1.0f / v.one_over_w);
-    frame.colour[i] =
-        to_rgba8(shade_point(context.scene, context.lighting, context.rules, p.surface, pixel));
+    frame.colour[i] = to_rgba8(
+        shade_point(context.scene, context.lighting, context.rules, p.surface, divided_by_w(v)));
+  }
+};
+
+// ---- A pixel's trace: the fragment stage above for one pixel, keeping every fragment that
+// reaches it and what the latest one to pass the depth test was shaded from.
+
+struct PixelTracer {
+  PixelTrace trace;  // its pixel, the depth test's state and the history
+  // The depth store and colour conversion FragmentStage has compiled in (pick_raster_stage).
+  float (*store_depth)(float) = nullptr;
+  Rgba8 (*to_rgba8)(glm::vec3) = nullptr;
+  // The latest fragment to pass, described in full once the raster stage is done.
+  const ScreenPrimitive* winner = nullptr;
+  Varyings attributes;  // after the divide
+  glm::vec2 sample{0.0f};
+};
+
+// FragmentStage's depth test and colour, bit for bit, at the tracer's pixel only: drawers of
+// their own, so that a render runs none of this (one set of them: the depth store and colour
+// conversion are the tracer's, called, not compiled in).
+struct TracingFragmentStage {
+  static void write(const RasterContext& context, int x, int y, const ScreenPrimitive& p,
+                    const Varyings& v, glm::vec2 sample) {
+    PixelTracer& tracer = *context.tracer;
+    PixelTrace& trace = tracer.trace;
+    if (x != trace.x || y != trace.y) return;
+    const float depth = tracer.store_depth(v.inverse_depth);
+    const bool passed = passes_depth_test(depth, trace.depth);
+    trace.history.push_back({p.id, depth, passed});
+    if (!passed) return;
+    trace.depth = depth;
+    trace.primitive = p.id;
+    tracer.winner = &p;
+    tracer.attributes = divided_by_w(v);
+    tracer.sample = sample;
+    trace.colour =
+        shade_point(context.scene, context.lighting, context.rules, p.surface, tracer.attributes);
+    trace.rgba = tracer.to_rgba8(trace.colour);
   }
 };
 
@@ -286,7 +347,8 @@ RasterStage raster_stage_into(const RenderRequest& request) {
   return stage;
 }
 
-// The `depth` rule picks the depth store, `colour` the conversion to 8 bits.
+// The `depth` rule picks the depth store, `colour` the conversion to 8 bits (and so does
+// trace_cpu_raster, for its tracer).
 RasterStage pick_raster_stage(const RenderRequest& request) {
   const bool round_even = request.rules.colour_out == ColourOut::clamp_round_even;
   if (request.rules.depth == DepthRule::window_z24) {
@@ -342,6 +404,148 @@ Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
   return frame;
 }
 
+// ---- A pixel's trace, described once the raster stage has found the winner.
+
+// The weights of the corners a, b, c at point s (notes 3.3's interpolation, read backwards): each
+// corner's weight is the area of the triangle the other two make with s, over the whole area.
+glm::vec3 barycentric(glm::vec2 a, glm::vec2 b, glm::vec2 c, glm::vec2 s) {
+  auto twice_area = [](glm::vec2 p, glm::vec2 q, glm::vec2 r) {
+    return (double(q.x) - p.x) * (double(r.y) - p.y) - (double(q.y) - p.y) * (double(r.x) - p.x);
+  };
+  const double area = twice_area(a, b, c);  // 0 for a sliver: the weights are then NaN
+  return {float(twice_area(s, b, c) / area), float(twice_area(a, s, c) / area),
+          float(twice_area(a, b, s) / area)};
+}
+
+TracedAttributes traced_attributes(const Varyings& v) {
+  return {v.inverse_depth, v.world,         v.normal,         v.uv,
+          v.base,          v.diffuse_light, v.specular_light, v.one_over_w};
+}
+
+// Whether rule `id` acted on a pixel the trace's winner drew.
+bool acted_on(RuleId id, const PixelTrace& trace, const RenderRequest& request) {
+  using Kind = PixelTrace::Kind;
+  const bool triangle = trace.kind == Kind::triangle || trace.kind == Kind::edge;
+  const bool stroked =
+      trace.kind == Kind::edge || trace.kind == Kind::line || trace.kind == Kind::point;
+  switch (id) {
+    case RuleId::coverage: return trace.kind == Kind::triangle;
+    case RuleId::interpolation: return trace.kind != Kind::point;  // a point has one vertex
+    case RuleId::near_plane:
+    case RuleId::depth:
+    case RuleId::colour_out:
+    case RuleId::transform: return true;
+    case RuleId::faces: return triangle;
+    case RuleId::specular:
+    case RuleId::falloff:
+    case RuleId::ambient: return triangle;  // OBJ lines and points are unlit
+    case RuleId::texture: return trace.textured;
+    case RuleId::lines: return stroked;
+    case RuleId::flat: return triangle && request.shading == Shading::flat;
+    case RuleId::intersect: return false;  // a ray caster's
+  }
+  return false;
+}
+
+// Fills what the trace says of its winner beyond the colour and depth: where the sample lay, the
+// attributes, the light and the rules.
+void describe_winner(const PixelTracer& tracer, const Scene& scene, const RenderRequest& request,
+                     const LightingModel& lighting, PixelTrace& trace) {
+  const ScreenPrimitive& p = *tracer.winner;
+  const Varyings& v = tracer.attributes;
+  // Primitive ids: every instance's triangles first, then OBJ lines and points (run_vertex_stage).
+  std::size_t triangles = 0;
+  for (const Instance& instance : scene.instances)
+    triangles += scene.meshes[instance.mesh].triangles.size();
+  using Kind = PixelTrace::Kind;
+  switch (p.kind) {
+    case ScreenPrimitive::Kind::triangle:
+      trace.kind = request.wireframe ? Kind::edge : Kind::triangle;
+      trace.corner_count = 3;
+      break;
+    case ScreenPrimitive::Kind::line:
+      // Under near=clip a wireframe triangle the near plane cuts comes as the lines of its
+      // edges that are left.
+      trace.kind = p.id < triangles ? Kind::edge : Kind::line;
+      trace.corner_count = 2;
+      break;
+    case ScreenPrimitive::Kind::point:
+      trace.kind = Kind::point;
+      trace.corner_count = 1;
+      break;
+  }
+  for (int k = 0; k < trace.corner_count; ++k) trace.corners[k] = p.corners[k].pixel;
+  trace.sample = tracer.sample;
+  if (trace.corner_count == 3) {
+    trace.barycentric =
+        barycentric(trace.corners[0], trace.corners[1], trace.corners[2], trace.sample);
+  }
+  trace.attributes = traced_attributes(v);
+
+  const Material& material = *p.surface.material;
+  trace.material = material.name;
+  trace.lit_per_pixel = p.surface.lit_per_pixel;
+  trace.clamped_at_vertices = p.surface.clamped_at_vertices;
+  trace.specular_colour = material.specular;
+  trace.shininess = material.shininess;
+  trace.ambient = lighting.ambient;
+  trace.ambient_rule = lighting.ambient_rule;
+  trace.textured = material.diffuse_texture >= 0;
+  if (trace.textured) {
+    // The lookup shade_point made (shading/surface_shading.cpp), made again.
+    const PipelineRules& rules = request.rules;
+    const glm::vec2 st = rules.texture == TextureFilter::notes_nearest ? v.uv : v.uv / v.one_over_w;
+    trace.texel =
+        sample_texture(scene.textures[material.diffuse_texture].image, st, rules.texture,
+                       material.clamp_texture ? TextureWrap::clamp_to_edge : TextureWrap::repeat);
+  }
+  if (trace.lit_per_pixel) {
+    // notes 5.6: the light shade_point worked out here, light by light, from the one equation.
+    const LightTerms light =
+        light_point(lighting, v.world, v.normal, material.shininess, trace.lights);
+    trace.diffuse_light = light.diffuse;
+    trace.specular_light = light.specular;
+  } else {
+    // notes 5.5: lit at the vertices (flat, Gouraud), or unlit (OBJ lines and points).
+    trace.diffuse_light = v.diffuse_light;
+    trace.specular_light = v.specular_light;
+  }
+  for (const RuleDescriptor& rule : rule_descriptors()) {
+    if (acted_on(rule.id, trace, request))
+      trace.rules.push_back(rule.setting(rule.get(request.rules)));
+  }
+}
+
+// The stages of render_cpu_raster for one pixel: the vertex stage as it runs, the raster stage
+// for the pixel's row only, into a fragment stage that watches the pixel.
+PixelTrace trace_cpu_raster(const Scene& scene, const RenderRequest& request, int x, int y) {
+  PixelTracer tracer;
+  PixelTrace& trace = tracer.trace;
+  trace.x = x;
+  trace.y = y;
+  // What the frame holds where nothing is drawn.
+  trace.rgba = to_rgba8_truncate(scene.settings.background);
+  trace.depth = 0.0f;
+  // The depth store and colour conversion, as pick_raster_stage picks them.
+  const PipelineRules& rules = request.rules;
+  tracer.store_depth = rules.depth == DepthRule::window_z24 ? z24_depth : inverse_depth_as_is;
+  tracer.to_rgba8 =
+      rules.colour_out == ColourOut::clamp_round_even ? to_rgba8_round_even : to_rgba8_truncate;
+
+  // The drawers read the frame's size only; the tracing stage writes no pixel of it.
+  Frame size_only;
+  size_only.width = request.width;
+  size_only.height = request.height;
+  const LightingModel lighting = lighting_model(scene, request.rules);
+  const RasterContext context{scene, request.rules, lighting, size_only, &tracer};
+  const RasterStage raster_stage = raster_stage_into<TracingFragmentStage>(request);
+  const ScreenPrimitives primitives = run_vertex_stage(scene, request, lighting);
+  for (const ScreenPrimitive& p : primitives) raster_stage.draw(context, p, {y, y + 1});
+
+  if (tracer.winner) describe_winner(tracer, scene, request, lighting, trace);
+  return trace;
+}
+
 class CpuRasterRenderer final : public Renderer {
  public:
   CpuRasterRenderer() : Renderer(cpu_raster_capabilities()) {}
@@ -350,6 +554,10 @@ class CpuRasterRenderer final : public Renderer {
   void on_load(const Scene&) override {}
   Frame draw(const Scene& scene, const RenderRequest& request) override {
     return render_cpu_raster(scene, request);
+  }
+  std::optional<PixelTrace> on_trace(const Scene& scene, const RenderRequest& request, int x,
+                                     int y) override {
+    return trace_cpu_raster(scene, request, x, y);
   }
 };
 

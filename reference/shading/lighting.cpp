@@ -27,41 +27,53 @@ float proximity(const Light& light, float distance, Falloff falloff) {
 // undefined.
 float highlight(float cosine, float n) { return cosine > 0.0f ? std::pow(cosine, n) : 0.0f; }
 
-}  // namespace
-
-glm::vec3 reflect_ray(glm::vec3 incident, glm::vec3 normal) {
-  return incident - 2.0f * glm::dot(incident, normal) * normal;
+// The terms of one light: kept in `each_light` when tracing, else in a local that the compiler
+// keeps in registers, so that the render's sum stores nothing.
+template <bool traced>
+TracedLight& terms_of_light(std::vector<TracedLight>* each_light, TracedLight& untraced) {
+  if constexpr (traced) {
+    return each_light->emplace_back();
+  } else {
+    return untraced;
+  }
 }
 
-LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
-                       float shininess) {
+// light_point, once for the render (traced = false) and once for a pixel's trace.
+template <bool traced>
+LightTerms sum_lights(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
+                      float shininess, std::vector<TracedLight>* each_light) {
   LightTerms terms;
   const glm::vec3 n = glm::normalize(normal);
   const glm::vec3 to_eye = glm::normalize(model.eye - position);
   for (std::size_t i = 0; i < model.lights->size(); ++i) {
     const Light& light = (*model.lights)[i];
+    TracedLight untraced;
+    TracedLight& term = terms_of_light<traced>(each_light, untraced);
+    term.light = int(i);
     const glm::vec3 to_light = light.position - position;
-    const float distance = glm::length(to_light);
-    if (!(distance > 0.0f)) continue;  // a light inside the surface lights nothing
-    const glm::vec3 l = to_light / distance;
-    const float visible = model.visibility ? (*model.visibility)(position, n, i) : 1.0f;
-    if (visible == 0.0f) continue;  // in shadow
-    const float falloff = visible * proximity(light, distance, model.falloff);
+    term.distance = glm::length(to_light);
+    if (!(term.distance > 0.0f)) continue;  // a light inside the surface lights nothing
+    const glm::vec3 l = to_light / term.distance;
+    term.visibility = model.visibility ? (*model.visibility)(position, n, i) : 1.0f;
+    if (term.visibility == 0.0f) continue;  // in shadow
+    term.falloff = term.visibility * proximity(light, term.distance, model.falloff);
     const float n_dot_l = glm::dot(n, l);
 
     // notes 5.2: angle of incidence; none through the surface.
-    terms.diffuse += light.colour * (falloff * std::max(0.0f, n_dot_l));
+    term.incidence = std::max(0.0f, n_dot_l);
+    term.diffuse = light.colour * (term.falloff * term.incidence);
+    terms.diffuse += term.diffuse;
 
-    float shine = 0.0f;
     if (model.specular == Specular::reflected_ray) {
       // notes 5.3: the incident ray runs from the light to the surface.
       const glm::vec3 r = reflect_ray(-l, n);
-      shine = highlight(glm::dot(r, to_eye), shininess);
+      term.specular_factor = highlight(glm::dot(r, to_eye), shininess);
     } else if (n_dot_l > 0.0f) {
       const glm::vec3 h = glm::normalize(l + to_eye);
-      shine = highlight(glm::dot(n, h), shininess);
+      term.specular_factor = highlight(glm::dot(n, h), shininess);
     }
-    terms.specular += light.colour * (falloff * shine);
+    term.specular = light.colour * (term.falloff * term.specular_factor);
+    terms.specular += term.specular;
   }
 
   // notes 5.4: ambient light as a floor under the diffuse light, or added to it.
@@ -71,6 +83,22 @@ LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3
     terms.diffuse += glm::vec3(model.ambient);
   }
   return terms;
+}
+
+}  // namespace
+
+glm::vec3 reflect_ray(glm::vec3 incident, glm::vec3 normal) {
+  return incident - 2.0f * glm::dot(incident, normal) * normal;
+}
+
+LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
+                       float shininess) {
+  return sum_lights<false>(model, position, normal, shininess, nullptr);
+}
+
+LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
+                       float shininess, std::vector<TracedLight>& each_light) {
+  return sum_lights<true>(model, position, normal, shininess, &each_light);
 }
 
 }  // namespace pipediff

@@ -16,6 +16,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "pipeline/pixel_trace.h"
 #include "pipeline/rules.h"
 #include "scene/scene.h"
 
@@ -48,6 +49,12 @@ struct LightTerms {
 // `normal` need not be unit length; it is normalised here.
 LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
                        float shininess);
+
+// The same, bit for bit, also appending each light's terms to `each_light` in the scene's order
+// (a pixel's trace). An overload, not a defaulted pointer, so that the render's light_point does
+// not even test for one.
+LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
+                       float shininess, std::vector<TracedLight>& each_light);
 
 // notes 5.3: the reflection of the incident ray i about the unit normal n.
 glm::vec3 reflect_ray(glm::vec3 incident, glm::vec3 normal);

@@ -6,8 +6,7 @@
 #include "base/output_file.h"
 #include "base/output_folder.h"
 #include "commands.h"
-#include "compare/diff_pictures.h"
-#include "compare/report.h"
+#include "session/diff_folder.h"
 #include "session/policy_options.h"
 #include "session/render_options.h"
 
@@ -29,39 +28,6 @@ RenderOptions side_options(const DiffOptions& o, const std::string& pipeline,
   if (!rules.empty()) side.rules = rules;
   if (!context.empty()) side.context = context;
   return side;
-}
-
-SideInfo side_info(const RenderOptions& options, const PreparedSide& side, const Frame& frame) {
-  return {std::string(side.pipeline->pipeline), options.context, describe_rules(side.request.rules),
-          frame.device, side.kept_rules};
-}
-
-std::string panel_label(const char* letter, const RenderOptions& options, const Frame& frame) {
-  std::string label = std::string(letter) + ": " + options.pipeline + ", rules " + options.rules;
-  if (!frame.device.renderer.empty()) {
-    label += "\n" + options.context + ", " +
-             frame.device.renderer.substr(0, frame.device.renderer.find(' '));
-  }
-  return label;
-}
-
-std::string figures_text(const CompareResult& r) {
-  char line[512];
-  std::string text;
-  std::snprintf(line, sizeof line, "max_abs %d   mean_abs %.4f   rmse %.4f   psnr %s   %s\n",
-                r.max_abs_overall, r.mean_abs, r.rmse,
-                r.psnr ? std::to_string(*r.psnr).substr(0, 6).c_str() : "inf (identical)",
-                r.pass ? "PASS" : "FAIL");
-  text += line;
-  std::snprintf(line, sizeof line, "pixels differing %zu (%.3f%%)", r.pixels_differing,
-                100.0 * double(r.pixels_differing) / double(std::max(1, r.width * r.height)));
-  text += line;
-  if (r.causes) {
-    std::snprintf(line, sizeof line, ":  coverage %zu   visibility %zu   shading %zu",
-                  r.causes->coverage, r.causes->visibility, r.causes->shading);
-    text += line;
-  }
-  return text;
 }
 
 }  // namespace
@@ -103,25 +69,8 @@ Command add_diff_command(CLI::App& app) {
         }
         const CompareResult result = compare(frame_a, frame_b, policy);
 
-        const Image image_a = frame_a.image(), image_b = frame_b.image();
-        const Image heatmap = error_heatmap(result);
-        save_png(out.file("a.png"), image_a);
-        save_png(out.file("b.png"), image_b);
-        save_png(out.file("heatmap.png"), heatmap);
-        save_png(out.file("mask.png"), cause_mask(result));
-        save_png(out.file("composite.png"),
-                 composite({{&image_a, panel_label("A", a_options, frame_a)},
-                            {&image_b, panel_label("B", b_options, frame_b)},
-                            {&heatmap, "difference (log scale), max " +
-                                           std::to_string(result.max_abs_overall)}},
-                           figures_text(result)));
-        const SideInfo a_info = side_info(a_options, a, frame_a),
-                       b_info = side_info(b_options, b, frame_b);
-        write_file_atomically(out.file("report.json"),
-                              diff_report_json(result, policy, a_info, b_info) + "\n");
-        write_file_atomically(
-            out.file("report.html"),
-            diff_report_html(result, policy, a_info, b_info, o->render.scene, out.staging()));
+        write_diff_folder(out, {a_options, a, frame_a}, {b_options, b, frame_b}, result, policy,
+                          o->render.scene);
         out.commit();
 
         std::printf("%-26s %s\n%-26s %s\n", "A", o->a.c_str(), "B", o->b.c_str());

@@ -34,11 +34,16 @@ float heat(int error, int top) {
   return std::log1p(float(error)) / std::log1p(float(std::max(1, top)));
 }
 
+Image error_map(const CompareResult& result) {
+  Image map(result.width, result.height);
+  for (std::size_t i = 0; i < result.error.size(); ++i)
+    map.pixels[i] = viridis(heat(result.error[i], result.max_abs_overall));
+  return map;
+}
+
 Image error_heatmap(const CompareResult& result) {
   const int w = result.width, h = result.height, top = result.max_abs_overall;
-  Image map(w, h);
-  for (std::size_t i = 0; i < result.error.size(); ++i)
-    map.pixels[i] = viridis(heat(result.error[i], top));
+  const Image map = error_map(result);
 
   // The scale: a bar from 0 to the largest error, labelled at both ends.
   const int scale = w >= 256 ? 2 : 1, band = 14 * scale + 12;
@@ -64,9 +69,10 @@ Image error_heatmap(const CompareResult& result) {
   return out;
 }
 
-Image cause_mask(const CompareResult& result) {
-  const int w = result.width, h = result.height;
-  Image mask(w, h);
+Rgba8 cause_colour(Cause cause) { return cause_colours[int(cause)]; }
+
+Image cause_map_picture(const CompareResult& result) {
+  Image mask(result.width, result.height);
   const bool with_causes = !result.cause_map.empty();
   for (std::size_t i = 0; i < mask.pixels.size(); ++i) {
     if (with_causes) {
@@ -75,6 +81,13 @@ Image cause_mask(const CompareResult& result) {
       mask.pixels[i] = result.error[i] ? ink : cause_colours[0];
     }
   }
+  return mask;
+}
+
+Image cause_mask(const CompareResult& result) {
+  const int w = result.width, h = result.height;
+  const bool with_causes = !result.cause_map.empty();
+  const Image mask = cause_map_picture(result);
   const int scale = w >= 384 ? 2 : 1, band = 10 * scale + 8;
   Image out = with_band_below(mask, band);
   int x = 6;

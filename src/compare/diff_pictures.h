@@ -10,11 +10,19 @@
 namespace pipediff {
 
 // Each pixel's largest channel difference on viridis, on a log scale from 0 to the result's
-// largest error, with the scale drawn under the image.
+// largest error: the picture alone, pixel for pixel over A and B (the window shows it).
+Image error_map(const CompareResult& result);
+// The same with the scale drawn under it.
 Image error_heatmap(const CompareResult& result);
 
-// coverage red, visibility yellow, shading cyan, equal pixels dark grey, with a key under it.
-// Without primitive ids every differing pixel is white ("differs").
+// The colour of each cause in the mask: coverage red, visibility yellow, shading cyan, equal
+// pixels (Cause::none) dark grey.
+Rgba8 cause_colour(Cause cause);
+
+// Each pixel in its cause's colour, pixel for pixel over A and B. Without primitive ids every
+// differing pixel is white ("differs").
+Image cause_map_picture(const CompareResult& result);
+// The same with a key under it.
 Image cause_mask(const CompareResult& result);
 
 struct Panel {

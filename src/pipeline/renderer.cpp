@@ -20,4 +20,20 @@ Frame Renderer::render(const RenderRequest& request) {
   return frame;
 }
 
+std::optional<PixelTrace> Renderer::trace_pixel(const RenderRequest& request, int x, int y) {
+  if (!scene_) throw std::logic_error(std::string(name()) + ": trace before load");
+  check_request(capabilities_, request);
+  if (x < 0 || y < 0 || x >= request.width || y >= request.height) {
+    throw std::out_of_range(std::string(name()) + ": pixel (" + std::to_string(x) + ", " +
+                            std::to_string(y) + ") is outside the " +
+                            std::to_string(request.width) + "x" + std::to_string(request.height) +
+                            " image");
+  }
+  return on_trace(*scene_, request, x, y);
+}
+
+std::optional<PixelTrace> Renderer::on_trace(const Scene&, const RenderRequest&, int, int) {
+  return std::nullopt;
+}
+
 }  // namespace pipediff

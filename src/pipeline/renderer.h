@@ -5,10 +5,12 @@
 // benchmarks all draw through this interface (registry/registry.h makes the renderers).
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "pipeline/capabilities.h"
 #include "pipeline/frame.h"
+#include "pipeline/pixel_trace.h"
 #include "pipeline/render_request.h"
 #include "scene/scene.h"
 
@@ -45,6 +47,12 @@ class Renderer {
   // cannot do (capabilities.h: refusals) or when the scene cannot be drawn (a GL error).
   Frame render(const RenderRequest& request);
 
+  // How pixel (x, y), rows from the top, of render(request) got its colour (pixel_trace.h), as
+  // the scene stands now; draws no frame and changes nothing a later render draws. The request
+  // is checked as render checks it. std::nullopt where the pipeline cannot trace (only
+  // cpu-raster can); throws std::out_of_range for a pixel outside the request's image.
+  std::optional<PixelTrace> trace_pixel(const RenderRequest& request, int x, int y);
+
   const SetupCounts& setup_counts() const { return counts_; }
 
   // What the last render built and how long it took, one line or empty, for `render --verbose`.
@@ -56,6 +64,9 @@ class Renderer {
   virtual void on_load(const Scene& scene) = 0;
   // The request has been checked against the capabilities.
   virtual Frame draw(const Scene& scene, const RenderRequest& request) = 0;
+  // The request has been checked and (x, y) lies inside its image. By default: cannot trace.
+  virtual std::optional<PixelTrace> on_trace(const Scene& scene, const RenderRequest& request,
+                                             int x, int y);
 
   SetupCounts counts_;
   std::string report_;

@@ -186,4 +186,16 @@ std::string describe_rules(const PipelineRules& rules) {
   return out;
 }
 
+std::string rule_spec(const PipelineRules& rules) {
+  auto differences = [&](const PipelineRules& preset) {
+    std::string out;
+    for (const RuleDescriptor& rule : descriptors) {
+      if (rule.get(rules) != rule.get(preset)) out += ',' + rule.setting(rule.get(rules));
+    }
+    return out;
+  };
+  const std::string from_notes = differences(notes_rules()), from_gl = differences(gl_rules());
+  return from_gl.size() < from_notes.size() ? "gl" + from_gl : "notes" + from_notes;
+}
+
 }  // namespace pipediff

@@ -142,4 +142,8 @@ RuleSpec parse_rules(std::string_view spec);
 // "coverage=rakes,interpolation=affine,..." in table order.
 std::string describe_rules(const PipelineRules& rules);
 
+// The shortest --rules specification for `rules`: the nearer preset, then each rule that
+// differs from it ("gl,coverage=rakes"); parse_rules gives `rules` back.
+std::string rule_spec(const PipelineRules& rules);
+
 }  // namespace pipediff

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "expect_frames.h"
 #include "registry/registry.h"
 #include "render_once.h"
 #include "scene/camera.h"
@@ -13,14 +14,7 @@ using namespace pipediff;
 
 namespace {
 
-// Every byte of colour, depth and ids equal.
-void expect_same_frame(const Frame& a, const Frame& b, const std::string& what) {
-  ASSERT_EQ(a.width, b.width) << what;
-  ASSERT_EQ(a.height, b.height) << what;
-  EXPECT_TRUE(a.colour == b.colour) << what << ": colour differs";
-  EXPECT_TRUE(a.depth == b.depth) << what << ": depth differs";
-  EXPECT_TRUE(a.primitive == b.primitive) << what << ": primitive ids differ";
-}
+using test::expect_same_frame;
 
 std::size_t pixels_differing(const Frame& a, const Frame& b) {
   std::size_t n = 0;

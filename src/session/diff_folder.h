@@ -1,0 +1,26 @@
+// The outputs of `pipediff diff` in one folder: a.png, b.png, heatmap.png, mask.png,
+// composite.png, report.json and report.html. The command line and the window's "save" write
+// them with this one function.
+#pragma once
+
+#include <string>
+
+#include "base/output_folder.h"
+#include "compare/compare.h"
+#include "session/render_options.h"
+
+namespace pipediff {
+
+// One side as the command line named it, as it was prepared, and what it drew.
+struct DiffSide {
+  const RenderOptions& options;
+  const PreparedSide& side;
+  const Frame& frame;
+};
+
+// Writes every file into `out`'s staging folder; the caller commits.
+void write_diff_folder(OutputFolder& out, const DiffSide& a, const DiffSide& b,
+                       const CompareResult& result, const ComparePolicy& policy,
+                       const std::string& scene_name);
+
+}  // namespace pipediff

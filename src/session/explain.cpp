@@ -1,0 +1,158 @@
+// explain's steps, solo effects and notes view, without printing: the command line writes them
+// out, the window shows them.
+#include "session/explain.h"
+
+#include <utility>
+
+#include "pipeline/capabilities.h"
+
+namespace pipediff {
+namespace {
+
+long long signed_change(std::size_t after, std::size_t before) {
+  return (long long)after - (long long)before;
+}
+
+bool differs_from_gl(const RuleDescriptor& rule) { return rule.notes_value != rule.gl_value; }
+
+// The side as prepare_side makes it with `--rules notes`: the preset as far as it follows it.
+PreparedSide on_notes_rules(const PreparedSide& side) {
+  PreparedSide notes = side;
+  const RuleRequest fitted = fit_rules("notes", *side.pipeline);
+  notes.request.rules = fitted.rules;
+  notes.kept_rules = fitted.kept;
+  check_request(*side.pipeline, notes.request);
+  return notes;
+}
+
+// Counts the renders for the progress callback and reads `cancel` before each.
+class RenderCounter {
+ public:
+  RenderCounter(const ExplainProgress& progress, const std::atomic<bool>* cancel, int total)
+      : progress_(progress), cancel_(cancel), total_(total) {}
+
+  // Before a render: false once cancelled, so that nothing more is drawn.
+  bool next(std::string_view what) {
+    if (cancel_ && cancel_->load()) return false;
+    if (progress_) progress_(done_, total_, what);
+    ++done_;
+    return true;
+  }
+  void finish() const {
+    if (progress_) progress_(total_, total_, "done");
+  }
+
+ private:
+  const ExplainProgress& progress_;
+  const std::atomic<bool>* cancel_;
+  int total_, done_ = 0;
+};
+
+// A's last picture against B: the last step it drew, or the start.
+const CompareResult& last_comparison(const ExplainResult& result) {
+  for (auto step = result.steps.rbegin(); step != result.steps.rend(); ++step) {
+    if (!step->skipped) return step->after;
+  }
+  return result.start;
+}
+
+ExplainResult stopped(ExplainResult result) {
+  result.cancelled = true;
+  return result;
+}
+
+}  // namespace
+
+const Frame& ExplainResult::a_final_frame() const {
+  for (auto step = steps.rbegin(); step != steps.rend(); ++step) {
+    if (!step->skipped) return step->a_frame;
+  }
+  return a_start_frame;
+}
+
+ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const PreparedSide& a,
+                            const PreparedSide& b, const ExplainProgress& progress,
+                            const std::atomic<bool>* cancel) {
+  const ComparePolicy exact;  // every differing pixel counts
+  const PipelineCapabilities& a_pipeline = *a.pipeline;
+  const std::string a_name(a_pipeline.pipeline), b_name(b.pipeline->pipeline);
+  auto a_follows_gl_value = [&](const RuleDescriptor& rule) {
+    return a_pipeline.rules.follows(rule.id, rule.gl_value);
+  };
+  // The rules as far as A can follow them.
+  auto fitted_for_a = [&](const PipelineRules& rules) {
+    return fit_rules(RuleSpec{rules, {}}, a_pipeline).rules;
+  };
+  auto render_a = [&](const PipelineRules& fitted) {
+    PreparedSide side = a;
+    side.request.rules = fitted;
+    return render_side(renderers, side, scene, false);
+  };
+
+  // B, A at the start, each step and each rule alone, B on the notes' rules.
+  int followed = 0;
+  for (const RuleDescriptor& rule : rule_descriptors()) {
+    if (differs_from_gl(rule) && a_follows_gl_value(rule)) ++followed;
+  }
+  RenderCounter renders(progress, cancel, 3 + 2 * followed);
+  ExplainResult result;
+
+  if (!renders.next(b_name + ": gl rules")) return stopped(std::move(result));
+  result.b_frame = render_side(renderers, b, scene, false);
+  if (!renders.next(a_name + ": notes rules")) return stopped(std::move(result));
+  result.a_start_frame = render_a(fitted_for_a(notes_rules()));
+  result.start = compare(result.a_start_frame, result.b_frame, exact);
+
+  // The steps, in the rule table's order, each on top of the ones before it.
+  PipelineRules rules = notes_rules();
+  for (const RuleDescriptor& rule : rule_descriptors()) {
+    if (!differs_from_gl(rule)) continue;
+    ExplainStep step;
+    step.rule = rule.id;
+    step.setting = rule.setting(rule.gl_value);
+    if (!a_follows_gl_value(rule)) {
+      step.skipped = true;
+      step.skip_reason = a_name + " cannot follow it yet";
+      result.steps.push_back(std::move(step));
+      continue;
+    }
+    if (!renders.next("step: " + step.setting)) return stopped(std::move(result));
+    rule.set(rules, rule.gl_value);
+    step.rules = fitted_for_a(rules);
+    step.a_frame = render_a(step.rules);
+    step.after = compare(step.a_frame, result.b_frame, exact);
+    step.change = compare(result.a_final_frame(), step.a_frame, exact);
+    step.change_in_differing =
+        signed_change(step.after.pixels_differing, last_comparison(result).pixels_differing);
+    result.sum_of_changes += step.change_in_differing;
+    result.steps.push_back(std::move(step));
+  }
+  result.final_result = last_comparison(result);
+  result.telescopes = (long long)result.start.pixels_differing + result.sum_of_changes ==
+                      (long long)result.final_result.pixels_differing;
+
+  // Each rule alone, from the notes' values.
+  for (const RuleDescriptor& rule : rule_descriptors()) {
+    if (!differs_from_gl(rule) || !a_follows_gl_value(rule)) continue;
+    const std::string setting = rule.setting(rule.gl_value);
+    if (!renders.next("alone: " + setting)) return stopped(std::move(result));
+    PipelineRules alone = notes_rules();
+    rule.set(alone, rule.gl_value);
+    const CompareResult r = compare(render_a(fitted_for_a(alone)), result.b_frame, exact);
+    result.solo.push_back({rule.id, setting, r.pixels_differing,
+                           signed_change(r.pixels_differing, result.start.pixels_differing)});
+  }
+
+  // The second view: both sides on the notes' values wherever B can follow. A's picture is the
+  // start's: a renderer draws the same picture for the same request (the telescoping rests on
+  // it too).
+  const PreparedSide b_notes = on_notes_rules(b);
+  if (!renders.next(b_name + ": notes rules")) return stopped(std::move(result));
+  result.notes_view = {
+      describe_rules(b_notes.request.rules), b_notes.kept_rules,
+      compare(result.a_start_frame, render_side(renderers, b_notes, scene, false), exact)};
+  renders.finish();
+  return result;
+}
+
+}  // namespace pipediff

@@ -1,0 +1,82 @@
+// explain's method, for the command line and the window alike: from side A with the notes' rules
+// against side B with GL's, switch A one rule at a time from the notes' value to GL's, in the
+// rule table's order, and measure what each step changes. The steps telescope: the start's
+// differing pixels plus every step's change are the final comparison's. Also each rule's effect
+// alone, and a second view with both sides on the notes' values wherever B can follow them.
+// Every comparison is exact: each differing pixel counts.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "compare/compare.h"
+#include "pipeline/frame.h"
+#include "pipeline/rules.h"
+#include "scene/scene.h"
+#include "session/render_options.h"
+
+namespace pipediff {
+
+// One rule switched from its notes value to its gl value, on top of the steps before it.
+struct ExplainStep {
+  RuleId rule{};
+  std::string setting;  // "near=clip": the rule at its gl value
+  bool skipped = false;
+  std::string skip_reason;  // "cpu-raster cannot follow it yet"; the rest is empty when skipped
+  PipelineRules rules;      // what A drew this step with
+  Frame a_frame;            // A after the step
+  CompareResult after;      // a_frame against B
+  CompareResult change;     // the previous A frame against this one
+  long long change_in_differing = 0;  // after's differing pixels less the previous step's
+};
+
+// One rule alone, from the notes' values.
+struct ExplainSolo {
+  RuleId rule{};
+  std::string setting;
+  std::size_t differing = 0;          // against B
+  long long change_in_differing = 0;  // against the start's
+};
+
+// Both sides on the notes' values, B as far as it can follow them.
+struct ExplainNotesView {
+  std::string b_rules;                  // describe_rules of what B drew
+  std::vector<std::string> kept_rules;  // the rules B held at its own value (only A follows)
+  CompareResult result;                 // A on the notes' rules against that B
+};
+
+struct ExplainResult {
+  Frame b_frame;                   // B as prepared (GL's rules)
+  Frame a_start_frame;             // A on the notes' rules
+  CompareResult start;             // a_start_frame against B
+  std::vector<ExplainStep> steps;  // every rule whose notes and gl values differ, in table order
+  CompareResult final_result;      // the last step A drew against B (the start without one)
+  long long sum_of_changes = 0;    // of the steps A drew
+  bool telescopes = false;         // start + sum_of_changes == final_result's differing pixels
+  std::vector<ExplainSolo> solo;   // the rules A can follow, in table order
+  ExplainNotesView notes_view;
+  // Set when `cancel` stopped the work between two renders: the other fields are incomplete.
+  bool cancelled = false;
+
+  // A after the last step it drew: the picture final_result compares.
+  const Frame& a_final_frame() const;
+};
+
+// Called before each render with the renders done so far and what comes next, and once more at
+// the end with done == total ("done"). Runs on the thread that calls explain_rules.
+using ExplainProgress = std::function<void(int done, int total, std::string_view what)>;
+
+// `a` is the side whose rules are switched: its request is drawn with each step's rules (as far
+// as its pipeline follows them) in place of its own. `b` is drawn as prepared, with GL's rules;
+// the notes view draws it again with the notes preset fitted to its pipeline. `cancel`, when
+// given, is read before each render; once it is true the result comes back with `cancelled`
+// set. The scene's camera must not move while this runs. Throws what the renderers throw.
+ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const PreparedSide& a,
+                            const PreparedSide& b, const ExplainProgress& progress = {},
+                            const std::atomic<bool>* cancel = nullptr);
+
+}  // namespace pipediff

@@ -1,0 +1,224 @@
+// explain_rules (session/explain.h) on the Cornell box at 96x96, cpu-raster against gl-shader:
+// every figure it returns is checked against renders and comparisons made here, apart from it.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "expect_frames.h"
+#include "registry/registry.h"
+#include "render_once.h"
+#include "scene/scene_file.h"
+#include "session/explain.h"
+#include "session/render_options.h"
+
+using namespace pipediff;
+
+namespace {
+
+RenderOptions cornell_options(const std::string& pipeline, const std::string& rules) {
+  RenderOptions options;
+  options.scene = "cornell";
+  options.size = "96x96";
+  options.pipeline = pipeline;
+  options.rules = rules;
+  return options;
+}
+
+// The request both sides draw, with `rules` fitted to `pipeline`, made without prepare_side.
+RenderRequest cornell_request(const Scene& scene, const PipelineRules& rules,
+                              const std::string& pipeline) {
+  RenderRequest request = request_from_scene(scene);
+  request.width = request.height = 96;
+  request.rules = rules;
+  return test::fitted(request, find_pipeline(pipeline));
+}
+
+using test::expect_same_frame;
+
+void expect_same_figures(const CompareResult& a, const CompareResult& b, const std::string& what) {
+  EXPECT_EQ(a.pixels_differing, b.pixels_differing) << what;
+  EXPECT_EQ(a.max_abs_overall, b.max_abs_overall) << what;
+  EXPECT_EQ(a.mean_abs, b.mean_abs) << what;
+  ASSERT_TRUE(a.causes && b.causes) << what << ": both sides carry primitive ids";
+  EXPECT_EQ(a.causes->coverage, b.causes->coverage) << what;
+  EXPECT_EQ(a.causes->visibility, b.causes->visibility) << what;
+  EXPECT_EQ(a.causes->shading, b.causes->shading) << what;
+  EXPECT_TRUE(a.error == b.error) << what << ": per-pixel error differs";
+  EXPECT_TRUE(a.cause_map == b.cause_map) << what << ": cause map differs";
+}
+
+bool cpu_raster_follows_gl_value(const RuleDescriptor& rule) {
+  return find_pipeline("cpu-raster").rules.follows(rule.id, rule.gl_value);
+}
+
+class Explain : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scene_ = new Scene(load_scene("cornell"));
+    renderers_ = new Renderers;
+    a_ = new PreparedSide(prepare_side(cornell_options("cpu-raster", "notes"), *scene_));
+    b_ = new PreparedSide(prepare_side(cornell_options("gl-shader", "gl"), *scene_));
+    result_ = new ExplainResult(explain_rules(*scene_, *renderers_, *a_, *b_));
+  }
+  static void TearDownTestSuite() {
+    delete result_;
+    delete b_;
+    delete a_;
+    delete renderers_;
+    delete scene_;
+  }
+
+  static Scene* scene_;
+  static Renderers* renderers_;
+  static PreparedSide *a_, *b_;
+  static ExplainResult* result_;
+};
+
+Scene* Explain::scene_ = nullptr;
+Renderers* Explain::renderers_ = nullptr;
+PreparedSide *Explain::a_ = nullptr, *Explain::b_ = nullptr;
+ExplainResult* Explain::result_ = nullptr;
+
+}  // namespace
+
+TEST_F(Explain, StepsAreTheRulesThatDifferInTableOrder) {
+  const ExplainResult& r = *result_;
+  EXPECT_FALSE(r.cancelled);
+  std::vector<std::string> expected;
+  for (const RuleDescriptor& rule : rule_descriptors()) {
+    if (rule.notes_value != rule.gl_value) expected.push_back(rule.setting(rule.gl_value));
+  }
+  std::vector<std::string> settings;
+  for (const ExplainStep& step : r.steps) {
+    settings.push_back(step.setting);
+    EXPECT_EQ(step.skipped, !cpu_raster_follows_gl_value(describe(step.rule))) << step.setting;
+    if (step.skipped) {
+      EXPECT_EQ(step.skip_reason, "cpu-raster cannot follow it yet");
+    }
+  }
+  EXPECT_EQ(settings, expected);
+  EXPECT_GT(r.start.pixels_differing, 1000u) << "the notes' rules should differ from GL's";
+}
+
+TEST_F(Explain, StepsTelescope) {
+  const ExplainResult& r = *result_;
+  long long differing = (long long)r.start.pixels_differing, sum = 0;
+  for (const ExplainStep& step : r.steps) {
+    if (step.skipped) continue;
+    const long long after = (long long)step.after.pixels_differing;
+    EXPECT_EQ(step.change_in_differing, after - differing) << step.setting;
+    sum += step.change_in_differing;
+    differing = after;
+  }
+  EXPECT_EQ((long long)r.start.pixels_differing + sum, (long long)r.final_result.pixels_differing);
+  EXPECT_EQ(sum, r.sum_of_changes);
+  EXPECT_TRUE(r.telescopes);
+}
+
+TEST_F(Explain, EachStepsFiguresAreItsFramesCompared) {
+  const ExplainResult& r = *result_;
+  const ComparePolicy exact;
+  // B is gl-shader on GL's rules, drawn here by a fresh renderer.
+  const RenderRequest b_request = cornell_request(*scene_, gl_rules(), "gl-shader");
+  expect_same_frame(r.b_frame, test::render_once(create_renderer("gl-shader"), *scene_, b_request),
+                    "B");
+  expect_same_figures(r.start, compare(r.a_start_frame, r.b_frame, exact), "start");
+  const Frame* previous = &r.a_start_frame;
+  for (const ExplainStep& step : r.steps) {
+    if (step.skipped) continue;
+    expect_same_figures(step.after, compare(step.a_frame, r.b_frame, exact), step.setting);
+    expect_same_figures(step.change, compare(*previous, step.a_frame, exact),
+                        step.setting + " (change)");
+    previous = &step.a_frame;
+  }
+  expect_same_figures(r.final_result, compare(*previous, r.b_frame, exact), "final");
+}
+
+TEST_F(Explain, FinalFrameIsCpuRasterWithEveryFollowedRuleAtItsGlValue) {
+  PipelineRules rules = notes_rules();
+  for (const RuleDescriptor& rule : rule_descriptors()) {
+    if (cpu_raster_follows_gl_value(rule)) rule.set(rules, rule.gl_value);
+  }
+  const RenderRequest request = cornell_request(*scene_, rules, "cpu-raster");
+  expect_same_frame(result_->a_final_frame(),
+                    test::render_once(create_renderer("cpu-raster"), *scene_, request), "final A");
+}
+
+TEST_F(Explain, SoloAndNotesViewAreTheirOwnRenders) {
+  const ExplainResult& r = *result_;
+  const ComparePolicy exact;
+  std::size_t index = 0;
+  for (const RuleDescriptor& rule : rule_descriptors()) {
+    if (rule.notes_value == rule.gl_value || !cpu_raster_follows_gl_value(rule)) continue;
+    ASSERT_LT(index, r.solo.size());
+    PipelineRules alone = notes_rules();
+    rule.set(alone, rule.gl_value);
+    const Frame a = test::render_once(create_renderer("cpu-raster"), *scene_,
+                                      cornell_request(*scene_, alone, "cpu-raster"));
+    const std::size_t differing = compare(a, r.b_frame, exact).pixels_differing;
+    EXPECT_EQ(r.solo[index].setting, rule.setting(rule.gl_value));
+    EXPECT_EQ(r.solo[index].differing, differing) << rule.name;
+    EXPECT_EQ(r.solo[index].change_in_differing,
+              (long long)differing - (long long)r.start.pixels_differing);
+    ++index;
+  }
+  EXPECT_EQ(index, r.solo.size());
+
+  // gl-shader on the notes' rules as far as it follows them, against cpu-raster on them.
+  const RuleRequest b_notes = fit_rules("notes", find_pipeline("gl-shader"));
+  EXPECT_EQ(r.notes_view.b_rules, describe_rules(b_notes.rules));
+  EXPECT_EQ(r.notes_view.kept_rules, b_notes.kept);
+  const Frame a = test::render_once(create_renderer("cpu-raster"), *scene_,
+                                    cornell_request(*scene_, notes_rules(), "cpu-raster"));
+  const Frame b = test::render_once(create_renderer("gl-shader"), *scene_,
+                                    cornell_request(*scene_, notes_rules(), "gl-shader"));
+  expect_same_figures(r.notes_view.result, compare(a, b, exact), "notes view");
+}
+
+TEST_F(Explain, ProgressCountsEveryRenderUpToTheTotal) {
+  int followed = 0;
+  for (const RuleDescriptor& rule : rule_descriptors()) {
+    followed += rule.notes_value != rule.gl_value && cpu_raster_follows_gl_value(rule);
+  }
+  // B, A at the start, each step, each rule alone, B on the notes' rules.
+  const int renders = 3 + 2 * followed;
+  std::vector<int> done;
+  std::vector<std::string> what;
+  const ExplainResult r =
+      explain_rules(*scene_, *renderers_, *a_, *b_, [&](int d, int total, std::string_view w) {
+        EXPECT_EQ(total, renders);
+        done.push_back(d);
+        what.emplace_back(w);
+      });
+  EXPECT_FALSE(r.cancelled);
+  ASSERT_EQ(int(done.size()), renders + 1);
+  for (int i = 0; i <= renders; ++i) EXPECT_EQ(done[i], i);
+  for (const std::string& w : what) EXPECT_FALSE(w.empty());
+}
+
+TEST_F(Explain, CancellingStopsBeforeTheNextRender) {
+  std::atomic<bool> cancel = false;
+  int calls = 0;
+  const ExplainResult r = explain_rules(
+      *scene_, *renderers_, *a_, *b_,
+      [&](int, int, std::string_view) {
+        if (++calls == 4) cancel = true;  // during B, A's start and the first two steps
+      },
+      &cancel);
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_EQ(calls, 4);
+  int drawn = 0;
+  for (const ExplainStep& step : r.steps) drawn += !step.skipped;
+  EXPECT_EQ(drawn, 2);
+  EXPECT_TRUE(r.solo.empty());
+
+  // Cancelled before it begins: nothing is drawn.
+  calls = 0;
+  const ExplainResult none = explain_rules(
+      *scene_, *renderers_, *a_, *b_, [&](int, int, std::string_view) { ++calls; }, &cancel);
+  EXPECT_TRUE(none.cancelled);
+  EXPECT_EQ(calls, 0);
+  EXPECT_EQ(none.b_frame.width, 0);
+}

@@ -1,0 +1,225 @@
+// The window's parts that need no window: the orbit camera, the panels' layout, the script's
+// reader, the rules as a --rules specification, the view as a scene file, primitive ids.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "base/error.h"
+#include "pipeline/primitive_ids.h"
+#include "pipeline/rules.h"
+#include "registry/registry.h"
+#include "scene/camera.h"
+#include "scene/scene_file.h"
+#include "session/view_scene.h"
+#include "temp_dir.h"
+#include "view/orbit_camera.h"
+#include "view/panel_layout.h"
+#include "view/script.h"
+
+namespace pipediff {
+namespace {
+
+Camera camera_looking_at(glm::vec3 position, glm::vec3 target) {
+  Camera c;
+  c.position = position;
+  look_at(c, target);
+  return c;
+}
+
+float distance(const Camera& a, const Camera& b) {
+  float d = glm::length(a.position - b.position);
+  for (int k = 0; k < 3; ++k) d = std::max(d, glm::length(a.orientation[k] - b.orientation[k]));
+  return d;
+}
+
+TEST(OrbitCamera, AFullTurnInStepsComesBackAndResetIsExact) {
+  const glm::vec3 target{0.3f, 0.2f, -0.1f};
+  const Camera start = camera_looking_at({1.0f, 0.8f, 3.0f}, target);
+  OrbitCamera camera(start, target);
+  for (int i = 0; i < 72; ++i) camera.orbit(glm::radians(5.0f), 0.0f);
+  EXPECT_LT(distance(camera.camera(), start), 1e-4f);
+  // The distance to the target is kept by every orbit, yaw and pitch alike.
+  const float d = glm::length(start.position - target);
+  camera.orbit(0.4f, 0.3f);
+  EXPECT_NEAR(camera.distance(), d, 1e-4f);
+  // Still looking at the target: it projects to the centre (camera space x = y = 0).
+  const glm::vec3 t = world_to_camera(camera.camera(), target);
+  EXPECT_NEAR(t.x, 0.0f, 1e-5f);
+  EXPECT_NEAR(t.y, 0.0f, 1e-5f);
+  EXPECT_LT(t.z, 0.0f);
+  camera.pan(0.2f, -0.1f);
+  camera.dolly(0.5f);
+  EXPECT_NEAR(camera.distance(), d * 0.5f, 1e-4f);
+  camera.reset();
+  EXPECT_EQ(camera.camera().position, start.position);
+  EXPECT_EQ(camera.camera().orientation, start.orientation);
+  EXPECT_EQ(camera.target(), target);
+}
+
+TEST(OrbitCamera, PitchStopsShortOfStraightUp) {
+  const Camera start = camera_looking_at({0.0f, 0.0f, 4.0f}, glm::vec3(0.0f));
+  OrbitCamera camera(start, glm::vec3(0.0f));
+  camera.orbit(0.0f, glm::radians(200.0f));
+  const glm::vec3 offset = glm::normalize(camera.camera().position);
+  EXPECT_NEAR(std::asin(offset.y), glm::radians(88.0f), 1e-4f);
+  // An upward pitch raises the camera: by hand, 30 degrees up from the horizon.
+  OrbitCamera second(start, glm::vec3(0.0f));
+  second.orbit(0.0f, glm::radians(30.0f));
+  EXPECT_NEAR(second.camera().position.y, 4.0f * std::sin(glm::radians(30.0f)), 1e-4f);
+  EXPECT_NEAR(second.camera().position.z, 4.0f * std::cos(glm::radians(30.0f)), 1e-4f);
+}
+
+TEST(OrbitCamera, TheLookAtPointIsTheViewAxisNearestTheCentre) {
+  const Camera c = camera_looking_at({0.0f, 0.0f, 5.0f}, {0.0f, 0.0f, 0.0f});
+  const glm::vec3 p = OrbitCamera::look_at_point(c, {1.0f, 2.0f, 1.0f});
+  EXPECT_NEAR(p.x, 0.0f, 1e-6f);
+  EXPECT_NEAR(p.y, 0.0f, 1e-6f);
+  EXPECT_NEAR(p.z, 1.0f, 1e-6f);
+}
+
+TEST(PanelLayout, EveryPixelMapsToItsPlaceInEachPanelAndBack) {
+  const Rect area{0, 0, 1000, 600};
+  for (float zoom : {1.0f, 0.5f, 3.0f, 17.0f}) {
+    ImageViewport view;
+    view.zoom = zoom;
+    view.offset = {13.0f, 7.0f};
+    const auto panels = layout_panels(ViewMode::side_by_side, area, view, 40, 30, false);
+    ASSERT_EQ(panels.size(), 3u);
+    EXPECT_EQ(panels[1].rect.x - panels[0].rect.x, 40 * zoom + panel_gap);
+    for (int y = 0; y < 30; y += 7) {
+      for (int x = 0; x < 40; x += 9) {
+        const glm::vec2 p = window_point_of(panels, {x, y}, zoom);
+        EXPECT_EQ(pixel_at(panels, p, zoom), glm::ivec2(x, y));
+        // The same pixel of the second panel.
+        const glm::vec2 q = p + glm::vec2(40 * zoom + panel_gap, 0);
+        EXPECT_EQ(pixel_at(panels, q, zoom), glm::ivec2(x, y));
+      }
+    }
+    EXPECT_FALSE(pixel_at(panels, {panels[0].rect.x + 40 * zoom + 1, 10 + 7}, zoom));
+  }
+}
+
+TEST(PanelLayout, FitKeepsOneToOneWhenThePanelsFitAndShrinksWhenNot) {
+  const Rect area{0, 0, 1000, 600};
+  EXPECT_EQ(fit_viewport(ViewMode::side_by_side, area, 256, 256).zoom, 1.0f);
+  const ImageViewport big = fit_viewport(ViewMode::side_by_side, area, 512, 512);
+  EXPECT_NEAR(big.zoom, (1000.0f - 2 * panel_gap) / (3 * 512.0f), 1e-6f);
+  EXPECT_EQ(fit_viewport(ViewMode::a, area, 512, 512).zoom, 1.0f);
+  // Zooming about a point keeps the image point under it.
+  ImageViewport view = fit_viewport(ViewMode::a, area, 100, 100);
+  const auto before = layout_panels(ViewMode::a, area, view, 100, 100, false);
+  const glm::vec2 p = window_point_of(before, {37, 61}, view.zoom);
+  zoom_about(view, 8.0f, p, area);
+  EXPECT_EQ(pixel_at(layout_panels(ViewMode::a, area, view, 100, 100, false), p, view.zoom),
+            glm::ivec2(37, 61));
+}
+
+TEST(Script, CommandsAreReadWithTheirLinesAndBadOnesRefused) {
+  TempDir dir;
+  std::ofstream(dir.file("ok.txt"))
+      << "# a comment\norbit 10 -5 3\n\nset coverage=rakes  # why\nquit\n";
+  const auto script = load_script(dir.file("ok.txt"));
+  ASSERT_EQ(script.size(), 3u);
+  EXPECT_EQ(script[0].line, 2);
+  EXPECT_EQ(script[0].args, (std::vector<std::string>{"10", "-5", "3"}));
+  EXPECT_EQ(script[1].args, (std::vector<std::string>{"coverage=rakes"}));
+  EXPECT_EQ(script_number(dir.file("ok.txt"), script[0], 1), -5.0);
+  std::ofstream(dir.file("bad.txt")) << "view a\nfly 1 2\n";
+  try {
+    load_script(dir.file("bad.txt"));
+    FAIL() << "an unknown command was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.txt:2: unknown command 'fly'"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(script_number(dir.file("ok.txt"), ScriptCommand{4, "zoom", {"two"}}, 0), InputError);
+  EXPECT_THROW(load_script(dir.file("missing.txt")), InputError);
+}
+
+TEST(RuleSpec, TheShortestSpecificationGivesTheRulesBack) {
+  std::mt19937 random(20261218);
+  for (int trial = 0; trial < 500; ++trial) {
+    PipelineRules rules = trial % 2 ? notes_rules() : gl_rules();
+    for (const RuleDescriptor& rule : rule_descriptors()) {
+      if (random() % 3 == 0) rule.set(rules, int(random() % unsigned(rule.value_count)));
+    }
+    const std::string spec = rule_spec(rules);
+    EXPECT_EQ(describe_rules(parse_rules(spec).rules), describe_rules(rules)) << spec;
+  }
+  EXPECT_EQ(rule_spec(notes_rules()), "notes");
+  EXPECT_EQ(rule_spec(gl_rules()), "gl");
+  PipelineRules one = gl_rules();
+  one.coverage = Coverage::rakes;
+  EXPECT_EQ(rule_spec(one), "gl,coverage=rakes");
+}
+
+TEST(ViewScene, TheSavedViewLoadsWithTheSameCameraAndDrawsTheSamePicture) {
+  TempDir dir;
+  Scene scene = load_scene("cornell");
+  OrbitCamera camera(scene.camera, {0.278f, 0.273f, 0.28f});
+  camera.orbit(0.7f, 0.2f);
+  scene.camera = camera.camera();
+  RenderRequest request = request_from_scene(scene);
+  request.width = 96;
+  request.height = 72;
+  request.shading = Shading::gouraud;
+  const std::string path = dir.file("view.json");
+  std::ofstream(path) << scene_json_for_view("cornell", scene, request);
+  const Scene loaded = load_scene(path);
+  EXPECT_EQ(loaded.camera.position, scene.camera.position);
+  EXPECT_EQ(loaded.camera.orientation, scene.camera.orientation);
+  EXPECT_EQ(loaded.settings.width, 96);
+  EXPECT_EQ(loaded.settings.shading, Shading::gouraud);
+  ASSERT_EQ(loaded.lights.size(), scene.lights.size());
+  auto a = create_renderer("cpu-raster"), b = create_renderer("cpu-raster");
+  a->load(scene);
+  b->load(loaded);
+  const Frame fa = a->render(request), fb = b->render(request_from_scene(loaded));
+  EXPECT_EQ(fa.colour, fb.colour);
+  EXPECT_EQ(fa.primitive, fb.primitive);
+}
+
+TEST(PrimitiveIds, TrianglesOfEveryInstanceFirstThenEachMeshsLinesAndPoints) {
+  Scene scene;
+  Mesh m0, m1;
+  m0.positions.assign(4, glm::vec3(0.0f));
+  m0.triangles.resize(2);
+  m0.triangles[1].material = 0;
+  m0.lines = {{0, 1}};
+  m1.positions.assign(3, glm::vec3(0.0f));
+  m1.triangles.resize(1);
+  m1.points = {0, 1, 2};
+  scene.meshes = {m0, m1};
+  scene.materials = {Material{"red"}};
+  scene.instances = {{0}, {1}, {0}};
+  // By hand: triangles 0-1 (instance 0), 2 (instance 1), 3-4 (instance 2); then instance 0's
+  // line 5, instance 1's points 6-8, instance 2's line 9.
+  using K = PrimitiveOrigin::Kind;
+  const struct {
+    std::uint32_t id;
+    K kind;
+    int instance, element;
+  } expected[] = {{0, K::triangle, 0, 0}, {1, K::triangle, 0, 1}, {2, K::triangle, 1, 0},
+                  {4, K::triangle, 2, 1}, {5, K::line, 0, 0},     {6, K::point, 1, 0},
+                  {8, K::point, 1, 2},    {9, K::line, 2, 0}};
+  for (const auto& e : expected) {
+    const auto origin = describe_primitive(scene, e.id);
+    ASSERT_TRUE(origin) << e.id;
+    EXPECT_EQ(origin->kind, e.kind) << e.id;
+    EXPECT_EQ(origin->instance, e.instance) << e.id;
+    EXPECT_EQ(origin->element, e.element) << e.id;
+  }
+  EXPECT_EQ(describe_primitive(scene, 1)->material, 0);
+  EXPECT_FALSE(describe_primitive(scene, 10));
+  EXPECT_FALSE(describe_primitive(scene, Frame::no_primitive));
+  EXPECT_NE(primitive_label(scene, *describe_primitive(scene, 1)).find("material red"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace pipediff
