@@ -2,6 +2,7 @@
 #include "compare/diff_pictures.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "image/colour_map.h"
@@ -35,9 +36,11 @@ float heat(int error, int top) {
 }
 
 Image error_map(const CompareResult& result) {
+  // An error is one of 256 values: each one's colour once, then a look-up per pixel.
+  std::array<Rgba8, 256> colours;
+  for (int e = 0; e < 256; ++e) colours[e] = viridis(heat(e, result.max_abs_overall));
   Image map(result.width, result.height);
-  for (std::size_t i = 0; i < result.error.size(); ++i)
-    map.pixels[i] = viridis(heat(result.error[i], result.max_abs_overall));
+  for (std::size_t i = 0; i < result.error.size(); ++i) map.pixels[i] = colours[result.error[i]];
   return map;
 }
 

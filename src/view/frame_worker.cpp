@@ -2,6 +2,8 @@
 // renders whether a newer frame has made it stale.
 #include "view/frame_worker.h"
 
+#include <exception>
+
 #include "base/error.h"
 #include "compare/diff_pictures.h"
 
@@ -119,25 +121,63 @@ void FrameWorker::draw_frame(FrameJob job) {
   result.generation = job.generation;
   try {
     scene_.camera = job.camera;  // the renderers read the camera at every render
-    auto timed = [&](const PreparedSide& side, const char* letter, double& ms) {
-      set_progress(std::string(letter) + ": " + std::string(side.pipeline->pipeline),
-                   letter[0] == 'A' ? 0 : 1, 3);
+    // Looked up (made and loaded the first time) here, on the worker thread.
+    Renderer& a = renderers_.for_side(job.a, scene_);
+    Renderer& b = renderers_.for_side(job.b, scene_);
+    auto timed = [](Renderer& renderer, const PreparedSide& side, double& ms) {
       const auto start = std::chrono::steady_clock::now();
-      Frame frame = renderers_.for_side(side, scene_).render(side.request);
+      Frame frame = renderer.render(side.request);
       ms = milliseconds_since(start);
       return frame;
     };
-    result.a = timed(job.a, "A", result.a_ms);
+    // Two renderers of which at most one draws through GL draw at once, the CPU one on a
+    // thread of its own (GL contexts stay on this thread); else one after the other, and a
+    // newer frame waiting after A makes B not worth drawing.
+    const bool together = &a != &b && !(job.a.pipeline->gl_context && job.b.pipeline->gl_context);
+    if (together) {
+      set_progress("A: " + std::string(job.a.pipeline->pipeline) +
+                       ", B: " + std::string(job.b.pipeline->pipeline),
+                   0, 2);
+      const bool a_on_cpu = !job.a.pipeline->gl_context;
+      std::exception_ptr cpu_error;
+      std::thread cpu_side([&] {
+        try {
+          if (a_on_cpu) {
+            result.a = timed(a, job.a, result.a_ms);
+          } else {
+            result.b = timed(b, job.b, result.b_ms);
+          }
+        } catch (...) {
+          cpu_error = std::current_exception();
+        }
+      });
+      try {
+        if (a_on_cpu) {
+          result.b = timed(b, job.b, result.b_ms);
+        } else {
+          result.a = timed(a, job.a, result.a_ms);
+        }
+      } catch (...) {
+        cpu_side.join();
+        throw;
+      }
+      cpu_side.join();
+      if (cpu_error) std::rethrow_exception(cpu_error);
+    } else {
+      set_progress("A: " + std::string(job.a.pipeline->pipeline), 0, 3);
+      result.a = timed(a, job.a, result.a_ms);
+      if (newer_frame_waiting()) {
+        ++frames_dropped_;
+        return;
+      }
+      set_progress("B: " + std::string(job.b.pipeline->pipeline), 1, 3);
+      result.b = timed(b, job.b, result.b_ms);
+    }
     if (newer_frame_waiting()) {
       ++frames_dropped_;
       return;
     }
-    result.b = timed(job.b, "B", result.b_ms);
-    if (newer_frame_waiting()) {
-      ++frames_dropped_;
-      return;
-    }
-    set_progress("comparing", 2, 3);
+    set_progress("comparing", together ? 1 : 2, together ? 2 : 3);
     const auto start = std::chrono::steady_clock::now();
     if (result.a.width != result.b.width || result.a.height != result.b.height) {
       throw InputError("the two pipelines drew different sizes");

@@ -190,12 +190,15 @@ int ViewApp::run() {
 
   const bool scripted = !script_.empty();
   while (!glfwWindowShouldClose(window_)) {
-    const WorkerProgress progress = worker_->progress();
-    if (scripted) {
+    // The window is drawn by llvmpipe too, on the same two cores as the pipelines: it is
+    // drawn again only when something happened (an input, a result: the worker posts an empty
+    // event), and otherwise a few times a second for the busy indicator and blinking. A script
+    // goes on at once when the picture it waits for is there.
+    const bool animate = worker_->progress().busy || blink_auto_;
+    if (scripted && settled()) {
       glfwPollEvents();
     } else {
-      // Never block long: the busy indicator and blinking move while the worker draws.
-      glfwWaitEventsTimeout(progress.busy || blink_auto_ ? 1.0 / 30.0 : 0.5);
+      glfwWaitEventsTimeout(animate ? 0.1 : 0.5);
     }
     glfwGetFramebufferSize(window_, &window_size_.x, &window_size_.y);
     take_results();
