@@ -22,3 +22,11 @@ out=$(mktemp -d)
 "$pipediff" diff --scene cornell --a cpu-raster --b gl-shader --out "$out" >/dev/null 2>&1 || [ $? -eq 1 ]
 cp "$out/composite.png" images/cornell-diff.png
 rm -rf "$out"
+# The window, made by its scripted mode under Xvfb: the Cornell box orbited a little, the pixel
+# that differs most pinned in the inspector (key G), with cpu-raster's trace.
+view=${PIPEDIFF_VIEW:-build/pipediff-view}
+script=$(mktemp)
+printf 'orbit 40 12 2\nkey g\nscreenshot %s\n' "$PWD/images/readme-view.png" >"$script"
+xvfb-run -a -s '-screen 0 1920x1080x24' "$view" --scene cornell --size 384x384 --window 1640x760 \
+  --script "$script" --out "$(mktemp -d)" >/dev/null
+rm -f "$script" images/readme-view.png.json

@@ -8,7 +8,7 @@ packages=(
   libglm-dev libstb-dev libpng-dev libturbojpeg0-dev libcli11-dev nlohmann-json3-dev libtinyobjloader-dev
   libgtest-dev libgmock-dev libbenchmark-dev libembree-dev
   libosmesa6 libosmesa6-dev libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
-  libglfw3-dev libimgui-dev xvfb
+  libglfw3-dev libimgui-dev xvfb xdotool
   assimp-testmodels imagemagick openimageio-tools chromium
 )
 # The npm models (the Stanford bunny) need npm; this machine image may carry its own Node.js,

@@ -29,7 +29,6 @@
 #include "scene/scene.h"
 #include "shading/lighting.h"
 #include "shading/surface_shading.h"
-#include "shading/texture_sampling.h"
 
 namespace pipediff {
 namespace {
@@ -491,14 +490,7 @@ void describe_winner(const PixelTracer& tracer, const Scene& scene, const Render
   trace.ambient = lighting.ambient;
   trace.ambient_rule = lighting.ambient_rule;
   trace.textured = material.diffuse_texture >= 0;
-  if (trace.textured) {
-    // The lookup shade_point made (shading/surface_shading.cpp), made again.
-    const PipelineRules& rules = request.rules;
-    const glm::vec2 st = rules.texture == TextureFilter::notes_nearest ? v.uv : v.uv / v.one_over_w;
-    trace.texel =
-        sample_texture(scene.textures[material.diffuse_texture].image, st, rules.texture,
-                       material.clamp_texture ? TextureWrap::clamp_to_edge : TextureWrap::repeat);
-  }
+  trace.texel = surface_texel(scene, request.rules, material, v);  // the lookup shade_point made
   if (trace.lit_per_pixel) {
     // notes 5.6: the light shade_point worked out here, light by light, from the one equation.
     const LightTerms light =

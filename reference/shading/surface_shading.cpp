@@ -106,19 +106,21 @@ ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
   return out;
 }
 
+glm::vec3 surface_texel(const Scene& scene, const PipelineRules& rules, const Material& material,
+                        const Varyings& v) {
+  if (material.diffuse_texture < 0) return glm::vec3(1.0f);
+  // GL looks a texture up projectively, at (s, t) / q with q = 1 interpolated as every varying
+  // is: after the perspective divide, q is 1 or an ulp from it (one_over_w times w).
+  const glm::vec2 st = rules.texture == TextureFilter::notes_nearest ? v.uv : v.uv / v.one_over_w;
+  return sample_texture(scene.textures[material.diffuse_texture].image, st, rules.texture,
+                        material.clamp_texture ? TextureWrap::clamp_to_edge : TextureWrap::repeat);
+}
+
 // The fragment stage: the colour of one pixel of a surface.
 glm::vec3 shade_point(const Scene& scene, const LightingModel& lighting, const PipelineRules& rules,
                       const Surface& surface, const Varyings& v) {
   const Material& material = *surface.material;
-  glm::vec3 texel(1.0f);
-  if (material.diffuse_texture >= 0) {
-    // GL looks a texture up projectively, at (s, t) / q with q = 1 interpolated as every varying
-    // is: after the perspective divide, q is 1 or an ulp from it (one_over_w times w).
-    const glm::vec2 st = rules.texture == TextureFilter::notes_nearest ? v.uv : v.uv / v.one_over_w;
-    texel =
-        sample_texture(scene.textures[material.diffuse_texture].image, st, rules.texture,
-                       material.clamp_texture ? TextureWrap::clamp_to_edge : TextureWrap::repeat);
-  }
+  const glm::vec3 texel = surface_texel(scene, rules, material, v);
   if (surface.lit_per_pixel) {
     // notes 5.6: light each pixel with the interpolated normal.
     const LightTerms light = light_point(lighting, v.world, v.normal, material.shininess);

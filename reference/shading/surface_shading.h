@@ -80,6 +80,10 @@ ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
                               const PipelineRules& rules, Shading shading, const Mesh& mesh,
                               const WorldMesh& world, const Triangle& triangle);
 
+// The material's texture at the point (map_Kd, as the texture rule samples it), 1 without one.
+glm::vec3 surface_texel(const Scene& scene, const PipelineRules& rules, const Material& material,
+                        const Varyings& v);
+
 // The fragment stage: the colour at one point of a surface, before conversion to 8 bits.
 glm::vec3 shade_point(const Scene& scene, const LightingModel& lighting, const PipelineRules& rules,
                       const Surface& surface, const Varyings& v);

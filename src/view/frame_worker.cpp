@@ -182,6 +182,8 @@ void FrameWorker::draw_frame(FrameJob job) {
     if (result.a.width != result.b.width || result.a.height != result.b.height) {
       throw InputError("the two pipelines drew different sizes");
     }
+    result.a_setup = a.setup_counts();
+    result.b_setup = b.setup_counts();
     result.figures = compare(result.a, result.b, job.policy);
     result.error_map = error_map(result.figures);
     result.cause_map = cause_map_picture(result.figures);

@@ -37,6 +37,8 @@ struct FrameResult {
   CompareResult figures;
   Image error_map, cause_map;  // diff_pictures.h, pixel for pixel over A and B
   double a_ms = 0, b_ms = 0, compare_ms = 0;
+  // What each side's renderer has set up in its life: a moved camera re-renders, nothing more.
+  SetupCounts a_setup, b_setup;
   std::string error;  // why nothing was drawn (an InputError's message); the rest is empty
 };
 

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   app.footer(std::string("Keys:\n") + pipediff::view_keys_text);
   pipediff::ViewOptions o;
   pipediff::add_render_options(app, o.render, false);
+  o.render.scene = "cornell";  // the window opens on the Cornell box unless told otherwise
+  app.get_option("--scene")->required(false)->capture_default_str();
   app.add_option("--a", o.a, "the first pipeline (the reference)")->capture_default_str();
   app.add_option("--b", o.b, "the second pipeline")->capture_default_str();
   app.add_option("--a-rules", o.a_rules, "rules for A only (default: --rules)");

@@ -21,7 +21,8 @@ constexpr Arity commands[] = {
     {"reset", 0, 0},      {"set", 1, 2},        {"view", 1, 1},    {"hover", 2, 2},
     {"click", 2, 2},      {"key", 1, 1},        {"explain", 0, 0}, {"step", 1, 1},
     {"worst", 1, 1},      {"screenshot", 1, 1}, {"inspect", 1, 1}, {"figures", 1, 1},
-    {"save-scene", 1, 1}, {"save-diff", 1, 1},  {"stats", 1, 1},   {"quit", 0, 0},
+    {"save-scene", 1, 1}, {"save-diff", 1, 1},  {"stats", 1, 1},   {"sleep", 1, 1},
+    {"quit", 0, 0},
 };
 
 std::string command_list() {

@@ -23,6 +23,7 @@
 //   figures PATH          the current view's figures as JSON
 //   save-scene PATH       save-diff DIR
 //   stats PATH            frame times so far (median, 95th percentile) as JSON, also printed
+//   sleep MS              let the window run on its own, taking real input, for MS milliseconds
 //   quit
 #pragma once
 

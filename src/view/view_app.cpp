@@ -59,10 +59,8 @@ void scroll_callback(GLFWwindow* window, double, double dy) {
   app_of(window).on_scroll(float(dy), 0);
 }
 void key_callback(GLFWwindow* window, int key, int, int action, int mods) {
-  if (ImGui::GetIO().WantCaptureKeyboard || action == GLFW_REPEAT) {
-    if (action != GLFW_REPEAT) return;
-  }
-  app_of(window).on_key(key, action != GLFW_RELEASE, mods);
+  if (ImGui::GetIO().WantCaptureKeyboard) return;            // typing into a field
+  app_of(window).on_key(key, action != GLFW_RELEASE, mods);  // a held key repeats its press
 }
 
 Shading shading_named(const std::string& name, const std::string& where) {
@@ -87,6 +85,16 @@ double median_of(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   const std::size_t i = std::min(v.size() - 1, std::size_t(std::ceil(q * double(v.size())) - 1));
   return v[q == 0.5 ? (v.size() - 1) / 2 : i];
+}
+
+nlohmann::json setup_json(const SetupCounts& c) {
+  return {{"scene_loads", c.scene_loads},
+          {"contexts", c.contexts},
+          {"programs", c.programs},
+          {"geometry_builds", c.geometry_builds},
+          {"texture_uploads", c.texture_uploads},
+          {"framebuffers", c.framebuffers},
+          {"frames", c.frames}};
 }
 
 }  // namespace
@@ -195,7 +203,7 @@ int ViewApp::run() {
     // event), and otherwise a few times a second for the busy indicator and blinking. A script
     // goes on at once when the picture it waits for is there.
     const bool animate = worker_->progress().busy || blink_auto_;
-    if (scripted && settled()) {
+    if (scripted && settled() && std::chrono::steady_clock::now() >= script_sleep_until_) {
       glfwPollEvents();
     } else {
       glfwWaitEventsTimeout(animate ? 0.1 : 0.5);
@@ -537,6 +545,12 @@ void ViewApp::on_key(int key, bool pressed, int mods) {
                  {area.x + area.width / 2, area.y + area.height / 2}, area);
       break;
     }
+    case GLFW_KEY_G:  // the first pixel with the largest difference, pinned
+      if (frame_) {
+        pinned_ = false;
+        move_inspector({frame_->figures.worst.x, frame_->figures.worst.y}, true);
+      }
+      break;
     case GLFW_KEY_E: request_explain(); break;
     case GLFW_KEY_P: {
       const std::string path = save_folder_ + "/screenshot.png";
@@ -656,7 +670,7 @@ void ViewApp::drag(int button, glm::vec2 delta) {
 }
 
 void ViewApp::script_tick() {
-  if (!settled()) return;
+  if (std::chrono::steady_clock::now() < script_sleep_until_ || !settled()) return;
   if (orbit_steps_left_ > 0) {
     // One move of a drag in progress; the button stays down between the moves.
     on_cursor(last_cursor_ + orbit_step_);
@@ -824,6 +838,8 @@ void ViewApp::run_script_command(const ScriptCommand& c) {
                                   {"median_b_ms", median_of(after_first(side_ms_[1]), 0.5)},
                                   {"median_compare_ms", median_of(after_first(side_ms_[2]), 0.5)},
                                   {"dropped", worker_->frames_dropped()},
+                                  {"a_setup", setup_json(frame_ ? frame_->a_setup : SetupCounts{})},
+                                  {"b_setup", setup_json(frame_ ? frame_->b_setup : SetupCounts{})},
                                   {"size", {width_, height_}},
                                   {"a", sides_[0].pipeline},
                                   {"b", sides_[1].pipeline}};
@@ -831,6 +847,9 @@ void ViewApp::run_script_command(const ScriptCommand& c) {
     std::printf(
         "frames %zu: median %.1f ms, 95th percentile %.1f ms, %.1f updated frames a second\n",
         times.size(), median, p95, median > 0 ? 1000.0 / median : 0.0);
+  } else if (c.name == "sleep") {
+    script_sleep_until_ =
+        std::chrono::steady_clock::now() + std::chrono::milliseconds(long(number(0)));
   } else if (c.name == "quit") {
     glfwSetWindowShouldClose(window_, 1);
   }

@@ -46,6 +46,7 @@ inline constexpr const char* view_keys_text =
     "Shift-arrows  orbit by 5 degrees; Ctrl-arrows pan\n"
     "Home or R  the scene's camera again\n"
     "hover  inspect a pixel; click pins it; arrows move it; Esc lets go\n"
+    "G  inspect the pixel that differs most\n"
     "E  explain this view    P  screenshot    Ctrl-Q  quit\n";
 
 // The command line: diff's options, and the window's own.
@@ -188,7 +189,8 @@ class ViewApp {
   int orbit_steps_left_ = 0;
   glm::vec2 orbit_step_{0.0f};
   int frames_since_settled_ = 0;
-  std::string screenshot_path_;     // taken after the next frame is drawn
+  std::string screenshot_path_;  // taken after the next frame is drawn
+  std::chrono::steady_clock::time_point script_sleep_until_{};  // `sleep`: real input only
   std::vector<double> frame_ms_;    // each frame, from the change to its picture
   std::vector<double> side_ms_[3];  // of which drawing A, drawing B, comparing
   int exit_code_ = 0;

@@ -177,8 +177,10 @@ void ViewApp::draw_figures() {
                 find_pipeline(sides_[s].pipeline).gl_context
                     ? (" (" + sides_[s].context + ")").c_str()
                     : "");
-    ImGui::SameLine(200);
+    ImGui::SameLine(170);
+    ImGui::PushTextWrapPos(0);
     ImGui::TextDisabled("rules %s", rule_spec(sides_[s].rules).c_str());
+    ImGui::PopTextWrapPos();
   }
   if (!side_error_.empty()) ImGui::TextColored({1, 0.4f, 0.4f, 1}, "%s", side_error_.c_str());
   if (!frame_) return;
@@ -363,6 +365,7 @@ void ViewApp::draw_controls() {
 void ViewApp::draw_inspector() {
   if (!inspected_ || !frame_) {
     ImGui::TextWrapped("Hover a pixel to inspect it; click to pin it; the arrow keys move it.");
+    if (frame_ && ImGui::Button("the pixel that differs most (G)")) on_key(GLFW_KEY_G, true, 0);
     return;
   }
   const Frame* frames[2] = {shown_a(), explain_step_ > 0 ? &explain_->result->b_frame : &frame_->b};
@@ -441,8 +444,9 @@ void ViewApp::draw_inspector() {
   if (t.textured) ImGui::Text("texel %s", vec3_text(t.texel).c_str());
   ImGui::Text("%s", t.lit_per_pixel ? "lit here (Phong):" : "lit at the vertices, interpolated:");
   for (const TracedLight& l : t.lights) {
-    ImGui::BulletText("light %d: d %.4g, falloff %.4g, N.L %.4g, specular %.4g", l.light,
-                      l.distance, l.falloff, l.incidence, l.specular_factor);
+    ImGui::Bullet();
+    ImGui::TextWrapped("light %d: d %.4g, falloff %.4g, N.L %.4g, specular %.4g", l.light,
+                       l.distance, l.falloff, l.incidence, l.specular_factor);
   }
   ImGui::Text("ambient %.3g (%s)", t.ambient, t.ambient_rule == Ambient::floor ? "floor" : "add");
   ImGui::Text("diffuse light %s", vec3_text(t.diffuse_light).c_str());
@@ -631,6 +635,7 @@ std::string ViewApp::figures_json() const {
       {"a", {{"pipeline", sides_[0].pipeline}, {"rules", describe_rules(sides_[0].rules)}}},
       {"b", {{"pipeline", sides_[1].pipeline}, {"rules", describe_rules(sides_[1].rules)}}},
       {"size", {width_, height_}},
+      {"view", view_mode_names[int(mode_)]},
       {"camera",
        {{"position", vec_json(camera_.camera().position)},
         {"target", vec_json(camera_.target())}}}};

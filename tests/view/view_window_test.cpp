@@ -114,6 +114,25 @@ TEST(ViewWindow, PanelsShowWhatRenderDrawsBeforeAndAfterAnOrbit) {
             0u);
 }
 
+TEST(ViewWindow, MovingTheCameraReRendersAndSetsNothingUpAgain) {
+  TempDir dir;
+  ASSERT_EQ(run_view(dir, "orbit 200 30 10\npan 10 5\ndolly 1.2\nreset\nstats " +
+                              dir.file("stats.json") + "\n"),
+            0);
+  const json stats = read_json(dir.file("stats.json"));
+  // The first frame, ten orbit steps, a pan, a dolly, a reset: 14 frames through one renderer
+  // a side, each set up once.
+  for (const char* side : {"a_setup", "b_setup"}) {
+    EXPECT_EQ(stats[side]["scene_loads"], 1) << side;
+    EXPECT_EQ(stats[side]["frames"], 14) << side;
+  }
+  EXPECT_EQ(stats["b_setup"]["contexts"], 1);
+  EXPECT_EQ(stats["b_setup"]["programs"], 1);
+  EXPECT_EQ(stats["b_setup"]["geometry_builds"], 1);
+  EXPECT_EQ(stats["b_setup"]["framebuffers"], 1);
+  EXPECT_EQ(stats["frames"], 13) << "the first frame is left out of the statistics";
+}
+
 TEST(ViewWindow, OrbitThenResetReturnsToTheFirstPicture) {
   TempDir dir;
   ASSERT_EQ(run_view(dir, "screenshot " + dir.file("first.png") +
@@ -307,6 +326,55 @@ TEST(ViewWindow, TheWorstViewIsTheLargestDifferenceOfTheViewsTried) {
   }
   EXPECT_EQ(read_json(dir.file("worst.json"))["pixels_differing"], largest);
   EXPECT_GT(largest, 0u);
+}
+
+// Real X input (xdotool through Xvfb's XTEST) while the script sleeps: a click pins the
+// inspector, a drag orbits, a key changes the view, through GLFW's callbacks.
+TEST(ViewWindow, RealMouseAndKeysReachTheSameHandlersAsTheScript) {
+  TempDir dir;
+  std::ofstream(dir.file("script.txt"))
+      << "screenshot " << dir.file("first.png") << "\nsleep 8000\ninspect " << dir.file("i.json")
+      << "\nfigures " << dir.file("f.json") << "\nquit\n";
+  std::ofstream(dir.file("drive.sh"))
+      << "set -e\n"
+      << view_binary << " --scene cornell --size " << view_size << " --window 1280x720 --out "
+      << dir.file("out") << " --script " << dir.file("script.txt") << " &\n"
+      << "view=$!\n"
+      << "for _ in $(seq 300); do [ -f " << dir.file("first.png.json")
+      << " ] && break; sleep 0.1; done\n"
+      << "wid=$(xdotool search --sync --name '^pipediff-view$' | head -1)\n"
+      << "read ax ay < <(python3 -c \"import json; p = json.load(open('"
+      << dir.file("first.png.json") << "'))['panels'][0]; print(int(p['x']), int(p['y']))\")\n"
+      << "xdotool mousemove --window $wid $((ax + 50)) $((ay + 40)) click 1\n"
+      << "sleep 0.3\n"
+      << "xdotool mousemove --window $wid $((ax + 80)) $((ay + 60)) mousedown 1 mousemove --window "
+         "$wid $((ax + 100)) $((ay + 60)) mousemove --window $wid $((ax + 140)) $((ay + 60)) "
+         "mouseup 1\n"
+      << "sleep 0.3\n"
+      << "xdotool windowfocus --sync $wid key d\n"
+      << "wait $view\n";
+  ASSERT_EQ(run("timeout 120 xvfb-run -a -s '-screen 0 1600x900x24' bash " + dir.file("drive.sh"),
+                dir.file("drive.log")),
+            0)
+      << read_text(dir.file("drive.log"));
+  const json inspected = read_json(dir.file("i.json")), figures = read_json(dir.file("f.json"));
+  EXPECT_EQ(inspected["x"], 50);
+  EXPECT_EQ(inspected["y"], 40);
+  EXPECT_EQ(inspected["pinned"], true);
+  EXPECT_EQ(figures["view"], "diff");
+  // The drag's two moves (20 and 40 pixels) orbit as the script's own drags of 20 and 40 do.
+  ASSERT_EQ(
+      run_view(dir, "figures " + dir.file("start.json") + "\norbit 20 0\norbit 40 0\nfigures " +
+                        dir.file("scripted.json") + "\n"),
+      0);
+  const json start = read_json(dir.file("start.json")),
+             expected = read_json(dir.file("scripted.json"));
+  EXPECT_NE(figures["camera"]["position"], start["camera"]["position"]) << "the drag orbited";
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(figures["camera"]["position"][k].get<float>(),
+                expected["camera"]["position"][k].get<float>(), 1e-5f)
+        << k;
+  }
 }
 
 TEST(ViewWindow, NoDisplayIsOneLineAndExitTwo) {
