@@ -3,8 +3,11 @@
 // changes. The steps telescope: the first comparison's figures plus every step's change are
 // the last comparison's. Also each rule's effect alone, and a second view with both sides on
 // the notes' values wherever the GL side can follow them.
+#include <unistd.h>
+
 #include <cstdio>
 #include <memory>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -63,7 +66,15 @@ Command add_explain_command(CLI::App& app) {
             const PreparedSide b = prepare_side(b_options, scene);
             const PreparedSide a = prepare_side(a_options, scene);
             Renderers renderers;
-            const ExplainResult explained = explain_rules(scene, renderers, a, b);
+            // On a terminal, one live line of progress (renders done of all); nothing in a log.
+            const bool terminal = isatty(fileno(stderr));
+            const ExplainResult explained = explain_rules(
+                scene, renderers, a, b, [terminal](int done, int total, std::string_view what) {
+                  if (!terminal) return;
+                  std::fprintf(stderr, "\rexplain: %d of %d renders: %-40.*s", done, total,
+                               int(what.size()), what.data());
+                  if (done == total) std::fprintf(stderr, "\r%*s\r", 80, "");
+                });
             // The second view's B, prepared as the other sides are only so that prepare_side says
             // on stderr which rules it keeps: explain_rules drew it with the same rules.
             RenderOptions b_notes = b_options;
