@@ -5,7 +5,7 @@ find_package(tinyobjloader REQUIRED)  # an independent OBJ reader to check ours 
 include(GoogleTest)
 
 function(pipediff_test_binary name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE unit)
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main)
@@ -14,7 +14,11 @@ function(pipediff_test_binary name)
     PIPEDIFF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     PIPEDIFF_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images"
     PIPEDIFF_MODELS_DIR="${PROJECT_SOURCE_DIR}/third_party/models")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(ARG_PROPERTIES)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARG_PROPERTIES})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 # src/: errors and outputs, images, scenes and loaders, rules and clip space, the comparer.
@@ -95,7 +99,9 @@ pipediff_test_binary(pipediff_view_tests
   SOURCES
     view/view_model_test.cpp
     view/view_window_test.cpp
-  LIBRARIES pipediff_view_model)
+  LIBRARIES pipediff_view_model
+  # One X server at a time: xvfb-run -a picks a free display number, racily when two start at once.
+  PROPERTIES RESOURCE_LOCK xvfb)
 target_include_directories(pipediff_view_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(pipediff_view_tests PRIVATE
   PIPEDIFF_VIEW="$<TARGET_FILE:pipediff-view>" PIPEDIFF_CLI="$<TARGET_FILE:pipediff>")

@@ -88,6 +88,8 @@ void FrameWorker::publish(std::optional<Result>& slot, Result result) {
 }
 
 void FrameWorker::run() {
+  Renderers renderers;
+  renderers_ = &renderers;
   for (;;) {
     std::optional<FrameJob> frame;
     std::optional<TraceJob> trace_job;
@@ -122,8 +124,8 @@ void FrameWorker::draw_frame(FrameJob job) {
   try {
     scene_.camera = job.camera;  // the renderers read the camera at every render
     // Looked up (made and loaded the first time) here, on the worker thread.
-    Renderer& a = renderers_.for_side(job.a, scene_);
-    Renderer& b = renderers_.for_side(job.b, scene_);
+    Renderer& a = renderers_->for_side(job.a, scene_);
+    Renderer& b = renderers_->for_side(job.b, scene_);
     auto timed = [](Renderer& renderer, const PreparedSide& side, double& ms) {
       const auto start = std::chrono::steady_clock::now();
       Frame frame = renderer.render(side.request);
@@ -203,7 +205,7 @@ void FrameWorker::trace(TraceJob job) {
     set_progress("tracing pixel", 0, 1);
     scene_.camera = job.camera;
     result.trace =
-        renderers_.for_side(job.side, scene_).trace_pixel(job.side.request, job.x, job.y);
+        renderers_->for_side(job.side, scene_).trace_pixel(job.side.request, job.x, job.y);
   } catch (const std::exception& e) {
     result.error = e.what();
   }
@@ -215,7 +217,7 @@ void FrameWorker::explain(ExplainJob job) {
   try {
     scene_.camera = job.camera;
     outcome.result = explain_rules(
-        scene_, renderers_, job.a, job.b,
+        scene_, *renderers_, job.a, job.b,
         [&](int done, int total, std::string_view what) {
           set_progress("explain: " + std::string(what), done, total);
         },

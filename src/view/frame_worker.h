@@ -112,7 +112,8 @@ class FrameWorker {
 
   Scene& scene_;
   std::function<void()> wake_;
-  Renderers renderers_;  // used on the worker thread only
+  // Made, used and destroyed on the worker thread (a GL renderer's last calls included): run()'s.
+  Renderers* renderers_ = nullptr;
 
   mutable std::mutex mutex_;
   std::condition_variable wanted_;

@@ -179,6 +179,7 @@ class ViewApp {
     std::uint64_t waiting_for = 0;
   };
   std::optional<WorstSearch> worst_;
+  int worst_views_ = 50;  // how many views the search tries
 
   std::string save_folder_;
   std::string message_;  // the last save's or error's line, under the controls

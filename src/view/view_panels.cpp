@@ -351,13 +351,12 @@ void ViewApp::draw_controls() {
   if (ImGui::Button("reset camera (Home)")) on_key(GLFW_KEY_HOME, true, 0);
 
   section("worst view");
-  static int views = 50;
   ImGui::SetNextItemWidth(120);
-  ImGui::InputInt("views", &views);
-  views = std::clamp(views, 1, 10000);
+  ImGui::InputInt("views", &worst_views_);
+  worst_views_ = std::clamp(worst_views_, 1, 10000);
   ImGui::SameLine();
   ImGui::BeginDisabled(worst_.has_value());
-  if (ImGui::Button("find the worst")) start_worst_view(views);
+  if (ImGui::Button("find the worst")) start_worst_view(worst_views_);
   ImGui::EndDisabled();
   if (worst_) ImGui::Text("view %d of %d", worst_->done + 1, worst_->views);
 }
@@ -529,8 +528,8 @@ void ViewApp::draw_explain() {
 }
 
 void ViewApp::draw_save() {
-  static char folder[512] = {};
-  if (!folder[0]) std::snprintf(folder, sizeof folder, "%s", save_folder_.c_str());
+  char folder[512];
+  std::snprintf(folder, sizeof folder, "%s", save_folder_.c_str());
   ImGui::SetNextItemWidth(-1);
   if (ImGui::InputText("##folder", folder, sizeof folder)) save_folder_ = folder;
   ImGui::TextDisabled("the folder for what is saved");
