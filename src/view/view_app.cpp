@@ -260,6 +260,12 @@ void ViewApp::take_results() {
     }
     frame_ = std::move(*result);
     explain_step_ = 0;
+    // explain's steps belong to the view they were drawn for; a pixel to the size it lay in.
+    if (explain_ && explain_->generation < frame_->generation) explain_.reset();
+    if (inspected_ && (inspected_->x >= frame_->a.width || inspected_->y >= frame_->a.height)) {
+      inspected_.reset();
+      pinned_ = false;
+    }
     texture_a_.upload(frame_->a.width, frame_->a.height, frame_->a.colour.data());
     texture_b_.upload(frame_->b.width, frame_->b.height, frame_->b.colour.data());
     texture_difference_.upload(frame_->error_map);

@@ -371,6 +371,7 @@ void ViewApp::draw_inspector() {
   const CompareResult& r =
       explain_step_ > 0 ? explain_->result->steps[explain_step_ - 1].after : frame_->figures;
   const int x = inspected_->x, y = inspected_->y;
+  if (x >= frames[0]->width || y >= frames[0]->height) return;  // a new size is on its way
   const std::size_t i = frames[0]->index(x, y);
   ImGui::Text("pixel (%d, %d)%s", x, y, pinned_ ? "  pinned (Esc lets go)" : "");
   const Rgba8 ca = frames[0]->colour[i], cb = frames[1]->colour[i];

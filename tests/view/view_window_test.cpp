@@ -133,6 +133,20 @@ TEST(ViewWindow, MovingTheCameraReRendersAndSetsNothingUpAgain) {
   EXPECT_EQ(stats["frames"], 13) << "the first frame is left out of the statistics";
 }
 
+TEST(ViewWindow, TheViewsSizeChangesAndThePanelsFollow) {
+  TempDir dir;
+  ASSERT_EQ(run_view(dir, "hover 150 110\nset size 96x64\ninspect " + dir.file("i.json") +
+                              "\nkey escape\nscreenshot " + dir.file("small.png") + "\n"),
+            0);
+  EXPECT_EQ(read_text(dir.file("i.json")), "{}\n") << "the pixel lay outside the new size";
+  const Image a = panel_of(dir.file("small.png"), "a");
+  EXPECT_EQ(a.width, 96);
+  EXPECT_EQ(a.height, 64);
+  const std::string out = dir.file("render.png");
+  ASSERT_EQ(run(cli_binary + " render --scene cornell --size 96x64 -o " + out, dir.file("log")), 0);
+  EXPECT_EQ(pixels_differing(a, load_image(out)), 0u);
+}
+
 TEST(ViewWindow, OrbitThenResetReturnsToTheFirstPicture) {
   TempDir dir;
   ASSERT_EQ(run_view(dir, "screenshot " + dir.file("first.png") +
