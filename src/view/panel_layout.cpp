@@ -60,11 +60,18 @@ ImageViewport fit_viewport(ViewMode mode, const Rect& area, int image_width, int
   return view;
 }
 
-void zoom_about(ImageViewport& view, float factor, glm::vec2 p, const Rect& area) {
+void zoom_about(ImageViewport& view, float factor, glm::vec2 p, const Rect& area, int image_width) {
   const float zoom = std::clamp(view.zoom * factor, 1.0f / 64.0f, 256.0f);
-  const glm::vec2 origin{area.x + view.offset.x, area.y + view.offset.y};
-  const glm::vec2 image_point = (p - origin) / view.zoom;  // stays under p
-  view.offset = p - image_point * zoom - glm::vec2(area.x, area.y);
+  // The panel p is over (or the nearest to its left), and the image point under p in it.
+  const float stride = float(image_width) * view.zoom + panel_gap;
+  const float x0 = area.x + view.offset.x;
+  const float k = std::clamp(std::floor((p.x - x0) / stride), 0.0f, 2.0f);
+  const glm::vec2 origin{x0 + k * stride, area.y + view.offset.y};
+  const glm::vec2 image_point = (p - origin) / view.zoom;
+  // The same image point of the same panel under p at the new zoom.
+  const float new_stride = float(image_width) * zoom + panel_gap;
+  view.offset =
+      p - image_point * zoom - glm::vec2(k * new_stride, 0.0f) - glm::vec2(area.x, area.y);
   view.zoom = zoom;
 }
 

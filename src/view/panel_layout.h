@@ -51,7 +51,8 @@ glm::vec2 window_point_of(const std::vector<PanelPlace>& panels, glm::ivec2 pixe
 // when they fit, else the largest zoom that fits; centred.
 ImageViewport fit_viewport(ViewMode mode, const Rect& area, int image_width, int image_height);
 
-// Zooms by `factor` keeping the image point under window point `p` where it is.
-void zoom_about(ImageViewport& view, float factor, glm::vec2 p, const Rect& area);
+// Zooms by `factor` keeping the image point under window point `p` where it is, in whichever
+// of the panels (side by side, `image_width` wide each) `p` lies.
+void zoom_about(ImageViewport& view, float factor, glm::vec2 p, const Rect& area, int image_width);
 
 }  // namespace pipediff

@@ -490,7 +490,7 @@ void ViewApp::on_scroll(float steps, int mods) {
     request_frame();
     return;
   }
-  zoom_about(viewport_, std::pow(1.25f, steps), last_cursor_, picture_area());
+  zoom_about(viewport_, std::pow(1.25f, steps), last_cursor_, picture_area(), width_);
 }
 
 void ViewApp::on_key(int key, bool pressed, int mods) {
@@ -548,7 +548,7 @@ void ViewApp::on_key(int key, bool pressed, int mods) {
     case GLFW_KEY_1: {
       const Rect area = picture_area();
       zoom_about(viewport_, 1.0f / viewport_.zoom,
-                 {area.x + area.width / 2, area.y + area.height / 2}, area);
+                 {area.x + area.width / 2, area.y + area.height / 2}, area, width_);
       break;
     }
     case GLFW_KEY_G:  // the first pixel with the largest difference, pinned

@@ -114,9 +114,21 @@ TEST(PanelLayout, FitKeepsOneToOneWhenThePanelsFitAndShrinksWhenNot) {
   ImageViewport view = fit_viewport(ViewMode::a, area, 100, 100);
   const auto before = layout_panels(ViewMode::a, area, view, 100, 100, false);
   const glm::vec2 p = window_point_of(before, {37, 61}, view.zoom);
-  zoom_about(view, 8.0f, p, area);
+  zoom_about(view, 8.0f, p, area, 100);
   EXPECT_EQ(pixel_at(layout_panels(ViewMode::a, area, view, 100, 100, false), p, view.zoom),
             glm::ivec2(37, 61));
+  // Over the second and the third panel of three, too.
+  for (int panel : {1, 2}) {
+    ImageViewport side = fit_viewport(ViewMode::side_by_side, area, 100, 80);
+    const auto places = layout_panels(ViewMode::side_by_side, area, side, 100, 80, false);
+    const glm::vec2 q = window_point_of(places, {23, 41}, side.zoom) +
+                        glm::vec2(float(panel) * (100 * side.zoom + panel_gap), 0.0f);
+    ASSERT_EQ(pixel_at(places, q, side.zoom), glm::ivec2(23, 41));
+    zoom_about(side, 6.0f, q, area, 100);
+    const auto zoomed = layout_panels(ViewMode::side_by_side, area, side, 100, 80, false);
+    EXPECT_EQ(pixel_at(zoomed, q, side.zoom), glm::ivec2(23, 41)) << panel;
+    EXPECT_TRUE(zoomed[panel].rect.contains(q)) << panel;
+  }
 }
 
 TEST(Script, CommandsAreReadWithTheirLinesAndBadOnesRefused) {
