@@ -140,25 +140,20 @@ void FrameWorker::draw_frame(FrameJob job) {
       set_progress("A: " + std::string(job.a.pipeline->pipeline) +
                        ", B: " + std::string(job.b.pipeline->pipeline),
                    0, 2);
+      // The side that needs no GL goes to the second thread.
       const bool a_on_cpu = !job.a.pipeline->gl_context;
+      auto draw_a = [&] { result.a = timed(a, job.a, result.a_ms); };
+      auto draw_b = [&] { result.b = timed(b, job.b, result.b_ms); };
       std::exception_ptr cpu_error;
       std::thread cpu_side([&] {
         try {
-          if (a_on_cpu) {
-            result.a = timed(a, job.a, result.a_ms);
-          } else {
-            result.b = timed(b, job.b, result.b_ms);
-          }
+          a_on_cpu ? draw_a() : draw_b();
         } catch (...) {
           cpu_error = std::current_exception();
         }
       });
       try {
-        if (a_on_cpu) {
-          result.b = timed(b, job.b, result.b_ms);
-        } else {
-          result.a = timed(a, job.a, result.a_ms);
-        }
+        a_on_cpu ? draw_b() : draw_a();
       } catch (...) {
         cpu_side.join();
         throw;

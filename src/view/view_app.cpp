@@ -80,11 +80,12 @@ void parse_window_size(const std::string& text, glm::ivec2& size) {
   size = {w, h};
 }
 
-double median_of(std::vector<double> v, double q) {
+// The q-quantile by the nearest rank: the smallest value with at least q of them at or below.
+double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
-  const std::size_t i = std::min(v.size() - 1, std::size_t(std::ceil(q * double(v.size())) - 1));
-  return v[q == 0.5 ? (v.size() - 1) / 2 : i];
+  const double rank = std::ceil(q * double(v.size()));
+  return v[std::size_t(std::clamp(rank, 1.0, double(v.size()))) - 1];
 }
 
 nlohmann::json setup_json(const SetupCounts& c) {
@@ -259,17 +260,13 @@ void ViewApp::take_results() {
       }
     }
     frame_ = std::move(*result);
-    explain_step_ = 0;
     // explain's steps belong to the view they were drawn for; a pixel to the size it lay in.
     if (explain_ && explain_->generation < frame_->generation) explain_.reset();
     if (inspected_ && (inspected_->x >= frame_->a.width || inspected_->y >= frame_->a.height)) {
       inspected_.reset();
       pinned_ = false;
     }
-    texture_a_.upload(frame_->a.width, frame_->a.height, frame_->a.colour.data());
-    texture_b_.upload(frame_->b.width, frame_->b.height, frame_->b.colour.data());
-    texture_difference_.upload(frame_->error_map);
-    texture_causes_.upload(frame_->cause_map);
+    show_step(0);  // the live pictures onto the textures
     if (fit_pending_) {
       viewport_ = fit_viewport(mode_, picture_area(), width_, height_);
       fit_pending_ = false;
@@ -835,14 +832,14 @@ void ViewApp::run_script_command(const ScriptCommand& c) {
       return std::vector<double>(all.begin() + std::min<std::size_t>(1, all.size()), all.end());
     };
     const std::vector<double> times = after_first(frame_ms_);
-    const double median = median_of(times, 0.5), p95 = median_of(times, 0.95);
+    const double median = quantile(times, 0.5), p95 = quantile(times, 0.95);
     const nlohmann::json stats = {{"frames", times.size()},
                                   {"median_ms", median},
                                   {"p95_ms", p95},
                                   {"frames_per_second", median > 0 ? 1000.0 / median : 0.0},
-                                  {"median_a_ms", median_of(after_first(side_ms_[0]), 0.5)},
-                                  {"median_b_ms", median_of(after_first(side_ms_[1]), 0.5)},
-                                  {"median_compare_ms", median_of(after_first(side_ms_[2]), 0.5)},
+                                  {"median_a_ms", quantile(after_first(side_ms_[0]), 0.5)},
+                                  {"median_b_ms", quantile(after_first(side_ms_[1]), 0.5)},
+                                  {"median_compare_ms", quantile(after_first(side_ms_[2]), 0.5)},
                                   {"dropped", worker_->frames_dropped()},
                                   {"a_setup", setup_json(frame_ ? frame_->a_setup : SetupCounts{})},
                                   {"b_setup", setup_json(frame_ ? frame_->b_setup : SetupCounts{})},
