@@ -90,6 +90,8 @@ target_link_libraries(pipediff_pipeline PUBLIC pipediff_scene)
 add_library(pipediff_compare STATIC
   src/compare/compare.cpp
   src/compare/diff_pictures.cpp
+  src/compare/fail_reason.cpp
+  src/compare/html_text.cpp
   src/compare/report.cpp
 )
 target_link_libraries(pipediff_compare PUBLIC pipediff_pipeline PRIVATE nlohmann_json::nlohmann_json)
@@ -180,9 +182,25 @@ add_library(pipediff_session STATIC
   src/session/render_options.cpp
   src/session/diff_folder.cpp
   src/session/view_scene.cpp
+  src/session/export_scene.cpp
   src/session/explain.cpp
 )
 target_link_libraries(pipediff_session PUBLIC pipediff_registry pipediff_compare CLI11::CLI11
+  PRIVATE nlohmann_json::nlohmann_json)
+
+# suite: conformance runs from a manifest (pipediff suite): cases, outcomes, baselines, goldens,
+# worker processes, and the reports (JUnit XML, JSON, HTML).
+add_library(pipediff_suite STATIC
+  src/suite/baseline.cpp
+  src/suite/case_runner.cpp
+  src/suite/html_report.cpp
+  src/suite/junit_report.cpp
+  src/suite/manifest.cpp
+  src/suite/outcome.cpp
+  src/suite/suite_json.cpp
+  src/suite/worker_pool.cpp
+)
+target_link_libraries(pipediff_suite PUBLIC pipediff_session pipediff_sweep
   PRIVATE nlohmann_json::nlohmann_json)
 
 # The command-line tool.
@@ -194,8 +212,11 @@ add_executable(pipediff
   src/app/info_command.cpp
   src/app/render_command.cpp
   src/app/sweep_command.cpp
+  src/app/export_command.cpp
+  src/app/suite_command.cpp
 )
-target_link_libraries(pipediff PRIVATE pipediff_session pipediff_sweep nlohmann_json::nlohmann_json)
+target_link_libraries(pipediff PRIVATE pipediff_session pipediff_sweep pipediff_suite
+  nlohmann_json::nlohmann_json)
 
 # The window: GLFW and Dear ImGui (Debian's libimgui.a carries its GLFW and OpenGL 3 backends)
 # on libGL's GLX for display only; the pipelines render on a worker thread through the same
@@ -228,6 +249,8 @@ option(PIPEDIFF_BENCHMARKS "Build the benchmarks (bench/)" ON)
 if(PIPEDIFF_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+# Programs of their own that read what pipediff writes (the GL 3.3 renderer of its exports).
+add_subdirectory(examples)
 if(PIPEDIFF_FUZZ)
   add_subdirectory(fuzz)
 endif()

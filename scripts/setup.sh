@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config clang-format bc python3 clang libclang-rt-14-dev
   libglm-dev libstb-dev libpng-dev libturbojpeg0-dev libcli11-dev nlohmann-json3-dev libtinyobjloader-dev
   libgtest-dev libgmock-dev libbenchmark-dev libembree-dev
-  libosmesa6 libosmesa6-dev libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
+  libosmesa6 libosmesa6-dev libegl-dev libgl-dev libgles-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   libglfw3-dev libimgui-dev xvfb xdotool
   assimp-testmodels imagemagick openimageio-tools chromium
 )

@@ -40,6 +40,7 @@ pipediff_test_binary(pipediff_core_tests
     unit/pipeline/rules_test.cpp
     unit/compare/compare_test.cpp
     unit/compare/diff_pictures_test.cpp
+    unit/compare/fail_reason_test.cpp
   LIBRARIES pipediff_core tinyobjloader::tinyobjloader)
 
 # reference/: the CPU pipelines, without GL.
@@ -66,7 +67,7 @@ pipediff_test_binary(pipediff_reference_tests
   LIBRARIES pipediff_reference pipediff_compare)
 
 # The pipelines together, through the registry: OpenGL (Mesa's llvmpipe here) against the CPU
-# side, the GLSL lighting against the C++, and the conformance cases.
+# side, the GLSL lighting against the C++.
 pipediff_test_binary(pipediff_pipeline_tests
   SOURCES
     unit/registry/gl_pipelines_test.cpp
@@ -78,13 +79,20 @@ pipediff_test_binary(pipediff_pipeline_tests
     unit/sweep/random_view_test.cpp
     unit/sweep/sweep_test.cpp
     unit/session/explain_test.cpp
-    conformance/conformance_test.cpp
-    conformance/sweep_conformance_test.cpp
   LIBRARIES pipediff_registry pipediff_reference pipediff_gl pipediff_compare pipediff_sweep
     pipediff_session)
 
+# The suite: its manifest and baseline, and its reports (JUnit XML, JSON and its merge, the HTML
+# page) on results made by hand, checked again by python3's ElementTree (suite/check_junit.py)
+# and headless Chromium (suite/screenshot_html.sh).
+pipediff_test_binary(pipediff_suite_tests
+  SOURCES
+    unit/suite/manifest_test.cpp
+    unit/suite/suite_reports_test.cpp
+  LIBRARIES pipediff_suite nlohmann_json::nlohmann_json)
+
 # Command-line tests: real models from Debian's assimp-testmodels and our own hostile inputs.
-foreach(group help builtin ray models invalid hostile gl compare sweep)
+foreach(group help builtin ray models invalid hostile gl compare sweep export)
   add_test(NAME cli.${group}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:pipediff> ${group})
 endforeach()
@@ -106,3 +114,25 @@ target_include_directories(pipediff_view_tests PRIVATE ${PROJECT_SOURCE_DIR}/src
 target_compile_definitions(pipediff_view_tests PRIVATE
   PIPEDIFF_VIEW="$<TARGET_FILE:pipediff-view>" PIPEDIFF_CLI="$<TARGET_FILE:pipediff>")
 add_dependencies(pipediff_view_tests pipediff-view pipediff)
+
+# pipediff suite end to end: outcomes, baselines, goldens, reports, bad manifests.
+foreach(group outcomes baseline goldens reports manifest)
+  add_test(NAME suite.${group}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suite/suite_test.sh $<TARGET_FILE:pipediff> ${group})
+  set_tests_properties(suite.${group} PROPERTIES LABELS suite)
+endforeach()
+add_test(NAME suite.example
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suite/suite_test.sh $<TARGET_FILE:pipediff> example
+                 $<TARGET_FILE_DIR:gl33-renderer>)
+set_tests_properties(suite.example PROPERTIES LABELS "suite;example")
+
+# The conformance cases are manifests (conformance/conformance.json) run by pipediff suite, a
+# ctest per group; conformance/baseline.csv holds the named residuals.
+foreach(group scenes wireframe sweep)
+  add_test(NAME conformance.${group}
+           COMMAND $<TARGET_FILE:pipediff> suite ${CMAKE_CURRENT_SOURCE_DIR}/conformance/conformance.json
+                   --filter ${group}.* --baseline ${CMAKE_CURRENT_SOURCE_DIR}/conformance/baseline.csv
+                   -j 2 --out ${CMAKE_CURRENT_BINARY_DIR}/conformance/${group}
+                   --junit ${CMAKE_CURRENT_BINARY_DIR}/conformance/${group}.xml)
+  set_tests_properties(conformance.${group} PROPERTIES LABELS "conformance;${group}")
+endforeach()

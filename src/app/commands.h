@@ -19,5 +19,7 @@ Command add_compare_command(CLI::App& app);
 Command add_diff_command(CLI::App& app);
 Command add_explain_command(CLI::App& app);
 Command add_sweep_command(CLI::App& app);
+Command add_export_command(CLI::App& app);
+Command add_suite_command(CLI::App& app);
 
 }  // namespace pipediff

@@ -6,6 +6,7 @@
 #include "base/output_file.h"
 #include "base/output_folder.h"
 #include "commands.h"
+#include "compare/fail_reason.h"
 #include "session/diff_folder.h"
 #include "session/policy_options.h"
 #include "session/render_options.h"
@@ -82,9 +83,10 @@ Command add_diff_command(CLI::App& app) {
           std::printf("%-26s coverage %zu, visibility %zu, shading %zu\n", "causes",
                       result.causes->coverage, result.causes->visibility, result.causes->shading);
         }
-        std::printf("%-26s %s\n%-26s %s/composite.png, report.html\n", "result",
-                    result.pass ? "pass" : "differ beyond the policy (exit 1)", "wrote",
-                    o->out.c_str());
+        const std::string verdict =
+            result.pass ? "pass" : "FAIL: " + fail_reason(result, policy) + " (exit 1)";
+        std::printf("%-26s %s\n%-26s %s/composite.png, report.html\n", "result", verdict.c_str(),
+                    "wrote", o->out.c_str());
         return result.pass ? 0 : 1;
       }};
 }

@@ -1,9 +1,9 @@
 // pipediff: renders one scene through several graphics pipelines and reports where they differ.
 // Exit codes: 0 success, 1 images differ beyond the policy (compare, diff), 2 an error.
 #include <cstdio>
-#include <new>
 
 #include "base/error.h"
+#include "base/version.h"
 #include "commands.h"
 
 int main(int argc, char** argv) {
@@ -11,11 +11,12 @@ int main(int argc, char** argv) {
       "pipediff: render one scene through several graphics pipelines and measure, pixel "
       "by pixel, where their images differ and why."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "pipediff 0.1");
+  app.set_version_flag("--version", pipediff::pipediff_version);
   const pipediff::Command commands[] = {
       pipediff::add_render_command(app), pipediff::add_compare_command(app),
       pipediff::add_diff_command(app),   pipediff::add_explain_command(app),
       pipediff::add_info_command(app),   pipediff::add_sweep_command(app),
+      pipediff::add_export_command(app), pipediff::add_suite_command(app),
   };
 
   try {
@@ -35,14 +36,8 @@ int main(int argc, char** argv) {
     for (const pipediff::Command& command : commands) {
       if (command.options->parsed()) return command.run();
     }
-  } catch (const pipediff::InputError& e) {
-    std::fprintf(stderr, "pipediff: %s\n", e.what());
-    return 2;
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "pipediff: out of memory: try a smaller --size or a smaller model\n");
-    return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "pipediff: internal error: %s\n", pipediff::printable(e.what()).c_str());
+    std::fprintf(stderr, "pipediff: %s\n", pipediff::error_line(e).c_str());
     return 2;
   }
   return 2;

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <new>
 
 namespace pipediff {
 namespace {
@@ -44,6 +45,13 @@ std::size_t utf8_sequence(std::string_view text, std::size_t i, std::uint32_t& c
 
 InputError::InputError(std::string file, int line, const std::string& message)
     : std::runtime_error(format(file, line, message)), file_(std::move(file)), line_(line) {}
+
+std::string error_line(const std::exception& e) {
+  if (dynamic_cast<const InputError*>(&e)) return e.what();
+  if (dynamic_cast<const std::bad_alloc*>(&e))
+    return "out of memory: try a smaller --size or a smaller model";
+  return "internal error: " + printable(e.what());
+}
 
 std::string printable(std::string_view text) {
   std::string out;

@@ -4,6 +4,7 @@
 // terminal as control characters.
 #pragma once
 
+#include <exception>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -27,6 +28,11 @@ class InputError : public std::runtime_error {
 // `text` with every control character (C0, DEL and C1, newlines and escapes included) and every
 // byte that is not valid UTF-8 written as \xHH, so that it prints as one harmless line.
 std::string printable(std::string_view text);
+
+// The one line (after "pipediff: ") the command line prints for an exception that ended a
+// command: an InputError's message, a hint when memory ran out, else "internal error: ...".
+// compare's --json says the same line.
+std::string error_line(const std::exception& e);
 
 // Warnings (a missing texture, a skipped face) go through one sink so the CLI can print them
 // and tests can collect them; they are made printable too.

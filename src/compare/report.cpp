@@ -7,42 +7,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include "base/output_file.h"
+#include "base/version.h"
+#include "compare/fail_reason.h"
+#include "compare/html_text.h"
 
 namespace pipediff {
 namespace {
 
 nlohmann::json rgba(Rgba8 c) { return {c.r, c.g, c.b, c.a}; }
 
-std::string base64(const std::string& bytes) {
-  static const char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const unsigned a = (unsigned char)bytes[i];
-    const unsigned b = i + 1 < bytes.size() ? (unsigned char)bytes[i + 1] : 0;
-    const unsigned c = i + 2 < bytes.size() ? (unsigned char)bytes[i + 2] : 0;
-    const unsigned n = a << 16 | b << 8 | c;
-    out += digits[n >> 18 & 63];
-    out += digits[n >> 12 & 63];
-    out += i + 1 < bytes.size() ? digits[n >> 6 & 63] : '=';
-    out += i + 2 < bytes.size() ? digits[n & 63] : '=';
-  }
-  return out;
-}
-
-std::string escape_html(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
+// Paths and messages may hold bytes that are not UTF-8: replaced, so a report is always written.
+std::string dump(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 nlohmann::json side_json(const SideInfo& side) {
@@ -58,8 +34,10 @@ nlohmann::json side_json(const SideInfo& side) {
           {"kept_rules", side.kept_rules}};
 }
 
-nlohmann::json metrics_json(const CompareResult& r) {
+// The keys every comparison's JSON has: the figures, the version, and why it failed.
+nlohmann::json metrics_json(const CompareResult& r, const ComparePolicy& policy) {
   nlohmann::json j = {
+      {"version", pipediff_version},
       {"identical", r.identical},
       {"width", r.width},
       {"height", r.height},
@@ -79,6 +57,7 @@ nlohmann::json metrics_json(const CompareResult& r) {
                    {"visibility", r.causes->visibility},
                    {"shading", r.causes->shading}};
   }
+  if (!r.pass) j["reason"] = fail_reason(r, policy);
   return j;
 }
 
@@ -95,8 +74,9 @@ nlohmann::json policy_json(const ComparePolicy& p) {
 }
 
 nlohmann::json diff_json(const CompareResult& result, const ComparePolicy& policy,
-                         const SideInfo& a, const SideInfo& b) {
-  nlohmann::json j = metrics_json(result);
+                         const SideInfo& a, const SideInfo& b, const std::string& scene) {
+  nlohmann::json j = metrics_json(result, policy);
+  j["inputs"] = {{"a", a.pipeline}, {"b", b.pipeline}, {"scene", scene}};
   j["a"] = side_json(a);
   j["b"] = side_json(b);
   j["policy"] = policy_json(policy);
@@ -128,24 +108,30 @@ std::string histogram_svg(const CompareResult& result) {
 
 }  // namespace
 
-std::string compare_report_json(const CompareResult& result, const ComparePolicy& policy) {
-  nlohmann::json j = metrics_json(result);
+std::string compare_report_json(const CompareResult& result, const ComparePolicy& policy,
+                                const ReportInputs& inputs) {
+  nlohmann::json j = metrics_json(result, policy);
+  j["inputs"] = {{"a", inputs.a}, {"b", inputs.b}};
+  if (!inputs.scene.empty()) j["inputs"]["scene"] = inputs.scene;
   j["policy"] = policy_json(policy);
-  return j.dump(2);
+  return dump(j);
 }
 
 std::string diff_report_json(const CompareResult& result, const ComparePolicy& policy,
-                             const SideInfo& a, const SideInfo& b) {
-  return diff_json(result, policy, a, b).dump(2);
+                             const SideInfo& a, const SideInfo& b, const std::string& scene) {
+  return dump(diff_json(result, policy, a, b, scene));
+}
+
+std::string error_report_json(const std::string& message, int exit_code) {
+  return dump({{"error", message}, {"version", pipediff_version}, {"exit", exit_code}});
 }
 
 std::string diff_report_html(const CompareResult& result, const ComparePolicy& policy,
                              const SideInfo& a, const SideInfo& b, const std::string& scene,
                              const std::string& dir) {
-  const nlohmann::json report = diff_json(result, policy, a, b);
+  const nlohmann::json report = diff_json(result, policy, a, b, scene);
   auto image = [&](const char* name, const char* alt) {
-    return "<img alt=\"" + std::string(alt) + "\" src=\"data:image/png;base64," +
-           base64(read_file(dir + "/" + name)) + "\">";
+    return "<img alt=\"" + std::string(alt) + "\" src=\"" + png_data_uri(dir + "/" + name) + "\">";
   };
   auto side = [&](const char* key) {
     const auto& s = report[key];
@@ -158,7 +144,8 @@ std::string diff_report_html(const CompareResult& result, const ComparePolicy& p
   };
   std::string rows;
   for (const char* key : {"identical", "max_abs", "mean_abs", "rmse", "psnr", "pixels_differing",
-                          "pixels_over_tolerance", "fraction_over_tolerance", "pass"}) {
+                          "pixels_over_tolerance", "fraction_over_tolerance", "pass", "reason"}) {
+    if (!report.contains(key)) continue;
     rows += "<tr><th>" + std::string(key) + "</th><td>" + escape_html(report[key].dump()) +
             "</td></tr>\n";
   }
@@ -199,7 +186,7 @@ std::string diff_report_html(const CompareResult& result, const ComparePolicy& p
          image("mask.png", "causes") +
          "<figcaption>cause of each difference</figcaption></figure>\n</div>\n"
          "<h2>report.json</h2>\n<pre>" +
-         escape_html(report.dump(2)) + "</pre>\n</body></html>\n";
+         escape_html(dump(report)) + "</pre>\n</body></html>\n";
 }
 
 }  // namespace pipediff

@@ -17,12 +17,25 @@ struct SideInfo {
   std::vector<std::string> kept_rules;
 };
 
-// The JSON texts (indented) other tools read. Keys: identical, width, height, max_abs, mean_abs,
-// rmse, psnr, pixels_differing, pixels_over_tolerance, fraction_over_tolerance, worst {x, y, a,
-// b}, causes (when known), pass; then `compare` adds policy, and `diff` adds a, b and policy.
-std::string compare_report_json(const CompareResult& result, const ComparePolicy& policy);
+// What was compared, as the command line named it: compare's two files, or diff's two
+// pipelines and its scene (scene empty for compare: left out).
+struct ReportInputs {
+  std::string a, b, scene;
+};
+
+// The JSON texts (indented) other tools read. Keys: version, inputs {a, b, scene (diff)},
+// identical, width, height, max_abs, mean_abs, rmse, psnr, pixels_differing,
+// pixels_over_tolerance, fraction_over_tolerance, worst {x, y, a, b}, causes (when known), pass,
+// reason (fail_reason, only when pass is false); then `compare` adds policy, and `diff` adds a,
+// b and policy. diff's inputs are a's and b's pipelines and `scene`.
+std::string compare_report_json(const CompareResult& result, const ComparePolicy& policy,
+                                const ReportInputs& inputs);
 std::string diff_report_json(const CompareResult& result, const ComparePolicy& policy,
-                             const SideInfo& a, const SideInfo& b);
+                             const SideInfo& a, const SideInfo& b, const std::string& scene = "");
+
+// What `--json` gets when the command ends in an error: {"error": message, "version",
+// "exit": exit_code}.
+std::string error_report_json(const std::string& message, int exit_code);
 
 // A page that opens from disk: the figures, both sides' descriptions, and the PNGs of `dir`
 // (a.png, b.png, heatmap.png, mask.png, composite.png) embedded as data URIs, with report.json

@@ -48,6 +48,14 @@ std::string figures_text(const CompareResult& r) {
 void write_diff_folder(OutputFolder& out, const DiffSide& a, const DiffSide& b,
                        const CompareResult& result, const ComparePolicy& policy,
                        const std::string& scene_name) {
+  write_diff_folder(out, {a.frame, panel_label("A", a.options, a.frame), side_info(a)},
+                    {b.frame, panel_label("B", b.options, b.frame), side_info(b)}, result, policy,
+                    scene_name);
+}
+
+void write_diff_folder(OutputFolder& out, const FolderSide& a, const FolderSide& b,
+                       const CompareResult& result, const ComparePolicy& policy,
+                       const std::string& scene_name) {
   const Image image_a = a.frame.image(), image_b = b.frame.image();
   const Image heatmap = error_heatmap(result);
   save_png(out.file("a.png"), image_a);
@@ -55,15 +63,14 @@ void write_diff_folder(OutputFolder& out, const DiffSide& a, const DiffSide& b,
   save_png(out.file("heatmap.png"), heatmap);
   save_png(out.file("mask.png"), cause_mask(result));
   save_png(out.file("composite.png"),
-           composite({{&image_a, panel_label("A", a.options, a.frame)},
-                      {&image_b, panel_label("B", b.options, b.frame)},
+           composite({{&image_a, a.label},
+                      {&image_b, b.label},
                       {&heatmap,
                        "difference (log scale), max " + std::to_string(result.max_abs_overall)}},
                      figures_text(result)));
-  const SideInfo a_info = side_info(a), b_info = side_info(b);
   write_file_atomically(out.file("report.json"),
-                        diff_report_json(result, policy, a_info, b_info) + "\n");
-  write_file_atomically(out.file("report.html"), diff_report_html(result, policy, a_info, b_info,
+                        diff_report_json(result, policy, a.info, b.info, scene_name) + "\n");
+  write_file_atomically(out.file("report.html"), diff_report_html(result, policy, a.info, b.info,
                                                                   scene_name, out.staging()));
 }
 

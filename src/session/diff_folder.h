@@ -7,6 +7,7 @@
 
 #include "base/output_folder.h"
 #include "compare/compare.h"
+#include "compare/report.h"
 #include "session/render_options.h"
 
 namespace pipediff {
@@ -20,6 +21,17 @@ struct DiffSide {
 
 // Writes every file into `out`'s staging folder; the caller commits.
 void write_diff_folder(OutputFolder& out, const DiffSide& a, const DiffSide& b,
+                       const CompareResult& result, const ComparePolicy& policy,
+                       const std::string& scene_name);
+
+// Any side, a pipeline's or not (a golden image, an outside renderer): its frame, the label of
+// its panel in the composite, and what the reports say drew it.
+struct FolderSide {
+  const Frame& frame;
+  std::string label;
+  SideInfo info;
+};
+void write_diff_folder(OutputFolder& out, const FolderSide& a, const FolderSide& b,
                        const CompareResult& result, const ComparePolicy& policy,
                        const std::string& scene_name);
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Command-line tests of pipediff: usage: cli_test.sh PIPEDIFF GROUP
 # Groups: help, builtin, ray, models (every OBJ of Debian's assimp-testmodels), invalid (its invalid
-# folder), hostile (our own bad inputs), sweep (random views). Each check prints one line; the script fails if any does.
+# folder), hostile (our own bad inputs), sweep (random views), export (pipediff export). Each check prints one line; the script fails if any does.
 # Outputs are checked with independent tools (ImageMagick's identify, python3's json).
 set -uo pipefail
 pipediff=$1
@@ -369,23 +369,76 @@ assert [c["width"] for c in a[:4]] != [c["width"] for c in b]
     [ "$rc" -eq 0 ] && pass "compare: identical images pass" || fail "compare identical: exit $rc $(cat "$work/err")"
     run compare "$work/a.png" "$work/b.png"
     [ "$rc" -eq 1 ] && grep -q "^FAIL" "$work/out" && pass "compare: differing images exit 1" || fail "compare differing: exit $rc"
+    grep -q "^FAIL (threshold: [0-9.]*% of pixels ([0-9,]*) over tolerance 0 (limit 0%)): max_abs" "$work/out" && pass "compare: the FAIL line says why: $(cut -c1-90 "$work/out")" || fail "compare: the FAIL line names no reason: $(cat "$work/out")"
     run compare "$work/a.png" "$work/b.png" --tolerance 255
     [ "$rc" -eq 0 ] && pass "compare: within a tolerance of 255 they pass" || fail "compare --tolerance 255: exit $rc"
     expect_error "compare: size mismatch" "96x64" compare "$work/a.png" "$work/small.png"
     expect_error "compare: unreadable file" "missing.png" compare "$work/a.png" "$work/missing.png"
     expect_error "compare: bad policy" "--policy" compare "$work/a.png" "$work/b.png" --policy fuzzy
     expect_error "compare: bad fraction" "--max-fraction" compare "$work/a.png" "$work/b.png" --max-fraction 2
+    version=$("$pipediff" --version)
     run compare "$work/a.png" "$work/b.png" --json - --heatmap "$work/heat.png"
     if [ "$rc" -eq 1 ] && python3 -c '
 import json, sys
 d = json.load(open(sys.argv[1]))
 keys = {"identical", "width", "height", "max_abs", "mean_abs", "rmse", "psnr", "pixels_differing",
-        "pixels_over_tolerance", "fraction_over_tolerance", "worst", "pass", "policy"}
+        "pixels_over_tolerance", "fraction_over_tolerance", "worst", "pass", "policy",
+        "version", "inputs", "reason"}
 assert set(d) == keys, set(d) ^ keys
 assert d["width"] == 96 and d["height"] == 64 and d["pass"] is False and d["identical"] is False
 assert set(d["worst"]) == {"x", "y", "a", "b"}
-' "$work/out"; then pass "compare --json - prints the metric keys"; else fail "compare --json: $(head -c 400 "$work/out")"; fi
+assert d["version"] == sys.argv[2], d["version"]
+assert d["inputs"] == {"a": sys.argv[3], "b": sys.argv[4]}, d["inputs"]
+n, f = d["pixels_over_tolerance"], d["fraction_over_tolerance"]
+assert d["reason"] == "threshold: %.2f%% of pixels (%s) over tolerance 0 (limit 0%%)" % (100 * f, format(n, ",")), d["reason"]
+' "$work/out" "$version" "$work/a.png" "$work/b.png"; then pass "compare --json - prints the metric keys, the version, the inputs and the reason"; else fail "compare --json: $(head -c 400 "$work/out")"; fi
     identify "$work/heat.png" >/dev/null 2>&1 && pass "compare --heatmap writes a PNG" || fail "compare --heatmap"
+    # The reason names the limit each policy's figures passed, with the figures (python3 formats
+    # them again from the JSON's own numbers), and is there exactly when the comparison fails.
+    # check_reason NAME PYTHON-EXPRESSION ARGS...: the expression is the reason expected, or None.
+    check_reason() {
+      local name=$1 expected=$2
+      shift 2
+      run compare "$work/a.png" "$@" --json -
+      if [ "$rc" -le 1 ] && python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+n, f, m = d["pixels_over_tolerance"], d["fraction_over_tolerance"], d["max_abs"]
+c = lambda k: format(k, ",")
+expected = eval(sys.argv[2])
+assert d["pass"] == (expected is None) and (sys.argv[3] == "0") == d["pass"], (d["pass"], sys.argv[3])
+assert d.get("reason") == expected, (d.get("reason"), expected)
+print(expected or "no reason: a pass")
+' "$work/out" "$expected" "$rc" >"$work/py" 2>&1; then pass "compare $name: $(cat "$work/py")"; else fail "compare $name: exit $rc: $(cat "$work/py" "$work/err" | tail -c 400)"; fi
+    }
+    check_reason "identical, no reason" 'None' "$work/same.png"
+    check_reason "within the policy, no reason" 'None' "$work/b.png" --tolerance 255
+    check_reason "exact" '"exact: %s pixels differ" % c(d["pixels_differing"])' "$work/b.png" --policy exact
+    check_reason "threshold with a limit" '"threshold: %.2f%% of pixels (%s) over tolerance 3 (limit 1.00%%)" % (100 * f, c(n))' \
+      "$work/b.png" --tolerance 3 --max-fraction 0.01
+    check_reason "hard fail alone" '"hard fail: max_abs %d >= 50" % m' "$work/b.png" --max-fraction 1 --hard-fail 50
+    check_reason "threshold and hard fail" '"threshold: %.2f%% of pixels (%s) over tolerance 0 (limit 0%%); hard fail: max_abs %d >= 50" % (100 * f, c(n), m)' \
+      "$work/b.png" --hard-fail 50
+    check_reason "position-tolerant" '"position-tolerant: %s pixels have no match within 1 pixel at tolerance 2" % c(n)' \
+      "$work/b.png" --policy position-tolerant --tolerance 2
+    # An error under --json is JSON too: on stdout with -, in the file otherwise; the one line on
+    # stderr and exit 2 as without --json.
+    for case in "missing file:missing.png" "size mismatch:small.png"; do
+      what=${case%%:*} file=${case##*:}
+      for target in - "$work/error.json"; do
+        rm -f "$work/error.json"
+        run compare "$work/a.png" "$work/$file" --json "$target"
+        json=$work/out
+        [ "$target" = - ] || json=$work/error.json
+        if [ "$rc" -eq 2 ] && [ "$(errors | wc -l)" -eq 1 ] && python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert set(d) == {"error", "version", "exit"}, d
+assert d["exit"] == 2 and d["version"] == sys.argv[2] and sys.argv[3] in d["error"], d
+assert "pipediff: " + d["error"] == open(sys.argv[4]).read().strip(), d
+' "$json" "$version" "$file" "$work/err"; then pass "compare --json $target: a $what is JSON with its error"; else fail "compare --json $target, $what: exit $rc: $(head -c 300 "$json" "$work/err")"; fi
+      done
+    done
 
     # PNGs of every layout decode to the stored values (ImageMagick writes them from one PPM):
     # palette, grey, 16 bits, Adam7 interlacing, and a gAMA chunk that must not be applied.
@@ -415,13 +468,18 @@ assert set(d["worst"]) == {"x", "y", "a", "b"}
 import json, sys
 d = json.load(open(sys.argv[1]))
 keys = {"identical", "width", "height", "max_abs", "mean_abs", "rmse", "psnr", "pixels_differing",
-        "pixels_over_tolerance", "fraction_over_tolerance", "worst", "causes", "pass", "a", "b", "policy"}
+        "pixels_over_tolerance", "fraction_over_tolerance", "worst", "causes", "pass", "a", "b", "policy",
+        "version", "inputs"} | ({"reason"} if not d["pass"] else set())
 assert set(d) == keys, set(d) ^ keys
+assert d["version"] == sys.argv[2], d["version"]
+assert d["inputs"] == {"a": "cpu-raster", "b": "gl-shader", "scene": "cornell"}, d["inputs"]
+assert d["pass"] or d["reason"].startswith("threshold: "), d["reason"]
 assert set(d["causes"]) == {"coverage", "visibility", "shading"}
 assert d["a"]["pipeline"] == "cpu-raster" and d["b"]["pipeline"] == "gl-shader"
 assert d["a"]["gl_renderer"] is None and "llvmpipe" in d["b"]["gl_renderer"], d["b"]
 assert sum(d["causes"].values()) == d["pixels_differing"]
-' "$work/diff/report.json"; then pass "diff report.json has exactly the contract's keys"; else fail "diff report.json"; fi
+' "$work/diff/report.json" "$version"; then pass "diff report.json has exactly the contract's keys"; else fail "diff report.json: $(head -c 300 "$work/diff/report.json")"; fi
+    if [ "$rc" -eq 1 ] && grep -q "^result  *FAIL: threshold: .* over tolerance 0 (limit 0%) (exit 1)$" "$work/out"; then pass "diff's result line says why it failed: $(grep '^result' "$work/out")"; else fail "diff's result line: exit $rc: $(grep '^result' "$work/out")"; fi
     # report.json's figures against ImageMagick and OpenImageIO on the same a.png and b.png.
     im_ae=$(compare -metric AE "$work/diff/a.png" "$work/diff/b.png" null: 2>&1 || true)
     im_rmse=$(compare -metric RMSE "$work/diff/a.png" "$work/diff/b.png" null: 2>&1 | sed 's/.*(\(.*\)).*/\1/' || true)
@@ -469,6 +527,105 @@ for s in steps:
 assert "coverage=pixel-centre (gl-shader cannot do rakes)" in d["notes_view"]["rules_only_the_cpu_side_follows"]
 ' "$work/explain/report.json"; then pass "explain: the steps telescope to the final figures"; else fail "explain: exit $rc $(tail -3 "$work/out")"; fi
     expect_error "diff: unknown pipeline" "gl-banana" diff --scene cornell --a cpu-raster --b gl-banana --out "$work/d2"
+    ;;
+  export)
+    # pipediff export: the JSON another renderer draws from, checked by python3 on its own
+    # arithmetic (no numpy here: the 4x4 products are written out).
+    run export --help
+    [ "$rc" -eq 0 ] && grep -q -- "--rules" "$work/out" && grep -q -- "-o,--output" "$work/out" && pass "export --help" || fail "export --help: exit $rc"
+    run export --scene cornell --rules gl --size 320x240 --shading gouraud -o "$work/cornell.json"
+    if [ "$rc" -eq 0 ] && python3 - "$work/cornell.json" >"$work/py" 2>&1 <<'PY'
+import json, os, sys
+d = json.load(open(sys.argv[1]))
+keys = ["format", "scene", "width", "height", "viewport", "background", "background_rgba8",
+        "shading", "wireframe", "rules", "camera", "depth", "ambient", "lights", "lighting",
+        "materials", "default_material", "models", "primitive_ids"]
+assert list(d) == keys, list(d)
+assert d["format"] == "pipediff-export 1" and d["scene"] == "cornell"
+assert (d["width"], d["height"], d["viewport"]) == (320, 240, [0, 0, 320, 240])
+assert d["shading"] == "gouraud" and d["wireframe"] is False and d["rules"]["spec"] == "gl"
+assert len(d["rules"]["values"]) == 14 and d["rules"]["values"]["specular"] == "half-vector"
+assert d["lighting"]["specular"] == "half-vector" and d["lighting"]["ambient"] == "add"
+assert set(d["camera"]) == {"position", "orientation", "focal_length", "plane_height",
+                            "world_to_view", "projection", "world_to_clip"}
+assert [m["name"] for m in d["materials"]] == ["white", "red", "green", "light"]
+(model,) = d["models"]
+assert os.path.isabs(model["file"]) and os.path.isfile(model["file"]), model["file"]
+assert model["triangles"] == {"first_id": 0, "count": 38} and d["primitive_ids"]["count"] == 38
+assert model["materials"] == {"white": 0, "red": 1, "green": 2, "light": 3}
+assert d["primitive_ids"]["image"]["background"] == [255, 255, 255]
+
+def mul(m, v):  # m column-major, as glUniformMatrix4fv takes it
+    return [sum(m[4 * c + r] * v[c] for c in range(4)) for r in range(4)]
+def mat(a, b):
+    return [sum(a[4 * k + r] * b[4 * c + k] for k in range(4)) for c in range(4) for r in range(4)]
+def sub(a, b): return [x - y for x, y in zip(a, b)]
+def dot(a, b): return sum(x * y for x, y in zip(a, b))
+
+cam = d["camera"]
+p, (r, u, f) = cam["position"], cam["orientation"]
+W, H, focal = d["width"], d["height"], cam["focal_length"]
+k = focal * H / cam["plane_height"]  # notes 3.4: f times pixels per unit
+P, V = cam["projection"], cam["world_to_view"]
+assert all(abs(x - y) < 1e-6 for x, y in zip(mat(P, V), cam["world_to_clip"])), "P V != world_to_clip"
+# The notes' projection of a world point: camera space (p - position) [r u f], then
+# u = W/2 + k x / (f + |z|), v = H/2 - k y / (f + |z|), a pixel's centre at integers, rows down.
+def notes_pixel(world):
+    c = [dot(sub(world, p), axis) for axis in (r, u, f)]
+    w = focal - c[2]
+    return W / 2 + k * c[0] / w, H / 2 - k * c[1] / w, w
+def gl_pixel(world):
+    x, y, z, w = mul(P, mul(V, world + [1.0]))
+    return (x / w + 1) / 2 * W - 0.5, H - (y / w + 1) / 2 * H - 0.5, w, z / w
+ahead = [p[i] - 1.5 * f[i] for i in range(3)]  # on the camera's axis, 1.5 in front of it
+gx, gy, gw, _ = gl_pixel(ahead)
+assert abs(gx - W / 2) < 1e-3 and abs(gy - H / 2) < 1e-3 and abs(gw - (focal + 1.5)) < 1e-4, (gx, gy, gw)
+for world in ([0, 0, 0], [0.5528, 0, 0.5592], [0.13, 0.33, 0.4], d["lights"][0]["position"]):
+    nx, ny, nw = notes_pixel(world)
+    gx, gy, gw, _ = gl_pixel(world)
+    assert abs(nx - gx) < 2e-3 and abs(ny - gy) < 2e-3 and abs(nw - gw) < 1e-4, (world, nx, ny, gx, gy)
+# Depth: normalised z is 1 at the near distance and -1 at the far one (GL_GREATER is nearer).
+depth = d["depth"]
+assert depth["test"] == "greater" and depth["clear"] == 0 and depth["bits"] == 24
+for distance, expected in ((depth["near_distance"], 1.0), (depth["far_distance"], -1.0)):
+    _, _, _, z = gl_pixel([p[i] - distance * f[i] for i in range(3)])
+    assert abs(z - expected) < 1e-4, (distance, z)
+print("keys, ids and matrices check out; the axis maps to pixel (%g, %g)" % (W / 2, H / 2))
+PY
+    then pass "export cornell: $(cat "$work/py")"; else fail "export cornell: exit $rc: $(tail -3 "$work/py") $(head -c 300 "$work/err")"; fi
+    run export --scene cornell -o -
+    if [ "$rc" -eq 0 ] && python3 -c 'import json, sys; d = json.load(sys.stdin); assert d["rules"]["spec"] == "notes" and d["width"] == 512' <"$work/out"; then pass "export -o - writes the JSON alone on stdout (the scene's size, the notes' rules)"; else fail "export -o -: exit $rc $(head -c 300 "$work/out")"; fi
+    # A bare OBJ: its absolute path, its usemtl names, its textures; a Latin-1 material name as text.
+    run export --scene "$assimp/OBJ/spider.obj" -o "$work/spider.json"
+    if [ "$rc" -eq 0 ] && python3 - "$work/spider.json" "$assimp/OBJ/spider.obj" <<'PY'
+import json, os, sys
+d = json.load(open(sys.argv[1]))
+(model,) = d["models"]
+assert model["file"] == os.path.abspath(sys.argv[2]), model["file"]
+used = {line.split(None, 1)[1].strip() for line in open(sys.argv[2], errors="replace") if line.startswith("usemtl")}
+assert set(model["materials"]) == used, (sorted(model["materials"]), sorted(used))
+textures = [m["texture"] for m in d["materials"] if m["texture"]]
+assert textures and all(os.path.isfile(t) for t in textures), textures
+PY
+    then pass "export spider.obj: its file, usemtl names and textures"; else fail "export spider.obj: exit $rc $(head -c 300 "$work/err")"; fi
+    run export --scene "$assimp/OBJ/regr01.obj" -o "$work/regr01.json"
+    if [ "$rc" -eq 0 ] && python3 -c 'import json, sys; assert "Terraind\u00e6k" in json.load(open(sys.argv[1]))["models"][0]["materials"]' "$work/regr01.json"; then pass "export regr01.obj: a Latin-1 material name as its characters"; else fail "export regr01.obj: exit $rc $(head -c 300 "$work/err")"; fi
+    expect_error "export: malformed --size" "--size" export --scene cornell --size 12by4 -o "$work/x.png"
+    expect_error "export: huge --size" "--size" export --scene cornell --size 100000x100000 -o "$work/x.png"
+    expect_error "export: -o in a missing folder" "no/such/dir" export --scene cornell -o "$work/no/such/dir/x.png"
+    expect_error "export: cpu-raster casts no shadows" "--shadows" export --scene cornell --shadows -o "$work/x.png"
+    # A folder it may not write in (as nobody when root: root writes anywhere): no file left.
+    chmod 755 "$work"
+    mkdir -p "$work/locked" && chmod 555 "$work/locked"
+    as_user=()
+    [ "$(id -u)" -eq 0 ] && as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups)
+    "${as_user[@]}" "$pipediff" export --scene cornell -o "$work/locked/x.json" >"$work/out" 2>"$work/err"
+    rc=$?
+    if [ "$rc" -eq 2 ] && [ "$(wc -l <"$work/err")" -eq 1 ] && grep -q "locked" "$work/err" && [ -z "$(ls -A "$work/locked")" ]; then
+      pass "export: an unwritable -o: $(cat "$work/err")"
+    else
+      fail "export: unwritable -o: exit $rc: $(cat "$work/err") $(ls -A "$work/locked")"
+    fi
     ;;
   *)
     echo "unknown group $group"

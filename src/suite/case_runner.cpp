@@ -1,0 +1,400 @@
+// One suite case: its scene, each side's frame, the comparison and the outcome (case_runner.h).
+#include "suite/case_runner.h"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+
+#include "base/error.h"
+#include "base/output_file.h"
+#include "base/output_folder.h"
+#include "compare/fail_reason.h"
+#include "registry/registry.h"
+#include "scene/scene_file.h"
+#include "scene/scene_info.h"
+#include "session/diff_folder.h"
+#include "session/export_scene.h"
+#include "session/render_options.h"
+#include "sweep/random_view.h"
+
+namespace pipediff {
+
+// A side as drawn: its frame (ids where it has them) and what reports say of it.
+struct CaseRunner::Side {
+  Frame frame;
+  std::string label;  // the composite's panel label
+  SideInfo info;
+  bool missing = false;  // a golden that does not exist yet
+};
+
+namespace {
+
+// Thrown while drawing a side: the outcome it gives the case, and why.
+struct CaseStop {
+  Outcome outcome;
+  std::string message;
+};
+
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char ch : text) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return out + "'";
+}
+
+void replace_all(std::string& text, const std::string& from, const std::string& to) {
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+}
+
+std::string last_line(const std::string& path) {
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const InputError&) {
+    return "";
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  const auto at = text.rfind('\n');
+  return printable(at == std::string::npos ? text : text.substr(at + 1));
+}
+
+// Runs `command` through /bin/sh in `folder`, its output into `log`. Returns the wait status.
+int run_command(const std::string& command, const std::string& folder, const std::string& log) {
+  const pid_t pid = fork();
+  if (pid < 0) throw CaseStop{Outcome::internal_error, "could not start the command (fork)"};
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+    }
+    if (chdir(folder.c_str()) != 0) _exit(127);
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return status;
+}
+
+std::string describe_side(const SuiteSide& side, const std::string& pipeline,
+                          const std::string& rules) {
+  switch (side.kind) {
+    case SuiteSide::Kind::golden: return "golden " + side.golden;
+    case SuiteSide::Kind::command: return side.name + " (command, rules " + rules + ")";
+    default: return pipeline + " (rules " + rules + ")";
+  }
+}
+
+CaseFigures figures_of(const CompareResult& r) {
+  CaseFigures f;
+  f.width = r.width;
+  f.height = r.height;
+  f.max_abs = r.max_abs_overall;
+  f.mean_abs = r.mean_abs;
+  f.pixels_differing = r.pixels_differing;
+  f.pixels_over_tolerance = r.pixels_over_tolerance;
+  f.fraction_over_tolerance = r.fraction_over_tolerance;
+  if (r.causes) {
+    f.coverage = r.causes->coverage;
+    f.visibility = r.causes->visibility;
+    f.shading = r.causes->shading;
+  }
+  return f;
+}
+
+// Why the result fails the policy, the cause limits included; empty when it passes.
+std::string policy_failure(const CompareResult& r, const SuitePolicy& policy) {
+  std::string reason = fail_reason(r, policy.compare);
+  auto limit = [&](const char* cause, std::optional<std::size_t> max, std::size_t count) {
+    if (!max || count <= *max) return;
+    reason += (reason.empty() ? "" : "; ") + std::string(cause) + ": " + std::to_string(count) +
+              " pixels (limit " + std::to_string(*max) + ")";
+  };
+  if (r.causes) {
+    limit("coverage", policy.max_coverage, r.causes->coverage);
+    limit("visibility", policy.max_visibility, r.causes->visibility);
+  }
+  return reason;
+}
+
+std::string figures_line(const CompareResult& r) {
+  char line[256];
+  std::snprintf(line, sizeof line, "max_abs %d, %zu pixels differ (%.3f%%)", r.max_abs_overall,
+                r.pixels_differing,
+                100.0 * double(r.pixels_differing) / double(std::max(1, r.width * r.height)));
+  std::string text = line;
+  if (r.causes) {
+    std::snprintf(line, sizeof line, "; coverage %zu, visibility %zu, shading %zu",
+                  r.causes->coverage, r.causes->visibility, r.causes->shading);
+    text += line;
+  }
+  return text;
+}
+
+std::string folder_name(const std::string& case_name) { return "cases/" + case_name; }
+
+}  // namespace
+
+std::vector<std::uint32_t> decode_id_image(const Image& ids, int width, int height,
+                                           const std::string& path) {
+  if (ids.width != width || ids.height != height) {
+    throw InputError(path, 0,
+                     "is " + std::to_string(ids.width) + "x" + std::to_string(ids.height) +
+                         ", the colour image " + std::to_string(width) + "x" +
+                         std::to_string(height) + ": an id image has the colour image's size");
+  }
+  std::vector<std::uint32_t> out(ids.pixels.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const Rgba8 p = ids.pixels[i];
+    const std::uint32_t id =
+        std::uint32_t(p.r) | std::uint32_t(p.g) << 8 | std::uint32_t(p.b) << 16;
+    out[i] = id == 0xffffffu ? Frame::no_primitive : id;
+  }
+  return out;
+}
+
+CaseRunner::CaseRunner(std::string manifest_folder, std::string out)
+    : manifest_folder_(std::move(manifest_folder)), out_(std::move(out)) {
+  work_ = out_ + "/.work/" + std::to_string(getpid());
+  std::filesystem::create_directories(work_);
+}
+
+CaseRunner::~CaseRunner() {
+  std::error_code ignored;
+  std::filesystem::remove_all(work_, ignored);
+}
+
+void CaseRunner::use_scene(const SuiteCase& c) {
+  // A random view changes the camera and lights of its model: the next case loads afresh.
+  const std::string key = c.random ? "random:" + c.scene : c.scene;
+  if (key == scene_key_ && !c.random) return;
+  if (key != scene_key_) {
+    scene_key_.clear();
+    RenderOptions options;
+    options.scene = c.scene;
+    scene_ = load_render_scene(options);
+    scene_key_ = key;
+    ++scene_generation_;
+  }
+}
+
+Renderer& CaseRunner::renderer_for(const std::string& pipeline, const std::string& context) {
+  const bool gl = find_pipeline(pipeline).gl_context;
+  Loaded& loaded = renderers_[gl ? pipeline + "@" + context : pipeline];
+  if (!loaded.renderer) loaded.renderer = create_renderer(pipeline, {context});
+  if (loaded.generation != scene_generation_) {
+    loaded.renderer->load(scene_);
+    loaded.generation = scene_generation_;
+  }
+  return *loaded.renderer;
+}
+
+CaseRunner::Side CaseRunner::draw_side(const SuiteCase& c, const SuiteSide& side,
+                                       const std::string& pipeline, const std::string& rules,
+                                       const std::string& letter) {
+  Side out;
+  RenderOptions options;
+  options.scene = c.scene;
+  options.pipeline = side.kind == SuiteSide::Kind::pipeline ? pipeline : "cpu-raster";
+  options.context = side.context.empty() ? c.context : side.context;
+  options.rules = rules;
+  options.shading = c.shading;
+  options.size = c.size;
+  options.wireframe = c.wireframe;
+
+  if (side.kind == SuiteSide::Kind::golden) {
+    if (!std::filesystem::exists(side.golden)) {
+      out.missing = true;
+      return out;
+    }
+    try {
+      const Image image = load_image(side.golden);
+      out.frame.width = image.width;
+      out.frame.height = image.height;
+      out.frame.colour = image.pixels;
+    } catch (const InputError& e) {
+      throw CaseStop{Outcome::internal_error, e.what()};
+    }
+    out.label = letter + ": golden " + std::filesystem::path(side.golden).filename().string();
+    out.info.pipeline = "golden " + side.golden;
+    return out;
+  }
+
+  PreparedSide prepared;
+  try {
+    prepared = prepare_side(options, scene_);
+  } catch (const InputError& e) {
+    throw CaseStop{Outcome::not_supported, e.what()};
+  }
+  out.info = {options.pipeline,
+              options.context,
+              describe_rules(prepared.request.rules),
+              {},
+              prepared.kept_rules};
+
+  if (side.kind == SuiteSide::Kind::command) {
+    // The outside renderer gets what cpu-raster would draw, as `pipediff export` writes it.
+    const std::string scene_file = work_ + "/scene.json", image = work_ + "/out.png",
+                      ids = work_ + "/ids.png", log = work_ + "/command.log";
+    for (const std::string& stale : {image, ids}) std::filesystem::remove(stale);
+    write_file_atomically(scene_file, export_scene_json(scene_, prepared.request, c.scene));
+    std::string command = side.command;
+    replace_all(command, "{scene}", quoted(std::filesystem::absolute(scene_file).string()));
+    replace_all(command, "{out}", quoted(std::filesystem::absolute(image).string()));
+    replace_all(command, "{ids}", quoted(std::filesystem::absolute(ids).string()));
+    replace_all(command, "{width}", std::to_string(prepared.request.width));
+    replace_all(command, "{height}", std::to_string(prepared.request.height));
+    const int status = run_command(command, manifest_folder_, log);
+    const std::string said = last_line(log);
+    const std::string tail = said.empty() ? "" : ": " + said;
+    if (WIFSIGNALED(status)) {
+      throw CaseStop{Outcome::internal_error, side.name + " died of signal " +
+                                                  std::to_string(WTERMSIG(status)) + " (" +
+                                                  strsignal(WTERMSIG(status)) + ")" + tail};
+    }
+    if (WEXITSTATUS(status) != 0) {
+      throw CaseStop{Outcome::internal_error, side.name + " exited with status " +
+                                                  std::to_string(WEXITSTATUS(status)) + tail};
+    }
+    try {
+      const Image colour = load_image(image);
+      out.frame.width = colour.width;
+      out.frame.height = colour.height;
+      out.frame.colour = colour.pixels;
+      if (std::filesystem::exists(ids)) {
+        out.frame.primitive = decode_id_image(load_image(ids), colour.width, colour.height, ids);
+      }
+    } catch (const InputError& e) {
+      throw CaseStop{Outcome::internal_error, side.name + " wrote no usable image: " + e.what()};
+    }
+    out.label = letter + ": " + side.name;
+    out.info.pipeline = side.name;
+    return out;
+  }
+
+  try {
+    Renderer& renderer = renderer_for(options.pipeline, options.context);
+    out.frame = renderer.render(prepared.request);
+  } catch (const InputError& e) {
+    throw CaseStop{Outcome::internal_error, e.what()};
+  }
+  out.info.device = out.frame.device;
+  out.label = letter + ": " + options.pipeline + ", rules " + rules;
+  if (!out.frame.device.renderer.empty()) {
+    out.label += "\n" + options.context + ", " +
+                 out.frame.device.renderer.substr(0, out.frame.device.renderer.find(' '));
+  }
+  return out;
+}
+
+CaseResult CaseRunner::run(const SuiteCase& c) {
+  const auto start = std::chrono::steady_clock::now();
+  CaseResult result;
+  result.name = c.name;
+  result.group = c.group;
+  std::string a_pipeline = c.a.pipeline, b_pipeline = c.b.pipeline;
+  std::string a_rules = c.a.rules.empty() ? c.rules : c.a.rules;
+  std::string b_rules = c.b.rules.empty() ? c.rules : c.b.rules;
+  try {
+    try {
+      use_scene(c);
+    } catch (const InputError& e) {
+      throw CaseStop{Outcome::internal_error, e.what()};
+    }
+    if (c.random) {
+      // The conformance sweep's view of the model (sweep/random_view.h), against the GL
+      // pipeline its generator picks.
+      CaseLimits limits;
+      if (c.random->frame) {
+        const auto& f = *c.random->frame;
+        limits.frame.add({f[0], f[1], f[2]});
+        limits.frame.add({f[3], f[4], f[5]});
+      } else {
+        limits.frame = scene_stats(scene_).bounds;
+      }
+      limits.max_lights = c.random->max_lights;
+      const PipelineCapabilities& fixed = find_pipeline("gl-fixed");
+      limits.gl_fixed = std::all_of(
+          scene_.materials.begin(), scene_.materials.end(),
+          [&](const Material& material) { return fixed.draws_shininess(material.shininess); });
+      const SweepCase view = random_case(c.random->seed, c.random->index, limits);
+      apply_case(view, scene_);
+      b_pipeline = view.pipeline;
+      a_rules = b_rules = case_rules(view);
+    }
+    result.a = describe_side(c.a, a_pipeline, a_rules);
+    result.b = describe_side(c.b, b_pipeline, b_rules);
+
+    const Side a = draw_side(c, c.a, a_pipeline, a_rules, "A");
+    const Side b = draw_side(c, c.b, b_pipeline, b_rules, "B");
+    if (a.missing || b.missing) {
+      // The drawn side goes into the case's folder, where --update-goldens takes it from.
+      OutputFolder folder(out_ + "/" + folder_name(c.name));
+      if (!a.missing) save_png(folder.file("a.png"), a.frame.image());
+      if (!b.missing) save_png(folder.file("b.png"), b.frame.image());
+      folder.commit();
+      result.folder = folder_name(c.name);
+      throw CaseStop{Outcome::fail, "the golden " + (a.missing ? c.a : c.b).golden +
+                                        " does not exist: --update-goldens writes it"};
+    }
+    for (const Side* side : {&a, &b}) {
+      const std::string& version = side->frame.device.version;
+      if (version.empty()) continue;
+      result.gl_version = version;
+      if (!c.gl_version.empty() && version.find(c.gl_version) == std::string::npos) {
+        throw CaseStop{Outcome::fail, "drawn on " + version + " (" + side->frame.device.renderer +
+                                          "); this manifest's figures belong to " + c.gl_version +
+                                          ": measure them again"};
+      }
+    }
+    if (a.frame.width != b.frame.width || a.frame.height != b.frame.height) {
+      throw CaseStop{Outcome::fail, "B is " + std::to_string(b.frame.width) + "x" +
+                                        std::to_string(b.frame.height) + ", A is " +
+                                        std::to_string(a.frame.width) + "x" +
+                                        std::to_string(a.frame.height)};
+    }
+    const CompareResult r = compare(a.frame, b.frame, c.policy.compare);
+    result.figures = figures_of(r);
+    const std::string failure = policy_failure(r, c.policy);
+    if (failure.empty()) {
+      result.outcome = Outcome::pass;
+      result.message = figures_line(r);
+    } else if (c.warn &&
+               policy_failure(compare(a.frame, b.frame, c.warn->compare), *c.warn).empty()) {
+      result.outcome = Outcome::quality_warning;
+      result.message = failure + " (within the warn policy)";
+    } else {
+      result.outcome = Outcome::fail;
+      result.message = failure;
+    }
+    if (result.outcome != Outcome::pass) {
+      OutputFolder folder(out_ + "/" + folder_name(c.name));
+      write_diff_folder(folder, {a.frame, a.label, a.info}, {b.frame, b.label, b.info}, r,
+                        c.policy.compare, c.scene);
+      folder.commit();
+      result.folder = folder_name(c.name);
+    }
+  } catch (const CaseStop& stop) {
+    result.outcome = stop.outcome;
+    result.message = stop.message;
+  } catch (const InputError& e) {
+    result.outcome = Outcome::internal_error;
+    result.message = e.what();
+  } catch (const std::exception& e) {
+    result.outcome = Outcome::internal_error;
+    result.message = std::string("internal error: ") + e.what();
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace pipediff
