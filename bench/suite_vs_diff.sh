@@ -3,8 +3,9 @@
 # calls, side by side in one run: what persistent renderers in worker processes save. The cases:
 # cornell, cornell-textured, sphere and the 58,784-triangle bunny, flat, Gouraud and Phong,
 # cpu-raster against gl-shader under the gl rules, 320x240. The suite writes a case's folder only
-# when it does not pass; each diff writes its seven files, so the suite is run a second time with
-# a policy that fails every case (every folder written) to show that part too. Medians of 3.
+# when it does not pass, and each diff writes its seven files; so the same 12 are run again with
+# A under the notes' rules and an exact policy, where every case fails and writes its folder
+# (diff: --a-rules notes). Medians of 3.
 # usage: bench/suite_vs_diff.sh [build/pipediff]
 set -euo pipefail
 pipediff=$(realpath "${1:-build/pipediff}")
@@ -19,7 +20,8 @@ cat >"$work/m.json" <<JSON
   "a": "cpu-raster", "b": "gl-shader", "rules": "gl", "shading": ["flat", "gouraud", "phong"],
   "sizes": "320x240", "policy": {"tolerance": 1, "max_fraction": 1}}]}
 JSON
-sed 's/"max_fraction": 1}/"kind": "exact", "max_fraction": 0}/; s/"tolerance": 1, //' "$work/m.json" >"$work/all-fail.json"
+sed 's/"a": "cpu-raster"/"a": {"pipeline": "cpu-raster", "rules": "notes"}/; s/"policy": {[^}]*}/"policy": {"kind": "exact"}/' \
+  "$work/m.json" >"$work/all-fail.json"
 cases=$((${#scenes[@]} * ${#shadings[@]}))
 
 seconds() {  # seconds COMMAND...: wall time of one run
@@ -27,26 +29,31 @@ seconds() {  # seconds COMMAND...: wall time of one run
   "$@" >/dev/null 2>&1 || true
   echo "$EPOCHREALTIME - $start" | bc
 }
-diffs() {
+diffs() {  # diffs [OPTION...]: the 12 cases, one pipediff diff each
   for scene in "${scenes[@]}"; do
     for shading in "${shadings[@]}"; do
       "$pipediff" diff --scene "$scene" --a cpu-raster --b gl-shader --rules gl --shading "$shading" \
-        --size 320x240 --out "$work/diff" || true
+        --size 320x240 --out "$work/diff" "$@" || true
     done
   done
 }
 median() { printf '%s\n' "$@" | sort -n | sed -n 2p; }
 
-d=() s1=() s2=() f1=()
+d=() s1=() s2=() fd=() f1=()
 for _ in 1 2 3; do
   d+=("$(seconds diffs)")
   s1+=("$(seconds "$pipediff" suite "$work/m.json" -j 1 --out "$work/s")")
   s2+=("$(seconds "$pipediff" suite "$work/m.json" -j 2 --out "$work/s")")
+  fd+=("$(seconds diffs --a-rules notes --policy exact)")
   f1+=("$(seconds "$pipediff" suite "$work/all-fail.json" -j 1 --no-rerun --out "$work/f")")
 done
-md=$(median "${d[@]}") ms1=$(median "${s1[@]}") ms2=$(median "${s2[@]}") mf1=$(median "${f1[@]}")
-printf '%d cases (median of 3)                          seconds   ratio\n' "$cases"
-printf '%-46s %7.2f   1.00\n' "$cases x pipediff diff (7 files each)" "$md"
-printf '%-46s %7.2f   %.2f\n' "pipediff suite -j 1 (passing: no files)" "$ms1" "$(echo "$md / $ms1" | bc -l)"
-printf '%-46s %7.2f   %.2f\n' "pipediff suite -j 1, every case failing (7 files)" "$mf1" "$(echo "$md / $mf1" | bc -l)"
-printf '%-46s %7.2f   %.2f\n' "pipediff suite -j 2 (passing)" "$ms2" "$(echo "$md / $ms2" | bc -l)"
+failing=$(ls "$work/f/cases" | wc -l)
+md=$(median "${d[@]}") ms1=$(median "${s1[@]}") ms2=$(median "${s2[@]}")
+mfd=$(median "${fd[@]}") mf1=$(median "${f1[@]}")
+ratio() { printf '%.2f' "$(echo "$1 / $2" | bc -l)"; }
+printf '%d cases, median of 3                          seconds   diffs / this\n' "$cases"
+printf '%-48s %7.2f\n' "$cases x pipediff diff" "$md"
+printf '%-48s %7.2f   %s\n' "pipediff suite -j 1 (all pass: no folders)" "$ms1" "$(ratio "$md" "$ms1")"
+printf '%-48s %7.2f   %s\n' "pipediff suite -j 2 (all pass)" "$ms2" "$(ratio "$md" "$ms2")"
+printf '%-48s %7.2f\n' "$cases x pipediff diff --a-rules notes" "$mfd"
+printf '%-48s %7.2f   %s\n' "pipediff suite -j 1 ($failing fail: a folder each)" "$mf1" "$(ratio "$mfd" "$mf1")"

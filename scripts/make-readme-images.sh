@@ -30,3 +30,11 @@ printf 'orbit 40 12 2\nkey g\nscreenshot %s\n' "$PWD/images/readme-view.png" >"$
 xvfb-run -a -s '-screen 0 1920x1080x24' "$view" --scene cornell --size 384x384 --window 1640x760 \
   --script "$script" --out "$(mktemp -d)" >/dev/null
 rm -f "$script" images/readme-view.png.json
+# The suite's HTML summary of the conformance cases (the two known failures' composites shown),
+# in headless Chromium, filtered to the failures.
+out=$(mktemp -d)
+"$pipediff" suite tests/conformance/conformance.json --filter 'scenes.*' --filter 'wireframe.*' \
+  --baseline tests/conformance/baseline.csv --out "$out" --html "$out/html" >/dev/null 2>&1
+bash tests/suite/screenshot_html.sh "$out/html/index.html#outcome=Fail" images/readme-suite.png >/dev/null
+convert images/readme-suite.png -crop 1200x480+0+0 +repage images/readme-suite.png
+rm -rf "$out"

@@ -136,3 +136,5 @@ foreach(group scenes wireframe sweep)
                    --junit ${CMAKE_CURRENT_BINARY_DIR}/conformance/${group}.xml)
   set_tests_properties(conformance.${group} PROPERTIES LABELS "conformance;${group}")
 endforeach()
+# The longest test: started first, so that the others run beside it rather than after it.
+set_tests_properties(conformance.sweep PROPERTIES COST 10000)

@@ -254,28 +254,37 @@ Command add_suite_command(CLI::App& app) {
       "Run a manifest's conformance cases in worker processes; exit 1 on a failure the "
       "baseline does not expect");
   auto o = std::make_shared<SuiteOptions>();
-  command->add_option("MANIFEST", o->inputs,
-                      "the manifest (JSON; docs/suite.md), or with --merge the JSON results "
-                      "of each shard");
-  command->add_option("--filter", o->filters,
-                      "only the cases whose name matches GLOB (repeatable)");
+  command
+      ->add_option("MANIFEST", o->inputs,
+                   "the manifest (JSON; docs/suite.md), or with --merge the JSON results "
+                   "of each shard")
+      ->type_name("FILE");
+  command->add_option("--filter", o->filters, "only the cases whose name matches GLOB (repeatable)")
+      ->type_name("GLOB");
   command->add_option("-j,--jobs", o->jobs, "worker processes (default: the machine's cores)")
+      ->type_name("N")
       ->check(CLI::Range(1, 256));
   command->add_option("--out", o->out, "folder for the cases that do not pass (cases/NAME/)")
+      ->type_name("DIR")
       ->capture_default_str();
-  command->add_option("--junit", o->junit, "write JUnit XML to FILE");
-  command->add_option("--json", o->json, "write every case's outcome and figures as JSON to FILE");
-  command->add_option("--html", o->html, "write an HTML summary into DIR (index.html)");
-  command->add_option("--baseline", o->baseline,
-                      "expected failures, `case name,Outcome` a line: only others fail the run");
+  command->add_option("--junit", o->junit, "write JUnit XML to FILE")->type_name("FILE");
+  command->add_option("--json", o->json, "write every case's outcome and figures as JSON to FILE")
+      ->type_name("FILE");
+  command->add_option("--html", o->html, "write an HTML summary into DIR (index.html)")
+      ->type_name("DIR");
+  command
+      ->add_option("--baseline", o->baseline,
+                   "expected failures, `case name,Outcome` a line: only others fail the run")
+      ->type_name("FILE");
   command->add_flag("--update-goldens", o->update_goldens,
                     "write the drawn image over each failing or missing golden, naming each");
-  command->add_option("--shard", o->shard,
-                      "run only the K-th of N stable parts of the cases (K/N)");
+  command->add_option("--shard", o->shard, "run only the K-th of N stable parts of the cases (K/N)")
+      ->type_name("K/N");
   command->add_flag("--merge", o->merge, "join the JSON results of shards into one set of reports");
   command
       ->add_option("--timeout", o->timeout,
                    "each case's time limit in seconds (default: the manifest's)")
+      ->type_name("SECONDS")
       ->check(CLI::Range(0.1, 86400.0));
   command->add_flag("--list", o->list, "print the names of the cases that would run, and stop");
   command->add_flag("--no-rerun", o->no_rerun, "do not run a failing case a second time");
