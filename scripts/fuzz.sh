@@ -18,7 +18,11 @@ CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWit
   -DPIPEDIFF_FUZZ=ON -DBUILD_TESTING=OFF -DPIPEDIFF_BENCHMARKS=OFF >/dev/null
 # Everything, not only the fuzzers: the CLI and both pipelines' libraries too, so that this is
 # also the check that clang builds the project.
-cmake --build build-fuzz --parallel "$(nproc)" >/dev/null
+if ! cmake --build build-fuzz --parallel "$(nproc)" >build-fuzz/build.log 2>&1; then
+  grep -E -A8 'error|FAILED' build-fuzz/build.log | head -60
+  echo "fuzz.sh: the clang build failed (build-fuzz/build.log)"
+  exit 1
+fi
 
 assimp=/usr/share/assimp/models/OBJ
 seeds() {

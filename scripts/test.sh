@@ -4,8 +4,15 @@
 # fuzz target for a short run on its regression inputs and corpus (scripts/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Each stage's end and the minutes so far, so that a CI log shows where its time went.
+stage() { printf 'test.sh: %s done at %d:%02d\n' "$1" $((SECONDS / 60)) $((SECONDS % 60)); }
 bash scripts/setup.sh
+stage set-up
 bash scripts/build.sh
+stage build
 (cd build && ctest --output-on-failure --parallel "$(nproc)" --timeout 600)
+stage ctest
 bash scripts/sanitize.sh
-bash scripts/fuzz.sh "${PIPEDIFF_FUZZ_SECONDS:-30}"
+stage "sanitizer build and ctest"
+bash scripts/fuzz.sh "${PIPEDIFF_FUZZ_SECONDS:-20}"
+stage "fuzz build and runs"

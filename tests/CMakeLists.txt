@@ -128,10 +128,20 @@ set_tests_properties(suite.example PROPERTIES LABELS "suite;example")
 
 # The conformance cases are manifests (conformance/conformance.json) run by pipediff suite, a
 # ctest per group; conformance/baseline.csv holds the named residuals.
+# Under the sanitizers (scripts/sanitize.sh) the sweep runs its shard 1/4, 64 of its 256 cases:
+# the same code on every model, in a quarter of the time that -O1 and ASan take.
+set(sweep_part "")
+if(PIPEDIFF_SANITIZE)
+  set(sweep_part --shard 1/4)
+endif()
 foreach(group scenes wireframe sweep)
+  set(part "")
+  if(group STREQUAL "sweep")
+    set(part ${sweep_part})
+  endif()
   add_test(NAME conformance.${group}
            COMMAND $<TARGET_FILE:pipediff> suite ${CMAKE_CURRENT_SOURCE_DIR}/conformance/conformance.json
-                   --filter ${group}.* --baseline ${CMAKE_CURRENT_SOURCE_DIR}/conformance/baseline.csv
+                   --filter ${group}.* ${part} --baseline ${CMAKE_CURRENT_SOURCE_DIR}/conformance/baseline.csv
                    -j 2 --out ${CMAKE_CURRENT_BINARY_DIR}/conformance/${group}
                    --junit ${CMAKE_CURRENT_BINARY_DIR}/conformance/${group}.xml)
   set_tests_properties(conformance.${group} PROPERTIES LABELS "conformance;${group}")

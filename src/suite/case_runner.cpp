@@ -336,13 +336,17 @@ CaseResult CaseRunner::run(const SuiteCase& c) {
 
     const Side a = draw_side(c, c.a, a_pipeline, a_rules, "A");
     const Side b = draw_side(c, c.b, b_pipeline, b_rules, "B");
-    if (a.missing || b.missing) {
-      // The drawn side goes into the case's folder, where --update-goldens takes it from.
+    // A case that cannot compare keeps what it drew in its folder, where --update-goldens
+    // takes a new golden from.
+    auto keep_drawn = [&] {
       OutputFolder folder(out_ + "/" + folder_name(c.name));
       if (!a.missing) save_png(folder.file("a.png"), a.frame.image());
       if (!b.missing) save_png(folder.file("b.png"), b.frame.image());
       folder.commit();
       result.folder = folder_name(c.name);
+    };
+    if (a.missing || b.missing) {
+      keep_drawn();
       throw CaseStop{Outcome::fail, "the golden " + (a.missing ? c.a : c.b).golden +
                                         " does not exist: --update-goldens writes it"};
     }
@@ -357,6 +361,7 @@ CaseResult CaseRunner::run(const SuiteCase& c) {
       }
     }
     if (a.frame.width != b.frame.width || a.frame.height != b.frame.height) {
+      keep_drawn();
       throw CaseStop{Outcome::fail, "B is " + std::to_string(b.frame.width) + "x" +
                                         std::to_string(b.frame.height) + ", A is " +
                                         std::to_string(a.frame.width) + "x" +

@@ -150,20 +150,24 @@ baseline)
 goldens)
   make_goldens
   golden_manifest
+  # Three failing goldens: one of other pixels, one missing, one of another size; one passing.
   cp "$work/goldens/sphere.cpu-raster.golden.gouraud.64x64.png" "$work/goldens/sphere.cpu-raster.golden.flat.64x64.png"
   rm "$work/goldens/cornell.cpu-raster.golden.gouraud.64x64.png"
+  "$pipediff" render --scene cornell --pipeline cpu-raster --shading flat --size 32x32 \
+    -o "$work/goldens/cornell.cpu-raster.golden.flat.64x64.png" >/dev/null 2>&1
   (cd "$work/goldens" && md5sum ./*.png | sort) >"$work/before"
   suite "$work/goldens.json" --out "$work/o" --update-goldens
   expect_rc "--update-goldens after writing them" 0
   updated=$(grep -c '^updated ' "$work/out")
-  if [ "$updated" -eq 2 ]; then pass "two goldens updated"; else fail "$updated updated: $(cat "$work/out")"; fi
+  if [ "$updated" -eq 3 ]; then pass "three goldens updated"; else fail "$updated updated: $(cat "$work/out")"; fi
   expect_line "the changed golden with its figures" "^updated .*sphere.cpu-raster.golden.flat.64x64.png: exact: " "$work/out"
   expect_line "the missing golden" "^updated .*cornell.cpu-raster.golden.gouraud.64x64.png: it did not exist" "$work/out"
+  expect_line "the golden of another size" "^updated .*cornell.cpu-raster.golden.flat.64x64.png: B is 32x32, A is 64x64" "$work/out"
   (cd "$work/goldens" && md5sum ./*.png | sort) >"$work/after"
   changed=$(diff "$work/before" "$work/after" | grep -c '^>')
   untouched=$(comm -12 "$work/before" "$work/after" | wc -l)
-  if [ "$changed" -eq 2 ] && [ "$untouched" -eq 2 ]; then
-    pass "exactly the failing goldens changed (2), the passing ones are byte for byte the same (2)"
+  if [ "$changed" -eq 3 ] && [ "$untouched" -eq 1 ]; then
+    pass "exactly the failing goldens changed (3), the passing one is byte for byte the same"
   else fail "changed $changed, untouched $untouched"; fi
   # What it wrote is what render draws: the updated golden now matches an independent render.
   "$pipediff" render --scene sphere --pipeline cpu-raster --shading flat --size 64x64 -o "$work/sphere-flat.png" >/dev/null 2>&1
