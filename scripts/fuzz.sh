@@ -14,15 +14,20 @@ seconds=${1:-60}
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(obj mtl ppm image scene bvh)
 
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DPIPEDIFF_FUZZ=ON -DBUILD_TESTING=OFF -DPIPEDIFF_BENCHMARKS=OFF >/dev/null
-# Everything, not only the fuzzers: the CLI and both pipelines' libraries too, so that this is
-# also the check that clang builds the project.
-if ! cmake --build build-fuzz --parallel "$(nproc)" >build-fuzz/build.log 2>&1; then
+# -O1 and line tables only: a fuzzer's speed and a finding's file:line, at much less build time
+# than -O2 -g.
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=None \
+  "-DCMAKE_CXX_FLAGS=-O1 -gline-tables-only -DNDEBUG" -DPIPEDIFF_FUZZ=ON -DBUILD_TESTING=OFF \
+  -DPIPEDIFF_BENCHMARKS=OFF >/dev/null
+# The fuzzers and what they link, instrumented; then every other file of the project checked by
+# clang without code generation, so that this is also the check that clang builds it all.
+if ! cmake --build build-fuzz --parallel "$(nproc)" --target "${targets[@]/#/pipediff_fuzz_}" \
+  >build-fuzz/build.log 2>&1; then
   grep -E -A8 'error|FAILED' build-fuzz/build.log | head -60
   echo "fuzz.sh: the clang build failed (build-fuzz/build.log)"
   exit 1
 fi
+python3 scripts/clang_syntax_check.py build-fuzz
 
 assimp=/usr/share/assimp/models/OBJ
 seeds() {
