@@ -192,7 +192,6 @@ int run_merge(const SuiteOptions& o) {
 int run_suite(const SuiteOptions& o) {
   if (o.inputs.size() != 1) throw InputError("suite: name one manifest (or use --merge)");
   check_report_paths(o);
-  std::filesystem::create_directories(o.out + "/generated");
   const Manifest manifest = load_manifest(o.inputs[0], o.out + "/generated");
   std::vector<std::size_t> chosen;
   for (std::size_t i = 0; i < manifest.cases.size(); ++i) {

@@ -93,4 +93,16 @@ std::string read_file(const std::string& path) {
   return text.str();
 }
 
+std::string last_line_of(const std::string& path) {
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const InputError&) {
+    return "";
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  const auto at = text.rfind('\n');
+  return printable(at == std::string::npos ? text : text.substr(at + 1));
+}
+
 }  // namespace pipediff

@@ -17,5 +17,7 @@ void check_output_path(const std::string& path, std::string_view option);
 std::string unique_sibling_name(const std::string& path, std::string_view tag);
 
 std::string read_file(const std::string& path);  // throws InputError
+// The last non-empty line of a log, printable; empty when the file is missing or empty.
+std::string last_line_of(const std::string& path);
 
 }  // namespace pipediff

@@ -15,15 +15,6 @@ SideInfo side_info(const DiffSide& s) {
           describe_rules(s.side.request.rules), s.frame.device, s.side.kept_rules};
 }
 
-std::string panel_label(const char* letter, const RenderOptions& options, const Frame& frame) {
-  std::string label = std::string(letter) + ": " + options.pipeline + ", rules " + options.rules;
-  if (!frame.device.renderer.empty()) {
-    label += "\n" + options.context + ", " +
-             frame.device.renderer.substr(0, frame.device.renderer.find(' '));
-  }
-  return label;
-}
-
 std::string figures_text(const CompareResult& r) {
   char line[512];
   std::string text;
@@ -44,6 +35,15 @@ std::string figures_text(const CompareResult& r) {
 }
 
 }  // namespace
+
+std::string panel_label(const char* letter, const RenderOptions& options, const Frame& frame) {
+  std::string label = std::string(letter) + ": " + options.pipeline + ", rules " + options.rules;
+  if (!frame.device.renderer.empty()) {
+    label += "\n" + options.context + ", " +
+             frame.device.renderer.substr(0, frame.device.renderer.find(' '));
+  }
+  return label;
+}
 
 void write_diff_folder(OutputFolder& out, const DiffSide& a, const DiffSide& b,
                        const CompareResult& result, const ComparePolicy& policy,

@@ -24,6 +24,10 @@ void write_diff_folder(OutputFolder& out, const DiffSide& a, const DiffSide& b,
                        const CompareResult& result, const ComparePolicy& policy,
                        const std::string& scene_name);
 
+// A pipeline's panel label in the composite: "A: gl-shader, rules gl" and, for GL, the context
+// and the renderer's first word.
+std::string panel_label(const char* letter, const RenderOptions& options, const Frame& frame);
+
 // Any side, a pipeline's or not (a golden image, an outside renderer): its frame, the label of
 // its panel in the composite, and what the reports say drew it.
 struct FolderSide {

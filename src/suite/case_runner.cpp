@@ -53,18 +53,6 @@ void replace_all(std::string& text, const std::string& from, const std::string& 
   }
 }
 
-std::string last_line(const std::string& path) {
-  std::string text;
-  try {
-    text = read_file(path);
-  } catch (const InputError&) {
-    return "";
-  }
-  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
-  const auto at = text.rfind('\n');
-  return printable(at == std::string::npos ? text : text.substr(at + 1));
-}
-
 // Runs `command` through /bin/sh in `folder`, its output into `log`. Returns the wait status.
 int run_command(const std::string& command, const std::string& folder, const std::string& log) {
   const pid_t pid = fork();
@@ -254,7 +242,7 @@ CaseRunner::Side CaseRunner::draw_side(const SuiteCase& c, const SuiteSide& side
     replace_all(command, "{width}", std::to_string(prepared.request.width));
     replace_all(command, "{height}", std::to_string(prepared.request.height));
     const int status = run_command(command, manifest_folder_, log);
-    const std::string said = last_line(log);
+    const std::string said = last_line_of(log);
     const std::string tail = said.empty() ? "" : ": " + said;
     if (WIFSIGNALED(status)) {
       throw CaseStop{Outcome::internal_error, side.name + " died of signal " +
@@ -288,11 +276,7 @@ CaseRunner::Side CaseRunner::draw_side(const SuiteCase& c, const SuiteSide& side
     throw CaseStop{Outcome::internal_error, e.what()};
   }
   out.info.device = out.frame.device;
-  out.label = letter + ": " + options.pipeline + ", rules " + rules;
-  if (!out.frame.device.renderer.empty()) {
-    out.label += "\n" + options.context + ", " +
-                 out.frame.device.renderer.substr(0, out.frame.device.renderer.find(' '));
-  }
+  out.label = panel_label(letter.c_str(), options, out.frame);
   return out;
 }
 

@@ -392,6 +392,7 @@ void add_random_cases(const Reader& r, const json& g, const std::string& where,
       g.contains("seed") ? std::uint64_t(r.number(g["seed"], where + ".seed", 0, 9.007e15)) : 1;
   std::vector<std::string> left_out;
   std::vector<SweepModel> models;
+  std::filesystem::create_directories(generated_folder);
   try {
     models = resolve_sweep_models(names, generated_folder, left_out);
   } catch (const InputError& e) {

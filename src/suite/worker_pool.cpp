@@ -43,15 +43,7 @@ struct Job {
 };
 
 std::string ends_of(const std::string& log) {
-  std::string text;
-  try {
-    text = read_file(log);
-  } catch (const InputError&) {
-    return "";
-  }
-  while (!text.empty() && text.back() == '\n') text.pop_back();
-  const auto at = text.rfind('\n');
-  const std::string line = printable(at == std::string::npos ? text : text.substr(at + 1));
+  const std::string line = last_line_of(log);
   return line.empty() ? "" : " (its last words: " + line.substr(0, 300) + ")";
 }
 
