@@ -619,7 +619,11 @@ PY
     mkdir -p "$work/locked" && chmod 555 "$work/locked"
     as_user=()
     [ "$(id -u)" -eq 0 ] && as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups)
-    "${as_user[@]}" "$pipediff" export --scene cornell -o "$work/locked/x.json" >"$work/out" 2>"$work/err"
+    # nobody reads the scene from a copy: the clone it was built in may be closed to others.
+    cp -r "$here/../../scenes" "$work/scenes"
+    chmod -R a+rX "$work/scenes"
+    PIPEDIFF_SCENES_DIR="$work/scenes" "${as_user[@]}" "$pipediff" export --scene cornell \
+      -o "$work/locked/x.json" >"$work/out" 2>"$work/err"
     rc=$?
     if [ "$rc" -eq 2 ] && [ "$(wc -l <"$work/err")" -eq 1 ] && grep -q "locked" "$work/err" && [ -z "$(ls -A "$work/locked")" ]; then
       pass "export: an unwritable -o: $(cat "$work/err")"
