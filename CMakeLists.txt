@@ -11,6 +11,19 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # Golden images compare bit for bit: keep the floating-point results the same on every build.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# The building machine's AVX2 and FMA where it has them (x86-64-v3): llvmpipe's attribute planes
+# are fused multiply-adds (std::fma), otherwise a call into libm per plane and pixel, and loops over
+# pixels vectorise eight wide. -ffp-contract=off keeps every other sum as it is written, so the
+# pictures are the same with and without; PIPEDIFF_PORTABLE=ON builds for any x86-64.
+option(PIPEDIFF_PORTABLE "Build for any x86-64, not for this machine's AVX2 and FMA" OFF)
+if(NOT PIPEDIFF_PORTABLE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  include(CheckCXXSourceRuns)
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+                        PIPEDIFF_HOST_HAS_AVX2_FMA)
+  if(PIPEDIFF_HOST_HAS_AVX2_FMA)
+    add_compile_options(-march=x86-64-v3)
+  endif()
+endif()
 # AddressSanitizer and UndefinedBehaviorSanitizer over everything (scripts/sanitize.sh).
 option(PIPEDIFF_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(PIPEDIFF_SANITIZE)
@@ -35,7 +48,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # Debian builds the stb implementations into libstb
-# Decoders of files from anywhere: libpng and libjpeg-turbo (src/image/decoders.h says why).
+# Decoders of files from anywhere: libpng and libjpeg-turbo (src/image/decoders.h says why);
+# libpng encodes too (src/image/png_encoder.h says how).
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 
@@ -45,6 +59,7 @@ pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 add_library(pipediff_base STATIC
   src/base/error.cpp
   src/base/output_file.cpp
+  src/base/frame_memory.cpp
   src/base/output_folder.cpp
   src/base/warnings.cpp
 )
@@ -52,16 +67,16 @@ target_include_directories(pipediff_base PUBLIC src)
 target_compile_definitions(pipediff_base PUBLIC GLM_FORCE_CTOR_INIT)
 #   image: RGBA8 images, PNG, JPEG and PPM, colours, colour maps, text
 add_library(pipediff_image STATIC
-  src/image/colour.cpp
   src/image/colour_map.cpp
   src/image/image.cpp
   src/image/jpeg_decoder.cpp
   src/image/png_decoder.cpp
+  src/image/png_encoder.cpp
   src/image/ppm.cpp
   src/image/text.cpp
 )
 target_link_libraries(pipediff_image PUBLIC pipediff_base glm::glm
-  PRIVATE PkgConfig::STB PkgConfig::PNG PkgConfig::TURBOJPEG)
+  PRIVATE PkgConfig::STB PkgConfig::PNG PkgConfig::TURBOJPEG)  # stb: text.cpp's font
 #   scene: the scene model, OBJ/MTL and scene files, triangulation, normals, the camera
 add_library(pipediff_scene STATIC
   src/scene/camera.cpp
@@ -102,6 +117,8 @@ target_link_libraries(pipediff_core INTERFACE
 # reference: the CPU pipelines of the notes. Links core only; never sees GL.
 add_library(pipediff_reference STATIC
   reference/raster/cpu_raster.cpp
+  reference/raster/tiles.cpp
+  reference/raster/primitive_batches.cpp
   reference/raster/line.cpp
   reference/raster/llvmpipe/vertex_transform.cpp
   reference/raster/projection.cpp
@@ -141,6 +158,7 @@ add_library(pipediff_gl STATIC
   gl/fixed/gl_fixed.cpp
   gl/gl_scene.cpp
   gl/platform/egl_context.cpp
+  gl/platform/frame_timer.cpp
   gl/platform/framebuffer.cpp
   gl/platform/gl_context.cpp
   gl/platform/gl_functions.cpp
@@ -179,6 +197,7 @@ target_link_libraries(pipediff_sweep PUBLIC pipediff_registry pipediff_compare
 # prepared sides and their renderers.
 add_library(pipediff_session STATIC
   src/session/policy_options.cpp
+  src/session/phase_clock.cpp
   src/session/render_options.cpp
   src/session/diff_folder.cpp
   src/session/view_scene.cpp

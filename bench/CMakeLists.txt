@@ -18,3 +18,11 @@ target_compile_definitions(pipediff_ray_bench PRIVATE
 # renderer per frame (one-shot), side by side.
 add_executable(pipediff_renderer_bench renderer_bench.cpp)
 target_link_libraries(pipediff_renderer_bench PRIVATE pipediff_registry benchmark::benchmark)
+
+# cpu-raster's warm frames against llvmpipe's through persistent renderers, pair by pair; the
+# scaling exponents; whole commands' time and peak memory (it runs the pipediff binary).
+add_executable(pipediff_raster_bench raster_bench.cpp)
+target_link_libraries(pipediff_raster_bench PRIVATE pipediff_registry)
+target_compile_definitions(pipediff_raster_bench PRIVATE
+  PIPEDIFF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PIPEDIFF_BINARY="$<TARGET_FILE:pipediff>")
+add_dependencies(pipediff_raster_bench pipediff)

@@ -2,7 +2,9 @@
 // one ray through each pixel centre of the scene's camera (notes 3.4 inverted), closest hit,
 // 2 threads taking rows from an atomic counter; single rays and 16-ray packets (4 x 4 pixels)
 // on both sides. Embree is only the reference point here.
-// Then scaling: the bunny subdivided to about 15k, 60k, 235k and 940k triangles.
+// Then whole frames through the cpu-ray renderer (the camera rays, shading and shadows of
+// `pipediff render -v`), and scaling: the bunny subdivided to about 15k, 60k, 235k and 940k
+// triangles.
 //
 // Usage: pipediff_ray_bench [--reps N] [--size W H] [--no-scaling] [SCENE...]
 // SCENE is anything load_scene takes (a built-in name, a .json, a bare .obj); the default is
@@ -27,7 +29,10 @@
 #include <glm/geometric.hpp>
 
 #include "base/error.h"
+#include "pipeline/capabilities.h"
+#include "pipeline/render_request.h"
 #include "raytrace/bvh.h"
+#include "raytrace/cpu_ray.h"
 #include "raytrace/ray_packet.h"
 #include "raytrace/world_triangles.h"
 #include "scene/scene_file.h"
@@ -128,8 +133,8 @@ Tracer pipediff_tracer(const Bvh& bvh, IntersectMethod method, const char* name)
 
 // closest_hits on packets of 4 x 4 pixels (ray_packet.h), bands of four rows as Embree's
 // rtcIntersect16 gets them.
-Tracer pipediff_packet_tracer(const Bvh& bvh) {
-  return {"pipediff packets (4x4)", [&bvh](const PrimaryRays& rays, Frame& f) {
+Tracer pipediff_packet_tracer(const Bvh& bvh, IntersectMethod method, const char* name) {
+  return {name, [&bvh, method](const PrimaryRays& rays, Frame& f) {
             return run_threads(f.height, 4, [&](int y0, int y1) {
               for (int x0 = 0; x0 < f.width; x0 += 4) {
                 RayPacket packet;
@@ -139,7 +144,7 @@ Tracer pipediff_packet_tracer(const Bvh& bvh) {
                     lane_x[packet.count] = x, lane_y[packet.count] = y;
                     packet.set(packet.count++, rays(x, y));
                   }
-                const PacketHits hits = closest_hits(bvh, packet, infinity, default_t_min);
+                const PacketHits hits = closest_hits(bvh, packet, infinity, method, default_t_min);
                 for (int k = 0; k < packet.count; ++k)
                   f.t[std::size_t(lane_y[k]) * f.width + lane_x[k]] =
                       hits[k] ? hits[k]->t : infinity;
@@ -148,8 +153,9 @@ Tracer pipediff_packet_tracer(const Bvh& bvh) {
           }};
 }
 
-// How often a ray leaves its packet (wants another child order) and is traced alone.
-double packet_split_fraction(const Bvh& bvh, const PrimaryRays& rays, int width, int height) {
+// How often a ray leaves its packet (wants another child order), and how often it is at last
+// traced alone (ray_packet.cpp).
+PacketStats packet_split(const Bvh& bvh, const PrimaryRays& rays, int width, int height) {
   PacketStats& stats = packet_stats();
   stats = {};
   for (int y0 = 0; y0 < height; y0 += 4)
@@ -159,7 +165,7 @@ double packet_split_fraction(const Bvh& bvh, const PrimaryRays& rays, int width,
         for (int x = x0; x < std::min(width, x0 + 4); ++x) packet.set(packet.count++, rays(x, y));
       closest_hits(bvh, packet, infinity, default_t_min);
     }
-  return double(stats.traced_alone) / double(stats.rays);
+  return stats;
 }
 
 // Embree 3: one triangle geometry with the same world-space triangles, default build quality;
@@ -348,8 +354,11 @@ void bench_scene(const std::string& spec, int width, int height, int reps) {
 
   const std::vector<Tracer> tracers = {
       pipediff_tracer(bvh, IntersectMethod::moller_trumbore, "pipediff closest_hit, M-T"),
-      pipediff_tracer(bvh, IntersectMethod::notes, "pipediff closest_hit, notes"), embree.single(),
-      embree.packets(), pipediff_packet_tracer(bvh)};
+      pipediff_tracer(bvh, IntersectMethod::notes, "pipediff closest_hit, notes"),
+      embree.single(),
+      embree.packets(),
+      pipediff_packet_tracer(bvh, IntersectMethod::moller_trumbore, "pipediff packets (4x4), M-T"),
+      pipediff_packet_tracer(bvh, IntersectMethod::notes, "pipediff packets (4x4), notes")};
   std::vector<Frame> frames;
   const PrimaryRays primary(scene.camera, width, height);
   const Timings timings = time_tracers(tracers, primary, width, height, reps, frames);
@@ -366,17 +375,66 @@ void bench_scene(const std::string& spec, int width, int height, int reps) {
                 rays / t * 1e-6, t * 1e3, 100.0 * hit_fraction(frames[i]), versus_embree, own,
                 own_lowest, own_highest);
   }
-  std::size_t same_t = 0;
-  for (std::size_t i = 0; i < frames[0].t.size(); ++i)
-    same_t += std::bit_cast<std::uint32_t>(frames[4].t[i]) ==
-              std::bit_cast<std::uint32_t>(frames[0].t[i]);
+  auto same_t = [&](std::size_t a, std::size_t b) {
+    std::size_t same = 0;
+    for (std::size_t i = 0; i < frames[a].t.size(); ++i)
+      same += std::bit_cast<std::uint32_t>(frames[a].t[i]) ==
+              std::bit_cast<std::uint32_t>(frames[b].t[i]);
+    return same;
+  };
+  const PacketStats split = packet_split(bvh, primary, width, height);
   std::printf(
-      "  pipediff packets vs closest_hit M-T: the same t, bit for bit, on %zu of %zu rays; "
-      "%.2f%% of rays left their packet\n",
-      same_t, frames[0].t.size(), 100.0 * packet_split_fraction(bvh, primary, width, height));
+      "  pipediff packets vs closest_hit: the same t, bit for bit, on %zu (M-T) and %zu (notes) "
+      "of %zu rays; %.2f%% of rays left their packet, %.2f%% were traced alone\n",
+      same_t(4, 0), same_t(5, 1), frames[0].t.size(),
+      100.0 * double(split.left_packet) / double(split.rays),
+      100.0 * double(split.traced_alone) / double(split.rays));
   print_agreement("pipediff M-T vs embree Intersect1:", frames[0], frames[2]);
   print_agreement("pipediff notes vs embree Intersect1:", frames[1], frames[2]);
   print_agreement("embree Intersect16 vs Intersect1:", frames[3], frames[2]);
+}
+
+// Whole frames through the cpu-ray renderer, loaded once so that its BVH is kept (as the -v
+// line's rays/s leaves the build out): camera-ray packets, the nearest front hit, shading and
+// shadows, on the bench's threads. The gap to the packet tracer above is what the renderer adds.
+void bench_renderer(const std::string& spec, int width, int height, int reps) {
+  const Scene scene = load_scene(spec);
+  const auto renderer = make_cpu_ray_renderer(threads);
+  renderer->load(scene);
+  struct Case {
+    const char* rules;
+    Shading shading;
+    bool shadows;
+  };
+  const Case cases[] = {
+      {"notes", Shading::flat, false},  {"notes", Shading::gouraud, false},
+      {"notes", Shading::phong, false}, {"notes", Shading::gouraud, true},
+      {"notes", Shading::phong, true},  {"gl", Shading::flat, false},
+      {"gl", Shading::gouraud, false},  {"gl", Shading::phong, false},
+      {"gl", Shading::phong, true},
+  };
+  std::printf("\n%s through the cpu-ray renderer: %dx%d whole frames, %d threads, median of %d\n",
+              spec.c_str(), width, height, threads, reps);
+  for (const Case& c : cases) {
+    RenderRequest request = request_from_scene(scene);
+    request.width = width, request.height = height;
+    request.shading = c.shading;
+    request.rules = fit_rules(c.rules, cpu_ray_capabilities()).rules;
+    request.shadows.enabled = c.shadows;
+    renderer->render(request);  // builds the BVH
+    std::vector<double> seconds;
+    for (int r = 0; r < reps; ++r) {
+      const auto start = std::chrono::steady_clock::now();
+      renderer->render(request);
+      seconds.push_back(seconds_since(start));
+    }
+    const char* shading = c.shading == Shading::flat      ? "flat"
+                          : c.shading == Shading::gouraud ? "gouraud"
+                                                          : "phong";
+    std::printf("  --rules %-5s --shading %-7s %-9s %7.2f M camera rays/s %7.1f ms/frame\n",
+                c.rules, shading, c.shadows ? "--shadows" : "",
+                double(width) * height / median(seconds) * 1e-6, median(seconds) * 1e3);
+  }
 }
 
 // Build and trace time against size: the bunny subdivided 1 to 4 times, seen by the camera
@@ -448,6 +506,7 @@ int main(int argc, char** argv) try {
   if (scenes.empty()) scenes = {"cornell", models + "/bunny-58k.obj"};
   std::printf("Embree %s, pipediff BVH with default BvhOptions\n", RTC_VERSION_STRING);
   for (const std::string& spec : scenes) bench_scene(spec, width, height, reps);
+  for (const std::string& spec : scenes) bench_renderer(spec, width, height, reps);
   if (scaling) bench_scaling(models + "/bunny.obj", width, height, std::max(1, reps / 2));
 } catch (const std::exception& e) {
   std::fprintf(stderr, "pipediff_ray_bench: %s\n", e.what());

@@ -18,6 +18,7 @@ SceneGeometry build_scene_geometry(const Scene& scene, const std::vector<bool>& 
   std::uint32_t other_index = 0;
   for (const Instance& instance : scene.instances)
     other_index += std::uint32_t(scene.meshes[instance.mesh].triangles.size());
+  geometry.vertices.reserve(3 * std::size_t(other_index));  // grown once: 267 MB for bunnies
   std::vector<GlVertex> others;
   for (const Instance& instance : scene.instances) {
     const Mesh& mesh = scene.meshes[instance.mesh];

@@ -52,6 +52,7 @@ pipediff_test_binary(pipediff_reference_tests
     unit/reference/raster/rakes_test.cpp
     unit/reference/raster/cpu_raster_test.cpp
     unit/reference/raster/golden_test.cpp
+    unit/reference/raster/threads_test.cpp
     unit/reference/raster/pixel_trace_test.cpp
     unit/reference/raster/llvmpipe/clipper_test.cpp
     unit/reference/raster/llvmpipe/coverage_test.cpp

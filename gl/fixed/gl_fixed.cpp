@@ -8,6 +8,7 @@
 
 #include "base/error.h"
 #include "gl_scene.h"
+#include "platform/frame_timer.h"
 #include "scene/camera.h"
 
 namespace pipediff {
@@ -135,6 +136,7 @@ class GlFixedRenderer final : public Renderer {
 
   Frame draw(const Scene& scene, const RenderRequest& request) override {
     const GlFunctions& gl = scene_.gl();
+    FrameTimer timer;
     if (scene_.prepare(scene, request, GL_RGBA8)) {
       const std::vector<Rgba8> colours = id_colours(scene_.geometry());
       gl.BindBuffer(GL_ARRAY_BUFFER, id_buffer_);
@@ -142,6 +144,7 @@ class GlFixedRenderer final : public Renderer {
                     GL_STATIC_DRAW);
       check_gl(gl, "glBufferData (ids)");
     }
+    timer.lap("set-up");
     const PipelineRules& rules = request.rules;
     const SceneGeometry& geometry = scene_.geometry();
     const ClipMapping clip = clip_mapping(scene, request.width, request.height);
@@ -198,7 +201,9 @@ class GlFixedRenderer final : public Renderer {
     gl.ShadeModel(GL_SMOOTH);
     draw_lines_and_points(gl, geometry);
     check_gl(gl, "glDrawArrays (lines and points)");
+    timer.draw(gl);
     Frame frame = scene_.target().read_frame();  // colour and depth; ids come from the second pass
+    timer.lap("readback");
 
     // Pass 2: each triangle in a colour that encodes its id + 1 (0 is the background).
     clear(gl, glm::vec3(0.0f));
@@ -214,6 +219,7 @@ class GlFixedRenderer final : public Renderer {
     }
     draw_lines_and_points(gl, geometry);
     check_gl(gl, "glDrawArrays (id pass)");
+    timer.draw(gl, "id draw");
     const std::vector<Rgba8> ids = scene_.target().read_colour();
     frame.primitive.resize(ids.size());
     for (std::size_t i = 0; i < ids.size(); ++i) {
@@ -222,6 +228,8 @@ class GlFixedRenderer final : public Renderer {
       frame.primitive[i] = c == 0 ? Frame::no_primitive : c - 1;
     }
     frame.device = scene_.device();
+    timer.lap("id readback");
+    report_ = timer.line(name());
     return frame;
   }
 

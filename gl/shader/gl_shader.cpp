@@ -8,6 +8,7 @@
 
 #include "gl_scene.h"
 #include "image/colour.h"
+#include "platform/frame_timer.h"
 #include "shader/program.h"
 #include "shader/shader_sources.h"
 
@@ -117,8 +118,10 @@ class GlShaderRenderer final : public Renderer {
     // GL's own conversion to bytes where the colour rule is GL's (round to nearest, on a
     // normalised attachment); the notes' truncation only the shader can do, into integers.
     const bool gl_converts = rules.colour_out == ColourOut::clamp_round_even;
+    FrameTimer timer;
     scene_.prepare(scene, request, gl_converts ? GL_RGBA8 : GL_RGBA8UI);
     const GlFunctions& gl = scene_.gl();
+    timer.lap("set-up");
 
     const Rgba8 bg = to_rgba8_truncate(scene.settings.background);  // as cpu-raster fills it
     if (gl_converts) {
@@ -147,6 +150,7 @@ class GlShaderRenderer final : public Renderer {
     check_gl(gl, "clearing and state");
 
     const Program& program = use_program(scene, request, false);
+    timer.lap("programs");
     for (const MaterialRun& run : scene_.geometry().runs) {
       const Material& material = material_of(scene, run.material);
       program.set("shininess", material.shininess);
@@ -169,9 +173,12 @@ class GlShaderRenderer final : public Renderer {
       }
       check_gl(gl, "glDrawArrays (lines and points)");
     }
+    timer.draw(gl);
 
     Frame frame = scene_.target().read_frame();
     frame.device = scene_.device();
+    timer.lap("readback");
+    report_ = timer.line(name());
     return frame;
   }
 

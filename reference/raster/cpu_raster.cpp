@@ -1,30 +1,31 @@
 // cpu-raster's stage loop: the request's rules pick the strategies of each stage once per render
-// (the notes' own, or GL's as llvmpipe computes them: llvmpipe/); then the vertex stage, the
-// raster stage in bands of rows, and the fragment stage (depth test and shading) run. A pixel's
-// trace runs the same stages with a fragment stage that watches the one pixel.
+// (the notes' own, or GL's as llvmpipe computes them: llvmpipe/); then the vertex stage in batches
+// (primitive_batches.h), the raster stage a tile at a time (tiles.h), and the fragment stage
+// (depth test and shading) run. A pixel's trace runs the same stages with a fragment stage that
+// watches the one pixel.
 #include "raster/cpu_raster.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <glm/vec2.hpp>
 
+#include "base/always_inline.h"
+#include "base/parallel_for.h"
 #include "raster/line.h"
 #include "raster/llvmpipe/coverage.h"
 #include "raster/llvmpipe/depth.h"
 #include "raster/llvmpipe/lines.h"
 #include "raster/llvmpipe/points.h"
 #include "raster/llvmpipe/varyings.h"
-#include "raster/llvmpipe/vertex_transform.h"
 #include "raster/pixel_rounding.h"
+#include "raster/primitive_batches.h"
 #include "raster/rakes.h"
 #include "raster/screen_primitive.h"
-#include "raster/vertex_stage.h"
+#include "raster/tiles.h"
 #include "scene/camera.h"
 #include "scene/scene.h"
 #include "shading/lighting.h"
@@ -33,80 +34,7 @@
 namespace pipediff {
 namespace {
 
-// ---- The vertex stage: NotesVertexStage (vertex_stage.h) or MatrixVertexStage
-// (llvmpipe/vertex_transform.h), as the `transform` rule says. Each takes a lit triangle to
-// primitives in pixel space (triangle), and a line's or point's corner to its camera-space
-// position and more (corner), then to pixels (to_raster).
-
-// OBJ `l` and `p` elements: drawn in the material's colour, unlit (they have no normal). Their
-// ends go through the vertex stage as triangle corners do, so depth follows the same rule; one
-// behind the camera drops its element (notes 3.5).
-template <class VertexStage>
-void add_lines_and_points(const VertexStage& stage, const Mesh& mesh, const WorldMesh& world,
-                          std::uint32_t& primitive, ScreenPrimitives& out) {
-  const Material& material = default_material();
-  auto end_point = [&](int position) -> std::optional<RasterVertex> {
-    Varyings v;
-    v.world = world.positions[position];
-    v.base = material.diffuse * vertex_colour(mesh, position);
-    v.diffuse_light = glm::vec3(1.0f);
-    const auto corner = stage.corner(world.positions[position], v);
-    if (behind_camera(corner.camera)) return std::nullopt;
-    const RasterVertex vertex = stage.to_raster(corner);
-    if (!finite_pixel(vertex)) return std::nullopt;
-    return vertex;
-  };
-  const Surface unlit{&material, false};
-  for (const auto& segment : mesh.lines) {
-    const std::uint32_t id = primitive++;
-    if (const auto a = end_point(segment[0])) {
-      if (const auto b = end_point(segment[1])) emit_line(*a, *b, unlit, id, out);
-    }
-  }
-  for (int position : mesh.points) {
-    const std::uint32_t id = primitive++;
-    if (const auto p = end_point(position)) {
-      out.push_back(
-          {ScreenPrimitive::Kind::point, {*p, RasterVertex{}, RasterVertex{}}, unlit, id});
-    }
-  }
-}
-
-// Every primitive once, in scene order: each triangle lit at its vertices (shade_triangle), then
-// taken to pixels by the stage; lines and points after each mesh's triangles.
-template <class VertexStage>
-ScreenPrimitives run_vertex_stage(const VertexStage& stage, const Scene& scene,
-                                  const RenderRequest& request, const LightingModel& lighting) {
-  // Primitive ids: triangles of every instance in order first, then lines and points.
-  std::uint32_t triangle_id = 0, other_id = 0;
-  for (const Instance& instance : scene.instances)
-    other_id += scene.meshes[instance.mesh].triangles.size();
-
-  ScreenPrimitives primitives;
-  const bool need_normals = request.shading != Shading::flat;
-  for (const Instance& instance : scene.instances) {
-    const Mesh& mesh = scene.meshes[instance.mesh];
-    const WorldMesh world = to_world(mesh, instance.model_to_world, need_normals);
-    for (const Triangle& triangle : mesh.triangles) {
-      stage.triangle(
-          shade_triangle(scene, lighting, request.rules, request.shading, mesh, world, triangle),
-          triangle_id++, primitives);
-    }
-    add_lines_and_points(stage, mesh, world, other_id, primitives);
-  }
-  return primitives;
-}
-
-// The `transform` rule picks the vertex stage.
-ScreenPrimitives run_vertex_stage(const Scene& scene, const RenderRequest& request,
-                                  const LightingModel& lighting) {
-  if (request.rules.transform == Transform::matrix) {
-    return run_vertex_stage(MatrixVertexStage(scene, request), scene, request, lighting);
-  }
-  return run_vertex_stage(NotesVertexStage(scene, request), scene, request, lighting);
-}
-
-// ---- The raster stage: a strategy per kind of primitive, each drawing into one band of rows and
+// ---- The raster stage: a strategy per kind of primitive, each drawing into one tile (tiles.h) and
 // handing its pixels to the fragment stage (FragmentStage::write, below).
 
 struct PixelTracer;
@@ -120,21 +48,16 @@ struct RasterContext {
   PixelTracer* tracer = nullptr;  // a pixel's trace only: the pixel the fragment stage watches
 };
 
-// Rows [begin, end) of the frame: the band one thread draws.
-struct Rows {
-  int begin, end;
-  bool contain(long long y) const { return y >= begin && y < end; }
-};
-
 // Every drawer hands the fragment stage the pixel, its attributes and the sample: the point in
-// pixel space where the attributes were taken (a trace shows it; the render ignores it).
+// pixel space where the attributes were taken (a trace shows it; the render ignores it). Each
+// draws inside the clip it is given (its rasteriser clips), the tile a thread draws.
 
-// plot(x, y, vertex) for the notes' rasterisers: the vertex's attributes to the fragment stage,
-// in the band's rows only; the sample is the vertex's own position (a rake's or a line's step).
+// plot(x, y, vertex) for the notes' rasterisers: the vertex's attributes to the fragment stage;
+// the sample is the vertex's own position (a rake's or a line's step).
 template <class Fragments>
-auto plot_into(const RasterContext& context, const ScreenPrimitive& p, Rows rows) {
-  return [&context, &p, rows](int x, int y, const RasterVertex& r) {
-    if (rows.contain(y)) Fragments::write(context, x, y, p, r.v, r.pixel);
+auto plot_into(const RasterContext& context, const ScreenPrimitive& p) {
+  return [&context, &p](int x, int y, const RasterVertex& r) {
+    Fragments::write(context, x, y, p, r.v, r.pixel);
   };
 }
 
@@ -143,98 +66,97 @@ glm::vec2 pixel_centre(int x, int y) { return {float(x), float(y)}; }
 
 // A point: the pixel nearest it, as the notes round.
 template <class Fragments>
-void draw_point(const RasterContext& context, const ScreenPrimitive& p, Rows rows) {
+void draw_point(const RasterContext& context, const ScreenPrimitive& p, PixelRect clip) {
   const RasterVertex& c = p.corners[0];
   const long long x = round_to_pixel(c.pixel.x), y = round_to_pixel(c.pixel.y);
-  if (x >= 0 && x < context.frame.width && rows.contain(y)) {
-    plot_into<Fragments>(context, p, rows)(int(x), int(y), c);
-  }
+  if (clip.contains(x, y)) plot_into<Fragments>(context, p)(int(x), int(y), c);
 }
 
 // GL's point, a square one pixel across, as llvmpipe draws it (llvmpipe/points.h); its
 // attributes are the vertex's, as llvmpipe's constant planes give them.
 template <class Fragments>
-void draw_point_gl(const RasterContext& context, const ScreenPrimitive& p, Rows rows) {
+void draw_point_gl(const RasterContext& context, const ScreenPrimitive& p, PixelRect clip) {
   const RasterVertex& c = p.corners[0];
   const glm::ivec2 pixel = gl_point_pixel(c.window);
-  const int y = context.frame.height - 1 - pixel.y;
-  if (pixel.x >= 0 && pixel.x < context.frame.width && pixel.y >= 0 && rows.contain(y)) {
-    plot_into<Fragments>(context, p, rows)(pixel.x, y, c);
-  }
+  const long long y = context.frame.height - 1ll - pixel.y;
+  if (clip.contains(pixel.x, y)) plot_into<Fragments>(context, p)(pixel.x, int(y), c);
 }
 
 // How a line from a to b is drawn: `lines=dda` or `lines=gl`.
 using Stroke = void (*)(const RasterContext&, const ScreenPrimitive&, const RasterVertex&,
-                        const RasterVertex&, Rows);
+                        const RasterVertex&, PixelRect);
 
 // notes 3.2's DDA.
 template <class Fragments>
 void stroke_dda(const RasterContext& context, const ScreenPrimitive& p, const RasterVertex& a,
-                const RasterVertex& b, Rows rows) {
-  draw_line(a, b, context.frame.width, context.frame.height,
-            plot_into<Fragments>(context, p, rows));
+                const RasterVertex& b, PixelRect clip) {
+  draw_line(a, b, clip, plot_into<Fragments>(context, p));
 }
 
 // GL's line as llvmpipe draws it (llvmpipe/lines.h), in GL's window coordinates, attributes by
 // llvmpipe's planes.
 template <class Fragments>
 void stroke_gl(const RasterContext& context, const ScreenPrimitive& p, const RasterVertex& a,
-               const RasterVertex& b, Rows rows) {
-  const int width = context.frame.width, height = context.frame.height;
+               const RasterVertex& b, PixelRect clip) {
+  const int height = context.frame.height;
   const GlLine line(a.window, b.window);
   const LlvmpipeVaryings varyings(line, a, b, height);
-  line.for_each_pixel(width, height, [&](int x, int gl_y) {
+  // The clip's rows counted from GL's window origin, the bottom.
+  const PixelRect gl_clip{clip.x0, height - clip.y1, clip.x1, height - clip.y0};
+  line.for_each_pixel(gl_clip, [&](int x, int gl_y) {
     const int y = height - 1 - gl_y;
-    if (rows.contain(y)) Fragments::write(context, x, y, p, varyings.at(x, y), pixel_centre(x, y));
+    Fragments::write(context, x, y, p, varyings.at(x, y), pixel_centre(x, y));
   });
 }
 
 template <Stroke stroke>
-void draw_line_primitive(const RasterContext& context, const ScreenPrimitive& p, Rows rows) {
-  stroke(context, p, p.corners[0], p.corners[1], rows);
+void draw_line_primitive(const RasterContext& context, const ScreenPrimitive& p, PixelRect clip) {
+  stroke(context, p, p.corners[0], p.corners[1], clip);
 }
 
 // Wireframe: a triangle's edges in the order the draw module's unfilled stage
 // (draw_pipe_unfilled.c, lines) sends them on: v2 to v0, v0 to v1, v1 to v2.
 template <Stroke stroke>
-void draw_triangle_edges(const RasterContext& context, const ScreenPrimitive& p, Rows rows) {
+void draw_triangle_edges(const RasterContext& context, const ScreenPrimitive& p, PixelRect clip) {
   const auto& c = p.corners;
-  for (int k = 0; k < 3; ++k) stroke(context, p, c[(k + 2) % 3], c[k], rows);
+  for (int k = 0; k < 3; ++k) stroke(context, p, c[(k + 2) % 3], c[k], clip);
 }
 
 // notes 3.3: rakes.
 template <class Fragments>
-void fill_by_rakes(const RasterContext& context, const ScreenPrimitive& p, Rows rows) {
+void fill_by_rakes(const RasterContext& context, const ScreenPrimitive& p, PixelRect clip) {
   const auto& c = p.corners;
-  fill_triangle_rakes(c[0], c[1], c[2], context.frame.width, context.frame.height,
-                      plot_into<Fragments>(context, p, rows), rows.begin, rows.end);
+  fill_triangle_rakes(c[0], c[1], c[2], clip, plot_into<Fragments>(context, p));
 }
 
 // GL's pixel centres (llvmpipe/coverage.h), attributes affine as the rakes', taken at the centre.
 template <class Fragments>
-void fill_by_pixel_centres(const RasterContext& context, const ScreenPrimitive& p, Rows rows) {
+void fill_by_pixel_centres(const RasterContext& context, const ScreenPrimitive& p, PixelRect clip) {
   const auto& c = p.corners;
   auto covered = [&](int x, int y, const RasterVertex& r) {
-    if (rows.contain(y)) Fragments::write(context, x, y, p, r.v, pixel_centre(x, y));
+    Fragments::write(context, x, y, p, r.v, pixel_centre(x, y));
   };
-  fill_triangle_pixel_centres(c[0], c[1], c[2], context.frame.width, context.frame.height, covered,
-                              rows.begin, rows.end);
+  fill_triangle_pixel_centres(c[0], c[1], c[2], clip, covered);
 }
 
 // GL's pixel centres with the attributes as llvmpipe interpolates them (llvmpipe/varyings.h),
-// from the window coordinates GL's own vertex stage made.
+// from the window coordinates GL's own vertex stage made. As llvmpipe, the depth first: the
+// other planes only where the depth test passes, and only those the shading reads.
 template <class Fragments>
-void fill_by_llvmpipe_planes(const RasterContext& context, const ScreenPrimitive& p, Rows rows) {
+void fill_by_llvmpipe_planes(const RasterContext& context, const ScreenPrimitive& p,
+                             PixelRect clip) {
   const auto& c = p.corners;
   const int height = context.frame.height;
-  const LlvmpipeVaryings varyings(c, height);
-  auto covered = [&](int x, int y) {
-    if (rows.contain(y)) Fragments::write(context, x, y, p, varyings.at(x, y), pixel_centre(x, y));
+  const LlvmpipeVaryings varyings(c, height, Fragments::components(p.surface));
+  auto run = [&](int y, int first, int last) {
+    Fragments::write_run(
+        context, y, first, last, p,
+        [&](int x) PIPEDIFF_ALWAYS_INLINE_LAMBDA { return varyings.inverse_depth_at(x, y); },
+        [&](int x) PIPEDIFF_ALWAYS_INLINE_LAMBDA { return varyings.at(x, y); });
   };
-  for_each_covered_pixel_centre(snapped_pixel_of_window(c[0].window, height),
-                                snapped_pixel_of_window(c[1].window, height),
-                                snapped_pixel_of_window(c[2].window, height), context.frame.width,
-                                height, covered, rows.begin, rows.end);
+  for_each_covered_run(snapped_pixel_of_window(c[0].window, height),
+                       snapped_pixel_of_window(c[1].window, height),
+                       snapped_pixel_of_window(c[2].window, height), clip, run);
 }
 
 // ---- The fragment stage: the depth test and write, then the colour.
@@ -246,25 +168,69 @@ float inverse_depth_as_is(float inverse_depth) { return inverse_depth; }
 // no nearer than what the pixel holds (or NaN) is dropped.
 bool passes_depth_test(float depth, float stored) { return depth > stored; }
 
-// Perspective-correct attributes arrive times 1/w: divided back here (notes 3.3.1).
-Varyings divided_by_w(const Varyings& v) {
-  return v.one_over_w == 1.0f ? v : scaled(v, 1.0f / v.one_over_w);
+// Perspective-correct attributes arrive times 1/w: divided back here (notes 3.3.1), in place (a
+// Varyings is 19 floats, and GLM_FORCE_CTOR_INIT makes each copy a call).
+PIPEDIFF_ALWAYS_INLINE void divide_by_w(Varyings& v) {
+  if (v.one_over_w != 1.0f) scale(v, 1.0f / v.one_over_w);
 }
 
 // The depth test, against the depth kept as `store_depth` stores it; the colour shaded at the
 // pixel and converted to 8 bits by `to_rgba8` (the `colour` rule: truncate or round to even).
-template <float (*store_depth)(float), Rgba8 (*to_rgba8)(glm::vec3)>
-struct FragmentStage {
+// write(): a fragment with every attribute at hand, for the stages below.
+template <class Stage>
+struct WritesWholeFragments {
   static void write(const RasterContext& context, int x, int y, const ScreenPrimitive& p,
-                    const Varyings& v, glm::vec2 /*sample: the trace's*/) {
+                    const Varyings& v, glm::vec2 sample) {
+    Stage::write_deferred(
+        context, x, y, p, v.inverse_depth, [&]() -> const Varyings& { return v; }, sample);
+  }
+};
+
+// write_deferred takes the depth alone and the rest of the attributes as a function, called only
+// when the depth test passes; write takes them all.
+template <float (*store_depth)(float), Rgba8 (*to_rgba8)(glm::vec3)>
+struct FragmentStage : WritesWholeFragments<FragmentStage<store_depth, to_rgba8>> {
+  // What write_deferred's attributes need hold: what the surface is shaded with.
+  static std::uint32_t components(const Surface& surface) { return shaded_components(surface); }
+
+  template <class Attributes>
+  PIPEDIFF_ALWAYS_INLINE static void write_deferred(const RasterContext& context, int x, int y,
+                                                    const ScreenPrimitive& p, float inverse_depth,
+                                                    Attributes&& attributes,
+                                                    glm::vec2 /*sample: the trace's*/) {
+    const std::size_t i = context.frame.index(x, y);
+    const float depth = store_depth(inverse_depth);
+    if (passes_depth_test(depth, context.frame.depth[i])) keep(context, i, p, depth, attributes());
+  }
+  // A run of pixels [first, last] of row y (at most a tile wide), the depth and the attributes at
+  // x given as functions: the run's depths stored as the rule stores them first, a loop the
+  // compiler runs eight pixels at a time; then each pixel as write_deferred has it.
+  template <class DepthAt, class AttributesAt>
+  static void write_run(const RasterContext& context, int y, int first, int last,
+                        const ScreenPrimitive& p, DepthAt&& depth_at,
+                        AttributesAt&& attributes_at) {
+    float depth[TileGrid::tile_size];
+    const int count = last - first + 1;
+    for (int i = 0; i < count; ++i) depth[i] = store_depth(depth_at(first + i));
+    const std::size_t row = context.frame.index(first, y);
+    for (int i = 0; i < count; ++i) {
+      if (passes_depth_test(depth[i], context.frame.depth[row + i])) {
+        keep(context, row + i, p, depth[i], attributes_at(first + i));
+      }
+    }
+  }
+
+ private:
+  // The fragment that passed the depth test at pixel i: its depth, its id and its colour.
+  PIPEDIFF_ALWAYS_INLINE static void keep(const RasterContext& context, std::size_t i,
+                                          const ScreenPrimitive& p, float depth,
+                                          Varyings attributes) {
     Frame& frame = context.frame;
-    const std::size_t i = frame.index(x, y);
-    const float depth = store_depth(v.inverse_depth);
-    if (!passes_depth_test(depth, frame.depth[i])) return;
     frame.depth[i] = depth;
     frame.primitive[i] = p.id;
+    divide_by_w(attributes);
     frame.colour[i] = to_rgba8(
-        shade_point(context.scene, context.lighting, context.rules, p.surface, divided_by_w(v)));
+        shade_point(context.scene, context.lighting, context.rules, p.surface, attributes));
   }
 };
 
@@ -285,40 +251,54 @@ struct PixelTracer {
 // FragmentStage's depth test and colour, bit for bit, at the tracer's pixel only: drawers of
 // their own, so that a render runs none of this (one set of them: the depth store and colour
 // conversion are the tracer's, called, not compiled in).
-struct TracingFragmentStage {
-  static void write(const RasterContext& context, int x, int y, const ScreenPrimitive& p,
-                    const Varyings& v, glm::vec2 sample) {
+struct TracingFragmentStage : WritesWholeFragments<TracingFragmentStage> {
+  // Every attribute: the trace shows them all.
+  static std::uint32_t components(const Surface&) { return all_components; }
+
+  template <class Attributes>
+  static void write_deferred(const RasterContext& context, int x, int y, const ScreenPrimitive& p,
+                             float inverse_depth, Attributes&& attributes, glm::vec2 sample) {
     PixelTracer& tracer = *context.tracer;
     PixelTrace& trace = tracer.trace;
     if (x != trace.x || y != trace.y) return;
-    const float depth = tracer.store_depth(v.inverse_depth);
+    const float depth = tracer.store_depth(inverse_depth);
     const bool passed = passes_depth_test(depth, trace.depth);
     trace.history.push_back({p.id, depth, passed});
     if (!passed) return;
     trace.depth = depth;
     trace.primitive = p.id;
     tracer.winner = &p;
-    tracer.attributes = divided_by_w(v);
+    tracer.attributes = attributes();
+    divide_by_w(tracer.attributes);
     tracer.sample = sample;
     trace.colour =
         shade_point(context.scene, context.lighting, context.rules, p.surface, tracer.attributes);
     trace.rgba = tracer.to_rgba8(trace.colour);
   }
+  template <class DepthAt, class AttributesAt>
+  static void write_run(const RasterContext& context, int y, int first, int last,
+                        const ScreenPrimitive& p, DepthAt&& depth_at,
+                        AttributesAt&& attributes_at) {
+    for (int x = first; x <= last; ++x) {
+      write_deferred(
+          context, x, y, p, depth_at(x), [&] { return attributes_at(x); }, pixel_centre(x, y));
+    }
+  }
 };
 
 // ---- Picking the strategies, once per render.
 
-using DrawPrimitive = void (*)(const RasterContext&, const ScreenPrimitive&, Rows);
+using DrawPrimitive = void (*)(const RasterContext&, const ScreenPrimitive&, PixelRect);
 
 // The raster stage of one render: a strategy per kind of primitive.
 struct RasterStage {
   DrawPrimitive triangle, line, point;
 
-  void draw(const RasterContext& context, const ScreenPrimitive& p, Rows rows) const {
+  void draw(const RasterContext& context, const ScreenPrimitive& p, PixelRect clip) const {
     switch (p.kind) {
-      case ScreenPrimitive::Kind::triangle: triangle(context, p, rows); return;
-      case ScreenPrimitive::Kind::line: line(context, p, rows); return;
-      case ScreenPrimitive::Kind::point: point(context, p, rows); return;
+      case ScreenPrimitive::Kind::triangle: triangle(context, p, clip); return;
+      case ScreenPrimitive::Kind::line: line(context, p, clip); return;
+      case ScreenPrimitive::Kind::point: point(context, p, clip); return;
     }
   }
 };
@@ -372,7 +352,8 @@ LightingModel lighting_model(const Scene& scene, const PipelineRules& rules) {
 }
 
 // ---- The stage loop of one render.
-Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
+Frame render_cpu_raster(const Scene& scene, const std::vector<WorldMesh>& worlds,
+                        const RenderRequest& request, int threads) {
   Frame frame(request.width, request.height, to_rgba8_truncate(scene.settings.background), 0.0f);
   const LightingModel lighting = lighting_model(scene, request.rules);
   const RasterContext context{scene, request.rules, lighting, frame};
@@ -380,26 +361,21 @@ Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
   // the vertex stage by `transform` in run_vertex_stage.
   const RasterStage raster_stage = pick_raster_stage(request);
 
-  // The vertex stage, once for every primitive, in scene order: the order the depth test sees.
-  const ScreenPrimitives primitives = run_vertex_stage(scene, request, lighting);
+  // The vertex stage, once for every primitive, in batches binned by tile.
+  const TileGrid grid(request.width, request.height);
+  const std::vector<PrimitiveBatch> batches =
+      run_vertex_stage(scene, worlds, request, lighting, threads, &grid);
 
-  // The raster stage in bands of rows, one thread a band at a time; the fragment stage as each
-  // pixel is drawn. Each band sees every primitive in scene order and owns its pixels, so the
-  // picture is the same on any number of threads, bit for bit.
-  constexpr int band_rows = 32;
-  const int bands = (request.height + band_rows - 1) / band_rows;
-  std::atomic<int> next_band{0};
-  auto work = [&] {
-    for (int band; (band = next_band++) < bands;) {
-      const int begin = band * band_rows, end = std::min(request.height, begin + band_rows);
-      for (const ScreenPrimitive& p : primitives) raster_stage.draw(context, p, {begin, end});
+  // The raster stage a tile at a time, the fragment stage as each pixel is drawn. A tile sees its
+  // primitives in scene order and owns its pixels, so the picture is the same on any number of
+  // threads, bit for bit.
+  parallel_for(grid.count(), threads, [&](int tile) {
+    const PixelRect clip = grid.rect(tile);
+    for (const PrimitiveBatch& batch : batches) {
+      batch.bins.for_each_in(
+          tile, [&](std::uint32_t i) { raster_stage.draw(context, batch.primitives[i], clip); });
     }
-  };
-  const int threads = std::clamp(int(std::thread::hardware_concurrency()), 1, std::min(bands, 16));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  });
   return frame;
 }
 
@@ -510,7 +486,8 @@ void describe_winner(const PixelTracer& tracer, const Scene& scene, const Render
 
 // The stages of render_cpu_raster for one pixel: the vertex stage as it runs, the raster stage
 // for the pixel's row only, into a fragment stage that watches the pixel.
-PixelTrace trace_cpu_raster(const Scene& scene, const RenderRequest& request, int x, int y) {
+PixelTrace trace_cpu_raster(const Scene& scene, const std::vector<WorldMesh>& worlds,
+                            const RenderRequest& request, int x, int y, int threads) {
   PixelTracer tracer;
   PixelTrace& trace = tracer.trace;
   trace.x = x;
@@ -531,8 +508,12 @@ PixelTrace trace_cpu_raster(const Scene& scene, const RenderRequest& request, in
   const LightingModel lighting = lighting_model(scene, request.rules);
   const RasterContext context{scene, request.rules, lighting, size_only, &tracer};
   const RasterStage raster_stage = raster_stage_into<TracingFragmentStage>(request);
-  const ScreenPrimitives primitives = run_vertex_stage(scene, request, lighting);
-  for (const ScreenPrimitive& p : primitives) raster_stage.draw(context, p, {y, y + 1});
+  const std::vector<PrimitiveBatch> batches =
+      run_vertex_stage(scene, worlds, request, lighting, threads, nullptr);
+  const PixelRect row{0, y, request.width, y + 1};
+  for (const PrimitiveBatch& batch : batches) {
+    for (const ScreenPrimitive& p : batch.primitives) raster_stage.draw(context, p, row);
+  }
 
   if (tracer.winner) describe_winner(tracer, scene, request, lighting, trace);
   return trace;
@@ -540,17 +521,30 @@ PixelTrace trace_cpu_raster(const Scene& scene, const RenderRequest& request, in
 
 class CpuRasterRenderer final : public Renderer {
  public:
-  CpuRasterRenderer() : Renderer(cpu_raster_capabilities()) {}
+  explicit CpuRasterRenderer(int threads)
+      : Renderer(cpu_raster_capabilities()), threads_(threads) {}
 
  private:
-  void on_load(const Scene&) override {}
+  void on_load(const Scene&) override { worlds_.reset(); }
+
+  // The loaded scene's meshes in world space, made at the first render after a load.
+  const std::vector<WorldMesh>& worlds(const Scene& scene) {
+    if (!worlds_) {
+      worlds_ = world_meshes(scene, threads_);
+      ++counts_.geometry_builds;
+    }
+    return *worlds_;
+  }
   Frame draw(const Scene& scene, const RenderRequest& request) override {
-    return render_cpu_raster(scene, request);
+    return render_cpu_raster(scene, worlds(scene), request, threads_);
   }
   std::optional<PixelTrace> on_trace(const Scene& scene, const RenderRequest& request, int x,
                                      int y) override {
-    return trace_cpu_raster(scene, request, x, y);
+    return trace_cpu_raster(scene, worlds(scene), request, x, y, threads_);
   }
+
+  int threads_;
+  std::optional<std::vector<WorldMesh>> worlds_;
 };
 
 }  // namespace
@@ -579,8 +573,8 @@ const PipelineCapabilities& cpu_raster_capabilities() {
   return capabilities;
 }
 
-std::unique_ptr<Renderer> make_cpu_raster_renderer() {
-  return std::make_unique<CpuRasterRenderer>();
+std::unique_ptr<Renderer> make_cpu_raster_renderer(int threads) {
+  return std::make_unique<CpuRasterRenderer>(threads);
 }
 
 }  // namespace pipediff

@@ -16,6 +16,7 @@ const PipelineCapabilities& cpu_raster_capabilities();
 
 // Frame depth is 1/|z| under the notes' depth rule (0 where nothing was drawn), window z under
 // GL's.
-std::unique_ptr<Renderer> make_cpu_raster_renderer();
+// Draws on `threads` threads (registry.h: renderer_threads).
+std::unique_ptr<Renderer> make_cpu_raster_renderer(int threads);
 
 }  // namespace pipediff

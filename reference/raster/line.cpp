@@ -9,10 +9,10 @@ long long line_steps(glm::vec2 a, glm::vec2 b) {
   return std::max({2ll, dx, dy});
 }
 
-StepRange visible_steps(glm::vec2 a, glm::vec2 b, long long steps, int width, int height) {
+StepRange visible_steps(glm::vec2 a, glm::vec2 b, long long steps, PixelRect clip) {
   // Clip the parameter t in [0, 1] of a + t (b - a) against the slab of each axis (Liang-Barsky).
   double t0 = 0.0, t1 = 1.0;
-  const double lo[2] = {-1.0, -1.0}, hi[2] = {double(width), double(height)};
+  const double lo[2] = {clip.x0 - 1.0, clip.y0 - 1.0}, hi[2] = {double(clip.x1), double(clip.y1)};
   const double p0[2] = {a.x, a.y}, d[2] = {double(b.x) - a.x, double(b.y) - a.y};
   for (int axis = 0; axis < 2; ++axis) {
     if (d[axis] == 0.0) {

@@ -2,13 +2,14 @@
 #include "raytrace/cpu_ray.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -21,6 +22,8 @@
 #include "raster/projection.h"
 #include "raytrace/bvh.h"
 #include "raytrace/ray_packet.h"
+#include "raytrace/ray_shadows.h"
+#include "raytrace/triangle_cache.h"
 #include "scene/camera.h"
 #include "scene/scene_info.h"
 #include "shading/surface_shading.h"
@@ -32,68 +35,26 @@ namespace {
 // an image plane through the camera position, seen from a centre of projection f behind it.
 // Pixel (x, y), an integer at a pixel's centre with y down, is the plane point
 // u = (x - cx) / ppu, v = (cy - y) / ppu; the ray leaves it pointing away from the centre of
-// projection, so every hit (t > 0) lies in front of the camera (z < 0), where cpu-raster draws.
-Ray camera_ray(const Camera& camera, const ImagePlane& plane, int x, int y) {
-  const float u = (float(x) - plane.centre.x) / plane.pixels_per_unit;
-  const float v = (plane.centre.y - float(y)) / plane.pixels_per_unit;
-  return {camera.position + camera.orientation * glm::vec3(u, v, 0.0f),
-          camera.orientation * glm::vec3(u, v, -plane.focal_length)};
-}
-
-// A 64-bit mix (splitmix64's finaliser): seeds that differ in one bit give unrelated streams.
-std::uint64_t mix(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-
-// Shadow rays. Hard: is the point light in sight? Soft: the light grown to a sphere, the
-// fraction of `samples` points on it (on the disc it shows the point) in sight. Each point seeds
-// its own samples from its position, so the picture is the same on any number of threads and on
-// every run.
-class RayShadows final : public LightVisibility {
- public:
-  RayShadows(const Bvh& bvh, const std::vector<Light>& lights, int samples, float radius,
-             float offset)
-      : bvh_(bvh), lights_(lights), samples_(samples), radius_(radius), offset_(offset) {}
-
-  float operator()(glm::vec3 point, glm::vec3 normal, std::size_t light) const override {
-    const glm::vec3 centre = lights_[light].position;
-    // Start just off the surface on the light's side, so the ray cannot hit its own triangle.
-    const float side = glm::dot(normal, centre - point) >= 0.0f ? 1.0f : -1.0f;
-    const glm::vec3 origin = point + normal * (side * offset_);
-    if (samples_ <= 0) return in_sight(origin, centre) ? 1.0f : 0.0f;
-    std::uint64_t state = mix(std::uint64_t(std::bit_cast<std::uint32_t>(point.x)) ^
-                              std::uint64_t(std::bit_cast<std::uint32_t>(point.y)) << 21 ^
-                              std::uint64_t(std::bit_cast<std::uint32_t>(point.z)) << 42 ^ light);
-    auto uniform = [&state] {  // in [0, 1)
-      state = mix(state + 0x9e3779b97f4a7c15ull);
-      return float(state >> 40) * 0x1.0p-24f;
-    };
-    // A sphere seen from the point is a disc facing it: sample that disc uniformly by area.
-    const glm::vec3 axis = glm::normalize(origin - centre);
-    const glm::vec3 helper = std::abs(axis.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-    const glm::vec3 across = glm::normalize(glm::cross(axis, helper));
-    const glm::vec3 up = glm::cross(axis, across);
-    int seen = 0;
-    for (int i = 0; i < samples_; ++i) {
-      const float r = radius_ * std::sqrt(uniform()), angle = 6.2831853f * uniform();
-      seen += in_sight(origin, centre + r * (std::cos(angle) * across + std::sin(angle) * up));
+// projection, so every hit (t > 0) lies in front of the camera (z < 0), where cpu-raster draws:
+//   origin = position + R (u, v, 0),  direction = R (u, v, -f)  (R: the camera's orientation).
+// Here for the pixels [x0, x1) x [y0, y1) of a block (at most 4 wide), row by row. R (u, v, w)
+// is (R0 u + R1 v) + R2 w, as glm multiplies it; R0 u depends on the column alone and R1 v on
+// the row alone, so each is worked out once per column or row and the sums stay the same.
+void camera_rays(const Camera& camera, const ImagePlane& plane, int x0, int y0, int x1, int y1,
+                 RayPacket& packet) {
+  const glm::mat3& r = camera.orientation;
+  const glm::vec3 on_plane = r[2] * 0.0f, inwards = r[2] * -plane.focal_length;
+  std::array<glm::vec3, 4> across;  // R0 u, by column
+  for (int x = x0; x < x1; ++x)
+    across[x - x0] = r[0] * ((float(x) - plane.centre.x) / plane.pixels_per_unit);
+  for (int y = y0; y < y1; ++y) {
+    const glm::vec3 up = r[1] * ((plane.centre.y - float(y)) / plane.pixels_per_unit);
+    for (int x = x0; x < x1; ++x) {
+      const glm::vec3 in_plane = across[x - x0] + up;
+      packet.set(packet.count++, {camera.position + (in_plane + on_plane), in_plane + inwards});
     }
-    return float(seen) / float(samples_);
   }
-
- private:
-  bool in_sight(glm::vec3 origin, glm::vec3 target) const {
-    // t runs from 0 at the origin to 1 at the light; anything strictly between blocks it.
-    return !bvh_.any_hit({origin, target - origin}, 1.0f - 1e-4f, 1e-4f);
-  }
-
-  const Bvh& bvh_;
-  const std::vector<Light>& lights_;
-  int samples_;
-  float radius_, offset_;
-};
+}
 
 // What the rays can hit, with where each triangle's attributes live.
 struct TraceScene {
@@ -105,12 +66,13 @@ struct TraceScene {
   };
   std::vector<Source> sources;  // by BVH input index
   Bvh bvh;
-  double build_ms = 0.0;  // scene to BVH
-  bool reused = false;    // by a render after the one that built it
+  float scene_size = 1.0f;  // the diagonal of the scene's bounds, which scale shadow rays
+  double build_ms = 0.0;    // scene to BVH
+  bool reused = false;      // by a render after the one that built it
 };
 
 // Every triangle the near rule keeps (`culled`: near_cull.h, by scene-wide index).
-TraceScene build_trace_scene(const Scene& scene, const std::vector<bool>& culled) {
+TraceScene build_trace_scene(const Scene& scene, const std::vector<bool>& culled, int threads) {
   TraceScene trace;
   std::vector<TriangleVertices> triangles;
   std::uint32_t id = 0;
@@ -130,35 +92,58 @@ TraceScene build_trace_scene(const Scene& scene, const std::vector<bool>& culled
       ++id;
     }
   }
-  trace.bvh = build_bvh(triangles);
+  // Subtrees of more than a thread's share of the triangles (4096 at least) build on threads of
+  // their own, as the largest always do: the same tree (bvh.h), sooner.
+  BvhOptions options;
+  if (threads > 1)
+    options.parallel_threshold = std::min(
+        options.parallel_threshold, std::max(std::uint32_t(triangles.size() / threads), 4096u));
+  trace.bvh = build_bvh(triangles, options);
+  const SceneStats stats = scene_stats(scene);
+  if (!stats.bounds.empty)
+    trace.scene_size = std::max(glm::length(stats.bounds.max - stats.bounds.min), 1e-6f);
   return trace;
+}
+
+// A triangle projected to the screen: corner 1 and the edges to corners 2 and 3, in pixels.
+struct ScreenTriangle {
+  glm::vec2 q0{0.0f}, e1{0.0f}, e2{0.0f};
+  float area = 0.0f;  // twice the signed area
+};
+ScreenTriangle screen_triangle(const Scene& scene, const ImagePlane& plane,
+                               const TriangleVertices& p) {
+  glm::vec2 q[3];
+  for (int k = 0; k < 3; ++k) q[k] = project_to_pixel(world_to_camera(scene.camera, p[k]), plane);
+  const glm::vec2 e1 = q[1] - q[0], e2 = q[2] - q[0];
+  return {q[0], e1, e2, e1.x * e2.y - e1.y * e2.x};
 }
 
 // Screen-space weights of pixel (x, y) for corners k = 1, 2: the notes' affine interpolation,
 // what the rakes would give at that pixel.
-bool screen_weights(const Scene& scene, const ImagePlane& plane, const TriangleVertices& p, int x,
-                    int y, float& b1, float& b2) {
-  glm::vec2 q[3];
-  for (int k = 0; k < 3; ++k) q[k] = project_to_pixel(world_to_camera(scene.camera, p[k]), plane);
-  const glm::vec2 e1 = q[1] - q[0], e2 = q[2] - q[0], d = glm::vec2(x, y) - q[0];
-  const float area = e1.x * e2.y - e1.y * e2.x;
-  if (area == 0.0f) return false;
-  b1 = (d.x * e2.y - d.y * e2.x) / area;
-  b2 = (e1.x * d.y - e1.y * d.x) / area;
+bool screen_weights(const ScreenTriangle& s, int x, int y, float& b1, float& b2) {
+  if (s.area == 0.0f) return false;
+  const glm::vec2 d = glm::vec2(x, y) - s.q0;
+  b1 = (d.x * s.e2.y - d.y * s.e2.x) / s.area;
+  b2 = (s.e1.x * d.y - s.e1.y * d.x) / s.area;
   return true;
 }
 
+// What the pixels that hit one triangle share (triangle_cache.h): its corners lit, and its
+// place on the screen under affine interpolation.
+struct TriangleAtPixels {
+  ShadedTriangle shaded;
+  ScreenTriangle screen;
+};
+
 // One picture of the scene through the rays and the BVH of `trace`.
 Frame trace_image(const Scene& scene, const TraceScene& trace, const RenderRequest& request,
-                  std::string& report) {
+                  int threads, std::string& report) {
   using clock = std::chrono::steady_clock;
   const auto built = clock::now();
 
   const PipelineRules& rules = request.rules;
   const ImagePlane plane = image_plane(scene.camera, request.width, request.height);
-  const SceneStats stats = scene_stats(scene);
-  const float scene_size =
-      stats.bounds.empty ? 1.0f : std::max(glm::length(stats.bounds.max - stats.bounds.min), 1e-6f);
+  const float scene_size = trace.scene_size;
   const float light_radius =
       request.shadows.light_radius > 0.0f ? request.shadows.light_radius : 0.02f * scene_size;
   const RayShadows shadows(trace.bvh, scene.lights, request.shadows.samples, light_radius,
@@ -174,6 +159,7 @@ Frame trace_image(const Scene& scene, const TraceScene& trace, const RenderReque
   const IntersectMethod method = rules.intersect == Intersect::notes
                                      ? IntersectMethod::notes
                                      : IntersectMethod::moller_trumbore;
+  const bool affine = rules.interpolation == Interpolation::affine;
 
   Frame frame(request.width, request.height, to_rgba8_truncate(scene.settings.background), 0.0f);
 
@@ -181,16 +167,32 @@ Frame trace_image(const Scene& scene, const TraceScene& trace, const RenderReque
   const float t_start = rules.near_plane == NearPlane::clip
                             ? scene_depth_range(scene).near_distance / scene.camera.focal_length
                             : default_t_min;
-  // One pixel, given its camera ray's nearest hit: the nearest front-facing hit (back faces are
-  // passed through when culled), its corners lit as cpu-raster lights them, the point between
-  // them shaded.
-  auto trace_pixel = [&](int x, int y, const Ray& ray, const std::optional<Hit>& first_hit) {
+  // A pixel's camera ray at its nearest front-facing hit (back faces are passed through when
+  // culled), with what shading it needs: the triangle's corners lit as cpu-raster lights them
+  // (once per triangle and thread: Worker::triangles), interpolated to the hit.
+  struct SurfaceHit {
+    Surface surface;
+    Varyings v;
+    glm::vec3 point;  // world space
+    std::uint32_t id;
+  };
+  // Per thread: the triangles met so far; with shadows, the corners' lighting through the
+  // answers kept by question (KeptShadows) and, under Phong, the pixels' through each block's
+  // shadow rays traced together (BlockShadows).
+  struct Worker {
+    TriangleCache<TriangleAtPixels> triangles;
+    std::optional<KeptShadows> kept_shadows;
+    std::optional<BlockShadows> block_shadows;
+    LightingModel corner_lighting, pixel_lighting;
+  };
+  auto surface_hit = [&](Worker& worker, int x, int y, const Ray& ray,
+                         const Hit& first_hit) -> std::optional<SurfaceHit> {
     float t_min = t_start;
     std::optional<Hit> hit;
     const TraceScene::Source* source = nullptr;
     for (int layer = 0; layer < 64; ++layer) {
       hit = layer == 0 ? first_hit : trace.bvh.closest_hit(ray, INFINITY, method, t_min);
-      if (!hit) return;
+      if (!hit) return std::nullopt;
       source = &trace.sources[hit->triangle];
       if (rules.faces != Faces::cull_back) break;
       const WorldMesh& world = trace.worlds[source->instance];
@@ -202,48 +204,68 @@ Frame trace_image(const Scene& scene, const TraceScene& trace, const RenderReque
       t_min = hit->t;
       hit.reset();
     }
-    if (!hit) return;
-    const Mesh& mesh = scene.meshes[scene.instances[source->instance].mesh];
-    const WorldMesh& world = trace.worlds[source->instance];
-    const ShadedTriangle shaded =
-        shade_triangle(scene, lighting, rules, request.shading, mesh, world, *source->triangle);
+    if (!hit) return std::nullopt;
+    const TriangleAtPixels& triangle = worker.triangles.get(std::uint32_t(hit->triangle), [&] {
+      const Mesh& mesh = scene.meshes[scene.instances[source->instance].mesh];
+      const WorldMesh& world = trace.worlds[source->instance];
+      TriangleAtPixels t;
+      t.shaded = shade_triangle(scene, worker.corner_lighting, rules, request.shading, mesh, world,
+                                *source->triangle);
+      if (affine) t.screen = screen_triangle(scene, plane, t.shaded.positions);
+      return t;
+    });
+    const ShadedTriangle& shaded = triangle.shaded;
     // notes 4: the hit is p1 + u e1 + v e2, so (u, v) are the weights of corners 2 and 3; in
     // world space they are the perspective-correct weights. Affine takes the screen's instead.
     float b1 = hit->u, b2 = hit->v;
-    if (rules.interpolation == Interpolation::affine) {
+    if (affine) {
       float s1, s2;
-      if (screen_weights(scene, plane, shaded.positions, x, y, s1, s2)) b1 = s1, b2 = s2;
+      if (screen_weights(triangle.screen, x, y, s1, s2)) b1 = s1, b2 = s2;
     }
     const Varyings first = b2 < 1.0f ? lerp(shaded.corners[0], shaded.corners[1], b1 / (1.0f - b2))
                                      : shaded.corners[0];
-    const Varyings v = lerp(first, shaded.corners[2], b2);
-    const glm::vec3 point = ray.origin + hit->t * ray.direction;
-    const glm::vec3 colour = shade_point(scene, lighting, rules, shaded.surface, v);
+    return SurfaceHit{shaded.surface, lerp(first, shaded.corners[2], b2),
+                      ray.origin + hit->t * ray.direction, source->id};
+  };
+
+  // The pixel's colour, depth and primitive: the point between the corners shaded.
+  auto shade_pixel = [&](const LightingModel& pixel_lighting, int x, int y, const SurfaceHit& s) {
+    const glm::vec3 colour = shade_point(scene, pixel_lighting, rules, s.surface, s.v);
     const std::size_t i = frame.index(x, y);
     frame.colour[i] = rules.colour_out == ColourOut::clamp_round_even ? to_rgba8_round_even(colour)
                                                                       : to_rgba8_truncate(colour);
-    frame.depth[i] = 1.0f / std::abs(world_to_camera(scene.camera, point).z);
-    frame.primitive[i] = source->id;
+    frame.depth[i] = 1.0f / std::abs(world_to_camera(scene.camera, s.point).z);
+    frame.primitive[i] = s.id;
   };
 
   // Pixels [x0, x1) x [y0, y1), at most 4 x 4: their camera rays' first hits go through the BVH
-  // together as one packet (ray_packet.h: the hits closest_hit gives, found for less), for the
-  // notes' method one ray at a time.
-  auto trace_block = [&](int x0, int y0, int x1, int y1) {
+  // together as one packet (ray_packet.h: the hits closest_hit gives, found for less); a miss
+  // leaves the background.
+  auto trace_block = [&](Worker& worker, int x0, int y0, int x1, int y1) {
     RayPacket packet;
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x)
-        packet.set(packet.count++, camera_ray(scene.camera, plane, x, y));
-    PacketHits hits;
-    if (method == IntersectMethod::moller_trumbore) {
-      hits = closest_hits(trace.bvh, packet, INFINITY, t_start);
-    } else {
+    camera_rays(scene.camera, plane, x0, y0, x1, y1, packet);
+    const PacketHits hits = closest_hits(trace.bvh, packet, INFINITY, method, t_start);
+    if (std::none_of(hits.begin(), hits.end(), [](const auto& hit) { return hit.has_value(); }))
+      return;
+    std::array<std::optional<SurfaceHit>, RayPacket::size> surfaces;
+    for (int y = y0, k = 0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x, ++k)
+        if (hits[k]) surfaces[k] = surface_hit(worker, x, y, packet.ray(k), *hits[k]);
+    BlockShadows* block_shadows = worker.block_shadows ? &*worker.block_shadows : nullptr;
+    if (block_shadows) {
+      // The questions shade_point's light_point will ask: the point and its unit normal.
+      block_shadows->clear();
       for (int k = 0; k < packet.count; ++k)
-        hits[k] = trace.bvh.closest_hit(packet.ray(k), INFINITY, method, t_start);
+        if (surfaces[k] && surfaces[k]->surface.lit_per_pixel)
+          block_shadows->ask(k, surfaces[k]->v.world, glm::normalize(surfaces[k]->v.normal));
+      block_shadows->answer();
     }
-    int k = 0;
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x, ++k) trace_pixel(x, y, packet.ray(k), hits[k]);
+    for (int y = y0, k = 0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x, ++k) {
+        if (!surfaces[k]) continue;
+        if (block_shadows) block_shadows->at(k);
+        shade_pixel(worker.pixel_lighting, x, y, *surfaces[k]);
+      }
   };
 
   // Tiles of 16 x 16 pixels handed to the threads in turn: neighbouring rays share BVH nodes.
@@ -252,14 +274,24 @@ Frame trace_image(const Scene& scene, const TraceScene& trace, const RenderReque
             tiles_y = (request.height + tile - 1) / tile;
   std::atomic<int> next_tile{0};
   auto work = [&] {
+    Worker worker;
+    worker.corner_lighting = worker.pixel_lighting = lighting;
+    if (lighting.visibility && request.shading == Shading::gouraud) {
+      worker.kept_shadows.emplace(shadows);
+      worker.corner_lighting.visibility = &*worker.kept_shadows;
+    }
+    if (lighting.visibility && request.shading == Shading::phong) {
+      worker.block_shadows.emplace(shadows, scene.lights.size());
+      worker.pixel_lighting.visibility = &*worker.block_shadows;
+    }
     for (int t; (t = next_tile++) < tiles_x * tiles_y;) {
       const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
       for (int by = y0; by < std::min(y0 + tile, request.height); by += 4)
         for (int bx = x0; bx < std::min(x0 + tile, request.width); bx += 4)
-          trace_block(bx, by, std::min(bx + 4, request.width), std::min(by + 4, request.height));
+          trace_block(worker, bx, by, std::min(bx + 4, request.width),
+                      std::min(by + 4, request.height));
     }
   };
-  const int threads = std::clamp(int(std::thread::hardware_concurrency()), 1, 64);
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
@@ -285,7 +317,7 @@ Frame trace_image(const Scene& scene, const TraceScene& trace, const RenderReque
 // (always, under near=clip; while no triangle crosses behind the camera, under near=cull).
 class CpuRayRenderer final : public Renderer {
  public:
-  CpuRayRenderer() : Renderer(cpu_ray_capabilities()) {}
+  explicit CpuRayRenderer(int threads) : Renderer(cpu_ray_capabilities()), threads_(threads) {}
 
  private:
   void on_load(const Scene&) override { trace_.reset(); }
@@ -294,7 +326,7 @@ class CpuRayRenderer final : public Renderer {
     std::vector<bool> culled = triangles_culled_by_near_rule(scene, request.rules.near_plane);
     if (!trace_ || culled != culled_) {
       const auto start = std::chrono::steady_clock::now();
-      trace_ = std::make_unique<TraceScene>(build_trace_scene(scene, culled));
+      trace_ = std::make_unique<TraceScene>(build_trace_scene(scene, culled, threads_));
       trace_->build_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
               .count();
@@ -303,11 +335,12 @@ class CpuRayRenderer final : public Renderer {
     } else {
       trace_->reused = true;
     }
-    return trace_image(scene, *trace_, request, report_);
+    return trace_image(scene, *trace_, request, threads_, report_);
   }
 
   std::unique_ptr<TraceScene> trace_;
   std::vector<bool> culled_;  // the near rule's dropped triangles trace_ was built without
+  int threads_;
 };
 
 }  // namespace
@@ -341,6 +374,8 @@ const PipelineCapabilities& cpu_ray_capabilities() {
   return capabilities;
 }
 
-std::unique_ptr<Renderer> make_cpu_ray_renderer() { return std::make_unique<CpuRayRenderer>(); }
+std::unique_ptr<Renderer> make_cpu_ray_renderer(int threads) {
+  return std::make_unique<CpuRayRenderer>(threads);
+}
 
 }  // namespace pipediff

@@ -15,6 +15,7 @@ namespace pipediff {
 const PipelineCapabilities& cpu_ray_capabilities();
 
 // Keeps its BVH across renders of one scene (rebuilt when the near rule drops other triangles).
-std::unique_ptr<Renderer> make_cpu_ray_renderer();
+// Draws on `threads` threads (registry.h: renderer_threads).
+std::unique_ptr<Renderer> make_cpu_ray_renderer(int threads);
 
 }  // namespace pipediff

@@ -1,6 +1,8 @@
 // notes 5.5 and 5.6: lighting at the vertices or at each point, shared by cpu-raster and cpu-ray.
 #include "shading/surface_shading.h"
 
+#include <cstddef>
+
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -10,30 +12,6 @@
 #include "shading/texture_sampling.h"
 
 namespace pipediff {
-
-Varyings scaled(Varyings v, float k) {
-  v.world *= k;
-  v.normal *= k;
-  v.uv *= k;
-  v.base *= k;
-  v.diffuse_light *= k;
-  v.specular_light *= k;
-  v.one_over_w *= k;
-  return v;
-}
-
-Varyings lerp(const Varyings& a, const Varyings& b, float t) {
-  Varyings r;
-  r.inverse_depth = pipediff::lerp(a.inverse_depth, b.inverse_depth, t);
-  r.world = pipediff::lerp(a.world, b.world, t);
-  r.normal = pipediff::lerp(a.normal, b.normal, t);
-  r.uv = pipediff::lerp(a.uv, b.uv, t);
-  r.base = pipediff::lerp(a.base, b.base, t);
-  r.diffuse_light = pipediff::lerp(a.diffuse_light, b.diffuse_light, t);
-  r.specular_light = pipediff::lerp(a.specular_light, b.specular_light, t);
-  r.one_over_w = pipediff::lerp(a.one_over_w, b.one_over_w, t);
-  return r;
-}
 
 WorldMesh to_world(const Mesh& mesh, const glm::mat4& model_to_world, bool need_normals) {
   WorldMesh world;
@@ -106,9 +84,8 @@ ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
   return out;
 }
 
-glm::vec3 surface_texel(const Scene& scene, const PipelineRules& rules, const Material& material,
+glm::vec3 texture_texel(const Scene& scene, const PipelineRules& rules, const Material& material,
                         const Varyings& v) {
-  if (material.diffuse_texture < 0) return glm::vec3(1.0f);
   // GL looks a texture up projectively, at (s, t) / q with q = 1 interpolated as every varying
   // is: after the perspective divide, q is 1 or an ulp from it (one_over_w times w).
   const glm::vec2 st = rules.texture == TextureFilter::notes_nearest ? v.uv : v.uv / v.one_over_w;
@@ -116,21 +93,29 @@ glm::vec3 surface_texel(const Scene& scene, const PipelineRules& rules, const Ma
                         material.clamp_texture ? TextureWrap::clamp_to_edge : TextureWrap::repeat);
 }
 
-// The fragment stage: the colour of one pixel of a surface.
-glm::vec3 shade_point(const Scene& scene, const LightingModel& lighting, const PipelineRules& rules,
-                      const Surface& surface, const Varyings& v) {
-  const Material& material = *surface.material;
-  const glm::vec3 texel = surface_texel(scene, rules, material, v);
+// for_each_component visits the fields in declaration order, and Varyings holds floats only:
+// a field's components are the bits from its offset in floats.
+static_assert(sizeof(Varyings) == varying_components * sizeof(float));
+template <class Field>
+constexpr std::uint32_t bits_at(std::size_t offset) {
+  constexpr std::uint32_t count = sizeof(Field) / sizeof(float);
+  return ((1u << count) - 1) << (offset / sizeof(float));
+}
+
+std::uint32_t shaded_components(const Surface& surface) {
+  std::uint32_t used = bits_at<float>(offsetof(Varyings, inverse_depth)) |
+                       bits_at<float>(offsetof(Varyings, one_over_w));
+  if (surface.material->diffuse_texture >= 0) used |= bits_at<glm::vec2>(offsetof(Varyings, uv));
   if (surface.lit_per_pixel) {
-    // notes 5.6: light each pixel with the interpolated normal.
-    const LightTerms light = light_point(lighting, v.world, v.normal, material.shininess);
-    return surface_colour(light, v.base * texel, material.specular);
+    used |= bits_at<glm::vec3>(offsetof(Varyings, world)) |
+            bits_at<glm::vec3>(offsetof(Varyings, normal)) |
+            bits_at<glm::vec3>(offsetof(Varyings, base));
+  } else {
+    used |= bits_at<glm::vec3>(offsetof(Varyings, diffuse_light)) |
+            bits_at<glm::vec3>(offsetof(Varyings, specular_light));
+    if (!surface.clamped_at_vertices) used |= bits_at<glm::vec3>(offsetof(Varyings, base));
   }
-  if (surface.clamped_at_vertices) {
-    // GL: the vertices' lit colours, clamped there, modulate the texel (specular added after).
-    return texel * v.diffuse_light + v.specular_light;
-  }
-  return surface_colour({v.diffuse_light, v.specular_light}, v.base * texel, material.specular);
+  return used;
 }
 
 }  // namespace pipediff

@@ -4,13 +4,16 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "base/always_inline.h"
 #include "pipeline/rules.h"
+#include "raster/interpolation.h"
 #include "scene/scene.h"
 #include "shading/lighting.h"
 
@@ -45,11 +48,50 @@ void for_each_component(F&& f, V&... v) {
   f(v.one_over_w...);
 }
 
-// Varyings times `k`, all but the depth: the step into and out of perspective-correct form.
-Varyings scaled(Varyings v, float k);
+// The Varyings whose components, in for_each_component's order, are the first of `c`.
+template <std::size_t N>
+PIPEDIFF_ALWAYS_INLINE Varyings varyings_of(const std::array<float, N>& c) {
+  static_assert(N >= varying_components);
+  return {c[0],
+          {c[1], c[2], c[3]},
+          {c[4], c[5], c[6]},
+          {c[7], c[8]},
+          {c[9], c[10], c[11]},
+          {c[12], c[13], c[14]},
+          {c[15], c[16], c[17]},
+          c[18]};
+}
+
+// Varyings times `k`, all but the depth: the step into and out of perspective-correct form (in
+// place, or a scaled copy).
+// Inline, as lerp below and shade_point: the fragment stage runs them at every pixel.
+PIPEDIFF_ALWAYS_INLINE void scale(Varyings& v, float k) {
+  v.world *= k;
+  v.normal *= k;
+  v.uv *= k;
+  v.base *= k;
+  v.diffuse_light *= k;
+  v.specular_light *= k;
+  v.one_over_w *= k;
+}
+PIPEDIFF_ALWAYS_INLINE Varyings scaled(Varyings v, float k) {
+  scale(v, k);
+  return v;
+}
 
 // a + t (b - a), every field.
-Varyings lerp(const Varyings& a, const Varyings& b, float t);
+PIPEDIFF_ALWAYS_INLINE Varyings lerp(const Varyings& a, const Varyings& b, float t) {
+  Varyings r;
+  r.inverse_depth = pipediff::lerp(a.inverse_depth, b.inverse_depth, t);
+  r.world = pipediff::lerp(a.world, b.world, t);
+  r.normal = pipediff::lerp(a.normal, b.normal, t);
+  r.uv = pipediff::lerp(a.uv, b.uv, t);
+  r.base = pipediff::lerp(a.base, b.base, t);
+  r.diffuse_light = pipediff::lerp(a.diffuse_light, b.diffuse_light, t);
+  r.specular_light = pipediff::lerp(a.specular_light, b.specular_light, t);
+  r.one_over_w = pipediff::lerp(a.one_over_w, b.one_over_w, t);
+  return r;
+}
 
 // A mesh's attributes in world space for one instance.
 struct WorldMesh {
@@ -80,12 +122,37 @@ ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
                               const PipelineRules& rules, Shading shading, const Mesh& mesh,
                               const WorldMesh& world, const Triangle& triangle);
 
-// The material's texture at the point (map_Kd, as the texture rule samples it), 1 without one.
-glm::vec3 surface_texel(const Scene& scene, const PipelineRules& rules, const Material& material,
+// The material's map_Kd at the point, as the texture rule samples it.
+glm::vec3 texture_texel(const Scene& scene, const PipelineRules& rules, const Material& material,
                         const Varyings& v);
 
+// The material's texture at the point (texture_texel), 1 without one.
+PIPEDIFF_ALWAYS_INLINE glm::vec3 surface_texel(const Scene& scene, const PipelineRules& rules,
+                                               const Material& material, const Varyings& v) {
+  return material.diffuse_texture < 0 ? glm::vec3(1.0f) : texture_texel(scene, rules, material, v);
+}
+
+// The components of Varyings (bit k: the k-th float for_each_component visits) that shade_point
+// reads for the surface, with the depth and 1/w: all a rasteriser must interpolate at a pixel.
+std::uint32_t shaded_components(const Surface& surface);
+inline constexpr std::uint32_t all_components = (1u << varying_components) - 1;
+
 // The fragment stage: the colour at one point of a surface, before conversion to 8 bits.
-glm::vec3 shade_point(const Scene& scene, const LightingModel& lighting, const PipelineRules& rules,
-                      const Surface& surface, const Varyings& v);
+PIPEDIFF_ALWAYS_INLINE glm::vec3 shade_point(const Scene& scene, const LightingModel& lighting,
+                                             const PipelineRules& rules, const Surface& surface,
+                                             const Varyings& v) {
+  const Material& material = *surface.material;
+  const glm::vec3 texel = surface_texel(scene, rules, material, v);
+  if (surface.lit_per_pixel) {
+    // notes 5.6: light each pixel with the interpolated normal.
+    const LightTerms light = light_point(lighting, v.world, v.normal, material.shininess);
+    return surface_colour(light, v.base * texel, material.specular);
+  }
+  if (surface.clamped_at_vertices) {
+    // GL: the vertices' lit colours, clamped there, modulate the texel (specular added after).
+    return texel * v.diffuse_light + v.specular_light;
+  }
+  return surface_colour({v.diffuse_light, v.specular_light}, v.base * texel, material.specular);
+}
 
 }  // namespace pipediff

@@ -1,6 +1,8 @@
 // pipediff diff: one scene through two pipelines, compared; pictures and reports in --out.
+#include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 #include "base/error.h"
 #include "base/output_file.h"
@@ -8,6 +10,7 @@
 #include "commands.h"
 #include "compare/fail_reason.h"
 #include "session/diff_folder.h"
+#include "session/phase_clock.h"
 #include "session/policy_options.h"
 #include "session/render_options.h"
 
@@ -29,6 +32,13 @@ RenderOptions side_options(const DiffOptions& o, const std::string& pipeline,
   if (!rules.empty()) side.rules = rules;
   if (!context.empty()) side.context = context;
   return side;
+}
+
+// After the comparison the pictures and reports need only a frame's colours: its depths and
+// ids go, so that they are not held beside the pictures' buffers (at 4K, 133 MB for both).
+void keep_colours_only(Frame& frame) {
+  frame.depth = std::vector<float>();
+  frame.primitive = std::vector<std::uint32_t>();
 }
 
 }  // namespace
@@ -53,6 +63,7 @@ Command add_diff_command(CLI::App& app) {
 
   return {
       command, [o]() {
+        PhaseClock clock(o->render.verbose);
         const ComparePolicy policy = make_policy(o->policy);
         OutputFolder out(o->out);  // before drawing, so a bad --out fails at once
         const RenderOptions a_options = side_options(*o, o->a, o->a_rules, o->a_context);
@@ -60,19 +71,29 @@ Command add_diff_command(CLI::App& app) {
         check_render_options(a_options);
         check_render_options(b_options);
         const Scene scene = load_render_scene(o->render);
+        clock.lap("scene load");
         const PreparedSide a = prepare_side(a_options, scene);
         const PreparedSide b = prepare_side(b_options, scene);
-        Renderers renderers;
-        const Frame frame_a = render_side(renderers, a, scene, o->render.verbose);
-        const Frame frame_b = render_side(renderers, b, scene, o->render.verbose);
+        Frame frame_a, frame_b;
+        {
+          Renderers renderers;
+          frame_a = render_side(renderers, a, scene, o->render.verbose, &clock);
+          frame_b = render_side(renderers, b, scene, o->render.verbose, &clock);
+        }  // their framebuffers and buffers (at 4K, 100 MB for GL) go before the pictures come
+        clock.lap("renderers released");
         if (frame_a.width != frame_b.width || frame_a.height != frame_b.height) {
           throw InputError("the two pipelines drew different sizes");
         }
         const CompareResult result = compare(frame_a, frame_b, policy);
+        keep_colours_only(frame_a);
+        keep_colours_only(frame_b);
+        clock.lap("compare");
 
         write_diff_folder(out, {a_options, a, frame_a}, {b_options, b, frame_b}, result, policy,
-                          o->render.scene);
+                          o->render.scene, &clock);
         out.commit();
+        clock.lap("commit " + o->out);
+        clock.total();
 
         std::printf("%-26s %s\n%-26s %s\n", "A", o->a.c_str(), "B", o->b.c_str());
         std::printf("%-26s %d\n%-26s %.4f\n%-26s %.4f\n", "max_abs", result.max_abs_overall,

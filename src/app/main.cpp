@@ -3,10 +3,12 @@
 #include <cstdio>
 
 #include "base/error.h"
+#include "base/frame_memory.h"
 #include "base/version.h"
 #include "commands.h"
 
 int main(int argc, char** argv) {
+  pipediff::keep_freed_frames_for_reuse();
   CLI::App app{
       "pipediff: render one scene through several graphics pipelines and measure, pixel "
       "by pixel, where their images differ and why."};

@@ -1,10 +1,10 @@
 // pipediff render: one scene through one pipeline to a PNG.
-#include <chrono>
 #include <cstdio>
 #include <memory>
 
 #include "base/output_file.h"
 #include "commands.h"
+#include "session/phase_clock.h"
 #include "session/render_options.h"
 
 namespace pipediff {
@@ -17,20 +17,21 @@ Command add_render_command(CLI::App& app) {
   command->add_option("-o,--output", *output, "PNG file to write")->required();
 
   return {command, [options, output]() {
-            const auto started = std::chrono::steady_clock::now();
+            PhaseClock clock(options->verbose);
             check_render_options(*options);
             check_output_path(*output, "-o");
             const Scene scene = load_render_scene(*options);
+            clock.lap("scene load");
             const PreparedSide side = prepare_side(*options, scene);
             Renderers renderers;
-            const Frame frame = render_side(renderers, side, scene, options->verbose);
-            const double ms = std::chrono::duration<double, std::milli>(
-                                  std::chrono::steady_clock::now() - started)
-                                  .count();
-            save_png(*output, frame.image());
+            const Frame frame = render_side(renderers, side, scene, options->verbose, &clock);
+            const double ms = clock.total("drawn");
+            save_png(*output, ImageView(frame.width, frame.height, frame.colour));
+            clock.lap("write " + *output);
             std::printf("wrote %s: %s, %s, %s, %dx%d in %.0f ms\n", output->c_str(),
                         options->scene.c_str(), options->pipeline.c_str(),
                         shading_name(side.request.shading), frame.width, frame.height, ms);
+            clock.total();
             return 0;
           }};
 }

@@ -29,6 +29,7 @@ struct SuiteOptions {
   std::vector<std::string> inputs;  // the manifest, or with --merge the JSON results
   std::vector<std::string> filters;
   int jobs = 0;
+  int threads = 0;
   std::string out = "suite-out";
   std::string junit, json, html, baseline, shard, worker;
   double timeout = 0.0;
@@ -223,7 +224,10 @@ int run_suite(const SuiteOptions& o) {
   pool.program = std::filesystem::read_symlink("/proc/self/exe").string();
   pool.manifest_folder = std::filesystem::absolute(manifest.folder).string();
   pool.out = std::filesystem::absolute(o.out).string();
-  pool.jobs = o.jobs > 0 ? o.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  pool.jobs = o.jobs > 0 ? o.jobs : cores;
+  // The cores shared among the workers unless --threads says otherwise.
+  pool.threads = o.threads > 0 ? o.threads : std::max(1, cores / pool.jobs);
   pool.timeout = o.timeout;
   pool.rerun_failures = !o.no_rerun;
   pool.finished = [&](const CaseResult& r, std::size_t done, std::size_t) {
@@ -285,12 +289,16 @@ Command add_suite_command(CLI::App& app) {
                    "each case's time limit in seconds (default: the manifest's)")
       ->type_name("SECONDS")
       ->check(CLI::Range(0.1, 86400.0));
+  command
+      ->add_option("--threads", o->threads,
+                   "threads each worker draws on (default: the machine's cores over --jobs)")
+      ->check(CLI::Range(1, 256));
   command->add_flag("--list", o->list, "print the names of the cases that would run, and stop");
   command->add_flag("--no-rerun", o->no_rerun, "do not run a failing case a second time");
   command->add_option("--worker", o->worker)->group("");  // the worker processes' own entry
 
   return {command, [o]() {
-            if (!o->worker.empty()) return worker_main(o->worker, o->out);
+            if (!o->worker.empty()) return worker_main(o->worker, o->out, std::max(1, o->threads));
             return o->merge ? run_merge(*o) : run_suite(*o);
           }};
 }

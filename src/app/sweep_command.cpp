@@ -23,6 +23,7 @@ struct SweepCommandOptions {
   int cases = 100;
   std::uint64_t seed = 1;
   std::string context = "egl";
+  int threads = 0;
   std::string out;
   bool quiet = false;
 };
@@ -68,6 +69,11 @@ Command add_sweep_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--context", o->context, "GL context: egl or osmesa")->capture_default_str();
   command
+      ->add_option("--threads", o->threads,
+                   "threads to draw on, for cpu-raster and llvmpipe alike (default: the machine's "
+                   "cores)")
+      ->check(CLI::Range(1, 256));
+  command
       ->add_option("--out", o->out,
                    "folder for summary.txt, sweep.json, the generated models and, per failing "
                    "case, failures/case-N/scene.json and command.txt")
@@ -86,6 +92,7 @@ Command add_sweep_command(CLI::App& app) {
         options.cases = o->cases;
         options.seed = o->seed;
         options.context = o->context;
+        options.threads = o->threads;
         options.progress = progress_line(o->quiet);
         SweepResult result = run_sweep(options);
         result.left_out = left_out;

@@ -20,13 +20,6 @@ constexpr Rgba8 cause_colours[4] = {
     {60, 200, 230, 255},  // shading
 };
 
-// A copy of `image` with `extra` rows of background added below.
-Image with_band_below(const Image& image, int extra) {
-  Image out(image.width, image.height + extra, background);
-  std::copy(image.pixels.begin(), image.pixels.end(), out.pixels.begin());
-  return out;
-}
-
 }  // namespace
 
 // Errors on a logarithmic scale, log(1 + e) / log(1 + max): one step of 255 stays visible
@@ -35,22 +28,43 @@ float heat(int error, int top) {
   return std::log1p(float(error)) / std::log1p(float(std::max(1, top)));
 }
 
-Image error_map(const CompareResult& result) {
+namespace {
+
+// The error map into the first rows of `out`, which is as wide as the result and at least as
+// tall: the pictures with a band below are drawn in place, not copied (at 4K, 33 MB each).
+void paint_error_map(const CompareResult& result, Image& out) {
   // An error is one of 256 values: each one's colour once, then a look-up per pixel.
   std::array<Rgba8, 256> colours;
   for (int e = 0; e < 256; ++e) colours[e] = viridis(heat(e, result.max_abs_overall));
+  for (std::size_t i = 0; i < result.error.size(); ++i) out.pixels[i] = colours[result.error[i]];
+}
+
+void paint_cause_map(const CompareResult& result, Image& out) {
+  const bool with_causes = !result.cause_map.empty();
+  for (std::size_t i = 0; i < result.error.size(); ++i) {
+    if (with_causes) {
+      out.pixels[i] = cause_colours[int(result.cause_map[i])];
+    } else {
+      out.pixels[i] = result.error[i] ? ink : cause_colours[0];
+    }
+  }
+}
+
+}  // namespace
+
+Image error_map(const CompareResult& result) {
   Image map(result.width, result.height);
-  for (std::size_t i = 0; i < result.error.size(); ++i) map.pixels[i] = colours[result.error[i]];
+  paint_error_map(result, map);
   return map;
 }
 
 Image error_heatmap(const CompareResult& result) {
   const int w = result.width, h = result.height, top = result.max_abs_overall;
-  const Image map = error_map(result);
 
   // The scale: a bar from 0 to the largest error, labelled at both ends.
   const int scale = w >= 256 ? 2 : 1, band = 14 * scale + 12;
-  Image out = with_band_below(map, band);
+  Image out(w, h + band, background);
+  paint_error_map(result, out);
   const int bar_x0 = 6, bar_x1 = std::max(bar_x0 + 2, w - 6), bar_y = h + 4;
   for (int x = bar_x0; x < bar_x1; ++x) {
     fill_rect(out, x, bar_y, x + 1, bar_y + 6 * scale,
@@ -76,23 +90,16 @@ Rgba8 cause_colour(Cause cause) { return cause_colours[int(cause)]; }
 
 Image cause_map_picture(const CompareResult& result) {
   Image mask(result.width, result.height);
-  const bool with_causes = !result.cause_map.empty();
-  for (std::size_t i = 0; i < mask.pixels.size(); ++i) {
-    if (with_causes) {
-      mask.pixels[i] = cause_colours[int(result.cause_map[i])];
-    } else {
-      mask.pixels[i] = result.error[i] ? ink : cause_colours[0];
-    }
-  }
+  paint_cause_map(result, mask);
   return mask;
 }
 
 Image cause_mask(const CompareResult& result) {
   const int w = result.width, h = result.height;
   const bool with_causes = !result.cause_map.empty();
-  const Image mask = cause_map_picture(result);
   const int scale = w >= 384 ? 2 : 1, band = 10 * scale + 8;
-  Image out = with_band_below(mask, band);
+  Image out(w, h + band, background);
+  paint_cause_map(result, out);
   int x = 6;
   const char* names[4] = {"same", "coverage", "visibility", "shading"};
   for (int c = with_causes ? 1 : 4; c < 4; ++c) {
@@ -108,8 +115,8 @@ Image composite(const std::vector<Panel>& panels, const std::string& figures) {
   const int gap = 8, scale = 2;
   int width = gap, height = 0;
   for (const Panel& p : panels) {
-    width += p.image->width + gap;
-    height = std::max(height, p.image->height);
+    width += p.image.width + gap;
+    height = std::max(height, p.image.height);
   }
   int label_band = 0;
   for (const Panel& p : panels) label_band = std::max(label_band, text_height(p.label, scale) + 12);
@@ -118,11 +125,11 @@ Image composite(const std::vector<Panel>& panels, const std::string& figures) {
   int x = gap;
   for (const Panel& p : panels) {
     draw_text(out, x, 6, p.label, ink, scale);
-    for (int y = 0; y < p.image->height; ++y) {
-      std::copy_n(&p.image->pixels[std::size_t(y) * p.image->width], p.image->width,
+    for (int y = 0; y < p.image.height; ++y) {
+      std::copy_n(p.image.pixels + std::size_t(y) * p.image.width, p.image.width,
                   &out.pixels[std::size_t(label_band + y) * width + x]);
     }
-    x += p.image->width + gap;
+    x += p.image.width + gap;
   }
   draw_text(out, gap, label_band + height + 7, figures, ink, scale);
   return out;

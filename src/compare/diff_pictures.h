@@ -3,6 +3,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "compare/compare.h"
 #include "image/image.h"
@@ -26,8 +28,13 @@ Image cause_map_picture(const CompareResult& result);
 Image cause_mask(const CompareResult& result);
 
 struct Panel {
-  const Image* image;
+  ImageView image;
   std::string label;  // drawn over the panel
+
+  Panel(ImageView panel_image, std::string panel_label)
+      : image(panel_image), label(std::move(panel_label)) {}
+  Panel(const Image* panel_image, std::string panel_label)
+      : Panel(ImageView(*panel_image), std::move(panel_label)) {}
 };
 
 // Panels side by side, each label over its panel, `figures` (lines) under all of them.

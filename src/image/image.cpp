@@ -1,22 +1,21 @@
 // Image loading (PNG and JPEG through decoders.h, PPM through ppm.h, told apart by their magic
-// bytes, never by extension) and PNG saving (stb_image_write, of our own pixels) through a
-// temporary file renamed over the target.
+// bytes, never by extension) and PNG saving (png_encoder.h) through a temporary file renamed
+// over the target.
 #include "image/image.h"
 
 #include <cstring>
 #include <string_view>
 
-#include <stb_image_write.h>
-
 #include "base/error.h"
 #include "base/output_file.h"
 #include "image/decoders.h"
+#include "image/png_encoder.h"
 #include "image/ppm.h"
 
 namespace pipediff {
 
 static_assert(sizeof(Rgba8) == 4,
-              "Rgba8 must be 4 packed bytes: the decoders and stb write it as RGBA");
+              "Rgba8 must be 4 packed bytes: libpng reads and writes it as RGBA");
 
 void check_decoded_size(const std::string& path, long long width, long long height) {
   if (width <= 0 || height <= 0 || width > max_image_side || height > max_image_side) {
@@ -74,26 +73,8 @@ ImageSize read_image_size(const std::string& path) {
   return {width, height};
 }
 
-void save_png(const std::string& path, const Image& image) {
-  if (image.width <= 0 || image.height <= 0 ||
-      image.pixels.size() != std::size_t(image.width) * image.height) {
-    throw InputError(path, 0,
-                     "cannot save a " + std::to_string(image.width) + "x" +
-                         std::to_string(image.height) + " image with " +
-                         std::to_string(image.pixels.size()) + " pixels as PNG");
-  }
-  std::vector<unsigned char> png;
-  auto append = [](void* context, void* data, int size) {
-    auto* out = static_cast<std::vector<unsigned char>*>(context);
-    const auto* begin = static_cast<const unsigned char*>(data);
-    out->insert(out->end(), begin, begin + size);
-  };
-  if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.pixels.data(),
-                              image.width * 4)) {
-    throw InputError(path, 0, "cannot encode the image as PNG (out of memory?)");
-  }
-  write_file_atomically(path,
-                        std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+void save_png(const std::string& path, ImageView image) {
+  write_file_atomically(path, encode_png(image, path));
 }
 
 }  // namespace pipediff

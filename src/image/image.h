@@ -1,6 +1,7 @@
 // Image: 8-bit RGBA pixels, row-major with a top-left origin (row 0 is the top of the picture).
-// Loading: PNG and JPEG (stb_image), PPM P3 and P6 (our own reader: comments, any maxval).
-// Saving: PNG, written to a temporary name and renamed so no half-written file is left.
+// Loading: PNG and JPEG (decoders.h), PPM P3 and P6 (our own reader: comments, any maxval).
+// Saving: PNG (png_encoder.h), written to a temporary name and renamed so no half-written file
+// is left.
 #pragma once
 
 #include <string>
@@ -21,6 +22,24 @@ struct Image {
   const Rgba8& at(int x, int y) const { return pixels[std::size_t(y) * width + x]; }
 };
 
+// Pixels someone else owns (an Image, a Frame's colour), laid out as Image's: saved or drawn
+// from without a copy.
+struct ImageView {
+  int width = 0;
+  int height = 0;
+  const Rgba8* pixels = nullptr;  // width * height, row 0 at the top
+  std::size_t size = 0;           // pixels held, checked against width * height
+
+  ImageView() = default;
+  ImageView(const Image& image)  // NOLINT: implicit, so an Image goes wherever a view does
+      : width(image.width),
+        height(image.height),
+        pixels(image.pixels.data()),
+        size(image.pixels.size()) {}
+  ImageView(int w, int h, const std::vector<Rgba8>& p)
+      : width(w), height(h), pixels(p.data()), size(p.size()) {}
+};
+
 // Throws InputError naming the file when it is missing, a directory, unreadable or malformed.
 Image load_image(const std::string& path);
 // The same on the bytes of a file; `name` is the file in messages.
@@ -33,6 +52,6 @@ struct ImageSize {
 ImageSize read_image_size(const std::string& path);
 
 // Throws InputError naming the file when it cannot be written.
-void save_png(const std::string& path, const Image& image);
+void save_png(const std::string& path, ImageView image);
 
 }  // namespace pipediff

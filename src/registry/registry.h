@@ -16,7 +16,15 @@ namespace pipediff {
 // How a renderer is made, as opposed to what it is asked to draw (RenderRequest).
 struct RendererOptions {
   std::string context = "egl";  // GL pipelines: egl or osmesa (checked for every pipeline)
+  // Threads a renderer draws on: 0 for the machine's cores. cpu-raster and cpu-ray take it as it
+  // is; for GL pipelines it becomes llvmpipe's LP_NUM_THREADS, which the first GL context of the
+  // process fixes (0 leaves LP_NUM_THREADS as the environment has it: llvmpipe's own default is
+  // the machine's cores too).
+  int threads = 0;
 };
+
+// The threads `options` asks for: its count, or the machine's cores for 0.
+int renderer_threads(const RendererOptions& options);
 
 // Every pipeline's capabilities, in DESIGN.md's order.
 const std::vector<const PipelineCapabilities*>& pipelines();
@@ -29,7 +37,8 @@ const PipelineCapabilities& find_pipeline(std::string_view name);
 std::unique_ptr<Renderer> create_renderer(std::string_view name,
                                           const RendererOptions& options = {});
 
-// Throws InputError naming the option when a context is not egl or osmesa.
+// Throws InputError naming the option when a context is not egl or osmesa, or threads is
+// negative or above 256.
 void check_renderer_options(const RendererOptions& options);
 
 }  // namespace pipediff

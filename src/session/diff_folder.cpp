@@ -1,7 +1,15 @@
 // Writing diff's folder: the pictures, the composite with its labels and figures, the reports.
 #include "session/diff_folder.h"
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdio>
+#include <exception>
+#include <functional>
+#include <system_error>
+#include <thread>
+#include <vector>
 
 #include "base/output_file.h"
 #include "compare/diff_pictures.h"
@@ -34,6 +42,51 @@ std::string figures_text(const CompareResult& r) {
   return text;
 }
 
+// One picture of the folder: its file and how its pixels are had (a view of pixels that exist,
+// or made on the writer's thread).
+struct Picture {
+  const char* name;
+  std::function<ImageView(Image& made)> pixels;
+  double ms = 0;  // making, encoding and writing it
+  std::exception_ptr error{};
+};
+
+// Makes and saves every picture, on up to one thread per core; the first error is rethrown once
+// all are done. Each thread takes the next picture in order: the largest (the composite) first.
+void save_pictures(const OutputFolder& out, std::vector<Picture>& pictures) {
+  std::atomic<std::size_t> next = 0;
+  auto work = [&] {
+    for (std::size_t i; (i = next++) < pictures.size();) {
+      Picture& picture = pictures[i];
+      const auto started = std::chrono::steady_clock::now();
+      try {
+        Image made;
+        save_png(out.file(picture.name), picture.pixels(made));
+      } catch (...) {
+        picture.error = std::current_exception();
+      }
+      picture.ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+              .count();
+    }
+  };
+  const std::size_t threads =
+      std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, pictures.size());
+  std::vector<std::thread> helpers;
+  for (std::size_t t = 1; t < threads; ++t) {
+    try {
+      helpers.emplace_back(work);
+    } catch (const std::system_error&) {
+      break;  // no thread to be had: fewer do the work
+    }
+  }
+  work();
+  for (std::thread& helper : helpers) helper.join();
+  for (const Picture& picture : pictures) {
+    if (picture.error) std::rethrow_exception(picture.error);
+  }
+}
+
 }  // namespace
 
 std::string panel_label(const char* letter, const RenderOptions& options, const Frame& frame) {
@@ -47,31 +100,47 @@ std::string panel_label(const char* letter, const RenderOptions& options, const 
 
 void write_diff_folder(OutputFolder& out, const DiffSide& a, const DiffSide& b,
                        const CompareResult& result, const ComparePolicy& policy,
-                       const std::string& scene_name) {
+                       const std::string& scene_name, PhaseClock* clock) {
   write_diff_folder(out, {a.frame, panel_label("A", a.options, a.frame), side_info(a)},
                     {b.frame, panel_label("B", b.options, b.frame), side_info(b)}, result, policy,
-                    scene_name);
+                    scene_name, clock);
 }
 
 void write_diff_folder(OutputFolder& out, const FolderSide& a, const FolderSide& b,
                        const CompareResult& result, const ComparePolicy& policy,
-                       const std::string& scene_name) {
-  const Image image_a = a.frame.image(), image_b = b.frame.image();
-  const Image heatmap = error_heatmap(result);
-  save_png(out.file("a.png"), image_a);
-  save_png(out.file("b.png"), image_b);
-  save_png(out.file("heatmap.png"), heatmap);
-  save_png(out.file("mask.png"), cause_mask(result));
-  save_png(out.file("composite.png"),
-           composite({{&image_a, a.label},
-                      {&image_b, b.label},
-                      {&heatmap,
-                       "difference (log scale), max " + std::to_string(result.max_abs_overall)}},
-                     figures_text(result)));
+                       const std::string& scene_name, PhaseClock* clock) {
+  // The frames' own pixels, not copies: at 4K each is 33 MB.
+  const ImageView image_a(a.frame.width, a.frame.height, a.frame.colour);
+  const ImageView image_b(b.frame.width, b.frame.height, b.frame.colour);
+  const Image heatmap = error_heatmap(result);  // the composite shows it too
+  if (clock) clock->lap("heatmap");
+  const std::string heatmap_label =
+      "difference (log scale), max " + std::to_string(result.max_abs_overall);
+  std::vector<Picture> pictures = {
+      {"composite.png",
+       [&](Image& made) -> ImageView {
+         made = composite({{image_a, a.label}, {image_b, b.label}, {heatmap, heatmap_label}},
+                          figures_text(result));
+         return made;
+       }},
+      {"a.png", [&](Image&) { return image_a; }},
+      {"b.png", [&](Image&) { return image_b; }},
+      {"heatmap.png", [&](Image&) -> ImageView { return heatmap; }},
+      {"mask.png", [&](Image& made) -> ImageView { return made = cause_mask(result); }},
+  };
+  save_pictures(out, pictures);
+  if (clock) {
+    for (const Picture& picture : pictures) {
+      clock->note(std::string("  ") + picture.name + " (in parallel)", picture.ms);
+    }
+    clock->lap("pictures made and written");
+  }
   write_file_atomically(out.file("report.json"),
                         diff_report_json(result, policy, a.info, b.info, scene_name) + "\n");
+  if (clock) clock->lap("report.json");
   write_file_atomically(out.file("report.html"), diff_report_html(result, policy, a.info, b.info,
                                                                   scene_name, out.staging()));
+  if (clock) clock->lap("report.html");
 }
 
 }  // namespace pipediff

@@ -1,6 +1,7 @@
 // The outputs of `pipediff diff` in one folder: a.png, b.png, heatmap.png, mask.png,
 // composite.png, report.json and report.html. The command line and the window's "save" write
-// them with this one function.
+// them with this one function. The five pictures are made and encoded on as many threads as
+// the machine has cores (at most five): at 4K their PNGs were most of diff's time.
 #pragma once
 
 #include <string>
@@ -8,6 +9,7 @@
 #include "base/output_folder.h"
 #include "compare/compare.h"
 #include "compare/report.h"
+#include "session/phase_clock.h"
 #include "session/render_options.h"
 
 namespace pipediff {
@@ -19,10 +21,11 @@ struct DiffSide {
   const Frame& frame;
 };
 
-// Writes every file into `out`'s staging folder; the caller commits.
+// Writes every file into `out`'s staging folder; the caller commits. Each file is a phase of
+// `clock`, when there is one.
 void write_diff_folder(OutputFolder& out, const DiffSide& a, const DiffSide& b,
                        const CompareResult& result, const ComparePolicy& policy,
-                       const std::string& scene_name);
+                       const std::string& scene_name, PhaseClock* clock = nullptr);
 
 // A pipeline's panel label in the composite: "A: gl-shader, rules gl" and, for GL, the context
 // and the renderer's first word.
@@ -37,6 +40,6 @@ struct FolderSide {
 };
 void write_diff_folder(OutputFolder& out, const FolderSide& a, const FolderSide& b,
                        const CompareResult& result, const ComparePolicy& policy,
-                       const std::string& scene_name);
+                       const std::string& scene_name, PhaseClock* clock = nullptr);
 
 }  // namespace pipediff

@@ -68,6 +68,11 @@ void add_render_options(CLI::App& command, RenderOptions& options, bool with_pip
   command.add_option("--rules", options.rules, rules_help())->capture_default_str();
   command.add_option("--shading", options.shading, "flat, gouraud or phong (default: the scene's)");
   command.add_option("--size", options.size, "image size WxH (default: the scene's)");
+  command
+      .add_option("--threads", options.threads,
+                  "threads to draw on, for cpu-raster, cpu-ray and llvmpipe alike (default: the "
+                  "machine's cores); the picture is the same on any count")
+      ->check(CLI::Range(1, 256));
   command.add_flag("--wireframe", options.wireframe, "stroke triangle edges instead of filling");
   command.add_flag("-v,--verbose", options.verbose, "print the scene, the rules and what was kept");
   command.add_flag("--shadows", options.shadows, "cpu-ray: hard shadows from the point lights");
@@ -124,6 +129,7 @@ PreparedSide prepare_side(const RenderOptions& options, const Scene& scene) {
   PreparedSide side;
   side.pipeline = &find_pipeline(options.pipeline);
   side.renderer.context = options.context;
+  side.renderer.threads = options.threads;
   check_renderer_options(side.renderer);
   const RuleRequest rules = fit_rules(options.rules, *side.pipeline);
   RenderRequest& request = side.request;
@@ -153,7 +159,7 @@ void check_render_options(const RenderOptions& options) {
   check_renderer_options({options.context});
 }
 
-Renderer& Renderers::for_side(const PreparedSide& side, const Scene& scene) {
+Renderer& Renderers::for_side(const PreparedSide& side, const Scene& scene, PhaseClock* clock) {
   const std::string pipeline(side.pipeline->pipeline);
   // CPU pipelines ignore the context: one renderer serves both.
   const std::string context = side.pipeline->gl_context ? side.renderer.context : "";
@@ -161,14 +167,17 @@ Renderer& Renderers::for_side(const PreparedSide& side, const Scene& scene) {
     if (entry.pipeline == pipeline && entry.context == context) return *entry.renderer;
   }
   entries_.push_back({pipeline, context, create_renderer(pipeline, side.renderer)});
+  if (clock) clock->lap(pipeline + (context.empty() ? ": renderer" : ": renderer and GL context"));
   entries_.back().renderer->load(scene);
+  if (clock) clock->lap(pipeline + ": scene loaded");
   return *entries_.back().renderer;
 }
 
-Frame render_side(Renderers& renderers, const PreparedSide& side, const Scene& scene,
-                  bool verbose) {
-  Renderer& renderer = renderers.for_side(side, scene);
+Frame render_side(Renderers& renderers, const PreparedSide& side, const Scene& scene, bool verbose,
+                  PhaseClock* clock) {
+  Renderer& renderer = renderers.for_side(side, scene, clock);
   Frame frame = renderer.render(side.request);
+  if (clock) clock->lap(std::string(side.pipeline->pipeline) + ": frame");
   if (verbose && !renderer.report().empty()) {
     std::fprintf(stderr, "%s\n", renderer.report().c_str());
   }

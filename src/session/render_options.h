@@ -11,6 +11,7 @@
 #include "pipeline/renderer.h"
 #include "registry/registry.h"
 #include "scene/scene.h"
+#include "session/phase_clock.h"
 
 namespace pipediff {
 
@@ -26,6 +27,7 @@ struct RenderOptions {
   bool shadows = false;
   int soft_shadows = 0;
   float light_radius = 0.0f;
+  int threads = 0;  // 0: the machine's cores
 };
 
 // `with_pipeline`: render takes --pipeline; diff takes --a and --b instead.
@@ -50,8 +52,9 @@ void check_render_options(const RenderOptions& options);
 // pipeline share one (its programs, buffers and BVH).
 class Renderers {
  public:
-  // The renderer for `side`, made and loaded with `scene` the first time.
-  Renderer& for_side(const PreparedSide& side, const Scene& scene);
+  // The renderer for `side`, made and loaded with `scene` the first time (each a lap of
+  // `clock`, when there is one).
+  Renderer& for_side(const PreparedSide& side, const Scene& scene, PhaseClock* clock = nullptr);
 
  private:
   struct Entry {
@@ -61,7 +64,9 @@ class Renderers {
   std::vector<Entry> entries_;
 };
 
-// Draws the side and, verbose, says what drew it on stderr.
-Frame render_side(Renderers& renderers, const PreparedSide& side, const Scene& scene, bool verbose);
+// Draws the side and, verbose, says what drew it on stderr; the renderer's set-up and the frame
+// are laps of `clock`, when there is one.
+Frame render_side(Renderers& renderers, const PreparedSide& side, const Scene& scene, bool verbose,
+                  PhaseClock* clock = nullptr);
 
 }  // namespace pipediff

@@ -150,8 +150,8 @@ std::vector<std::uint32_t> decode_id_image(const Image& ids, int width, int heig
   return out;
 }
 
-CaseRunner::CaseRunner(std::string manifest_folder, std::string out)
-    : manifest_folder_(std::move(manifest_folder)), out_(std::move(out)) {
+CaseRunner::CaseRunner(std::string manifest_folder, std::string out, int threads)
+    : manifest_folder_(std::move(manifest_folder)), out_(std::move(out)), threads_(threads) {
   work_ = out_ + "/.work/" + std::to_string(getpid());
   std::filesystem::create_directories(work_);
 }
@@ -178,7 +178,7 @@ void CaseRunner::use_scene(const SuiteCase& c) {
 Renderer& CaseRunner::renderer_for(const std::string& pipeline, const std::string& context) {
   const bool gl = find_pipeline(pipeline).gl_context;
   Loaded& loaded = renderers_[gl ? pipeline + "@" + context : pipeline];
-  if (!loaded.renderer) loaded.renderer = create_renderer(pipeline, {context});
+  if (!loaded.renderer) loaded.renderer = create_renderer(pipeline, {context, threads_});
   if (loaded.generation != scene_generation_) {
     loaded.renderer->load(scene_);
     loaded.generation = scene_generation_;

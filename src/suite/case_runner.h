@@ -18,7 +18,8 @@ class CaseRunner {
  public:
   // `manifest_folder`: where commands run and relative paths start; `out`: the run's folder,
   // where cases that do not pass write their diff folder (cases/NAME) and commands their files.
-  CaseRunner(std::string manifest_folder, std::string out);
+  // Its renderers draw on `threads` threads.
+  CaseRunner(std::string manifest_folder, std::string out, int threads);
   ~CaseRunner();
 
   // Never throws for a problem of the case itself: that is its outcome.
@@ -32,6 +33,7 @@ class CaseRunner {
   void use_scene(const SuiteCase& c);
 
   std::string manifest_folder_, out_, work_;
+  int threads_;
   Scene scene_;
   std::string scene_key_;  // which case's scene scene_ holds
   int scene_generation_ = 0;

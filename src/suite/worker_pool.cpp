@@ -102,8 +102,9 @@ class Pool {
       for (int fd = 4; fd < 1024; ++fd) close(fd);
       const int null = open("/dev/null", O_WRONLY);
       if (null >= 0) dup2(null, 1);
+      const std::string threads = std::to_string(options_.threads);
       execl(options_.program.c_str(), "pipediff", "suite", "--worker", cases_file_.c_str(), "--out",
-            options_.out.c_str(), static_cast<char*>(nullptr));
+            options_.out.c_str(), "--threads", threads.c_str(), static_cast<char*>(nullptr));
       _exit(127);
     }
     setpgid(pid, pid);
@@ -281,12 +282,12 @@ std::vector<CaseResult> run_in_workers(const std::vector<SuiteCase>& cases,
   return results;
 }
 
-int worker_main(const std::string& cases_file, const std::string& out) {
+int worker_main(const std::string& cases_file, const std::string& out, int threads) {
   const std::string text = read_file(cases_file);
   const auto newline = text.find('\n');
   const std::string folder = text.substr(0, newline);
   const std::vector<SuiteCase> cases = parse_cases_json(text.substr(newline + 1));
-  CaseRunner runner(folder, out);
+  CaseRunner runner(folder, out, threads);
   // A test hook: the cases matching this glob crash the worker, as a driver bug would.
   const char* crash = std::getenv("PIPEDIFF_SUITE_CRASH");
   std::string line;

@@ -20,6 +20,7 @@ struct PoolOptions {
   std::string manifest_folder;  // where the cases' commands run
   std::string out;              // the run's folder
   int jobs = 1;                 // worker processes
+  int threads = 1;              // each worker's renderers' threads (registry.h)
   double timeout = 0.0;         // > 0: every case's limit in seconds, instead of its own
   bool rerun_failures = true;
   // After each case's final outcome: the result, cases finished, cases in all.
@@ -35,7 +36,8 @@ std::vector<CaseResult> run_in_workers(const std::vector<SuiteCase>& cases,
 
 // The worker's side (`pipediff suite --worker FILE --out DIR`): reads the cases written by
 // run_in_workers from FILE, then case indices from stdin, one a line, and answers each with its
-// result, one JSON line on file descriptor 3. Returns the process's exit code.
-int worker_main(const std::string& cases_file, const std::string& out);
+// result, one JSON line on file descriptor 3; its renderers draw on `threads` threads. Returns the
+// process's exit code.
+int worker_main(const std::string& cases_file, const std::string& out, int threads);
 
 }  // namespace pipediff

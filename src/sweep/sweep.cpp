@@ -64,7 +64,7 @@ SweepResult run_sweep(const SweepOptions& options) {
   if (options.cases < 1) throw InputError("--cases: a sweep needs at least one case");
 
   // The three renderers live for the whole sweep; each model is loaded into them in turn.
-  const RendererOptions made{options.context};
+  const RendererOptions made{options.context, options.threads};
   std::unique_ptr<Renderer> cpu = create_renderer("cpu-raster", made);
   std::unique_ptr<Renderer> shader = create_renderer("gl-shader", made);
   std::unique_ptr<Renderer> fixed = create_renderer("gl-fixed", made);

@@ -53,6 +53,7 @@ struct SweepOptions {
   int cases = 100;
   std::uint64_t seed = 1;
   std::string context = "egl";
+  int threads = 0;  // the renderers' (registry.h): 0 for the machine's cores
   // After each case: cases done, cases in all, cases failing so far.
   std::function<void(int, int, std::size_t)> progress;
 };

@@ -6,9 +6,11 @@
 #include <CLI/CLI.hpp>
 
 #include "base/error.h"
+#include "base/frame_memory.h"
 #include "view/view_app.h"
 
 int main(int argc, char** argv) {
+  pipediff::keep_freed_frames_for_reuse();
   CLI::App app{
       "pipediff-view: one scene through two pipelines under one camera, side by side with "
       "their difference, live. Orbit, flip rules, inspect a pixel, explain the view, save it "

@@ -17,6 +17,7 @@
 #include <cmath>
 
 #include "raster/interpolation.h"
+#include "raster/pixel_rect.h"
 
 namespace pipediff {
 
@@ -65,12 +66,23 @@ inline bool llvmpipe_front_facing(glm::vec2 w0, glm::vec2 w1, glm::vec2 w2, int 
   return pixel_centres_detail::edge(p0, p1, p2.x, p2.y) < 0.0;
 }
 
-// visit(x, y) for every pixel centre the triangle (p0, p1, p2), in pixel space, covers inside a
-// width x height image, in rows [row_begin, row_end) only (the default: all). Either winding.
-template <class Visit>
-void for_each_covered_pixel_centre(glm::vec2 p0, glm::vec2 p1, glm::vec2 p2, int width, int height,
-                                   Visit&& visit, int row_begin = 0, int row_end = -1) {
-  if (row_end < 0) row_end = height;
+// Whether every edge function of a triangle with these snapped corners is exact in double at
+// every pixel of an image up to 2^16 pixels a side: corners within 2^16 pixels of the origin, on
+// the 1/256 grid, make each product at most 50 bits and each difference of two 51.
+inline bool exact_in_double(glm::vec2 p0, glm::vec2 p1, glm::vec2 p2) {
+  constexpr float limit = 65536.0f;
+  for (const glm::vec2& p : {p0, p1, p2}) {
+    if (!(std::fabs(p.x) <= limit && std::fabs(p.y) <= limit)) return false;
+  }
+  return true;
+}
+
+// visit_run(y, first, last) for every run of pixel centres [first, last] in row y that the
+// triangle (p0, p1, p2), in pixel space, covers inside `clip` (the image, or a tile of it), row by
+// row, left to right. Either winding.
+template <class VisitRun>
+void for_each_covered_run(glm::vec2 p0, glm::vec2 p1, glm::vec2 p2, PixelRect clip,
+                          VisitRun&& visit_run) {
   using namespace pixel_centres_detail;
   for (glm::vec2* p : {&p0, &p1, &p2}) *p = {snap_to_subpixel(p->x), snap_to_subpixel(p->y)};
   const double area = edge(p0, p1, p2.x, p2.y);
@@ -79,26 +91,68 @@ void for_each_covered_pixel_centre(glm::vec2 p0, glm::vec2 p1, glm::vec2 p2, int
   const double min_x = std::min({p0.x, p1.x, p2.x}), max_x = std::max({p0.x, p1.x, p2.x});
   const double min_y = std::min({p0.y, p1.y, p2.y}), max_y = std::max({p0.y, p1.y, p2.y});
   // Clamped before the conversion: a corner projected absurdly far must not overflow an int.
-  const int x0 = int(std::clamp(std::ceil(min_x), 0.0, double(width)));
-  const int x1 = int(std::clamp(std::floor(max_x), -1.0, width - 1.0));
-  const int y0 = int(std::clamp(std::ceil(min_y), double(row_begin), double(row_end)));
-  const int y1 = int(std::clamp(std::floor(max_y), row_begin - 1.0, row_end - 1.0));
+  const int x0 = int(std::clamp(std::ceil(min_x), double(clip.x0), double(clip.x1)));
+  const int x1 = int(std::clamp(std::floor(max_x), clip.x0 - 1.0, clip.x1 - 1.0));
+  const int y0 = int(std::clamp(std::ceil(min_y), double(clip.y0), double(clip.y1)));
+  const int y1 = int(std::clamp(std::floor(max_y), clip.y0 - 1.0, clip.y1 - 1.0));
+  const glm::vec2 from[3] = {p1, p2, p0}, to[3] = {p2, p0, p1};
   const bool ties[3] = {owns_ties(p1, p2), owns_ties(p2, p0), owns_ties(p0, p1)};
+  auto inside_edge = [&](int k, int x, int y) {
+    const double w = edge(from[k], to[k], x, y);
+    return w > 0.0 || (w == 0.0 && ties[k]);
+  };
+  auto inside = [&](int x, int y) {
+    return inside_edge(0, x, y) && inside_edge(1, x, y) && inside_edge(2, x, y);
+  };
+  if (!exact_in_double(p0, p1, p2)) {
+    // Far corners: every centre of the box tested, as the test decides it in double.
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        if (inside(x, y)) visit_run(y, x, x);
+    return;
+  }
+  // Exact edge functions are linear in x along a row: the centres inside one edge are a run to
+  // one side of where it crosses the row, and those inside all three the runs' overlap. Each
+  // edge's crossing is estimated by a division and then settled by the test itself, so the run
+  // holds exactly the centres the test accepts, with no test of the centres between.
   for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
-      const double w[3] = {edge(p1, p2, x, y), edge(p2, p0, x, y), edge(p0, p1, x, y)};
-      bool inside = true;
-      for (int k = 0; k < 3 && inside; ++k) inside = w[k] > 0.0 || (w[k] == 0.0 && ties[k]);
-      if (inside) visit(x, y);
+    int first = x0, last = x1;
+    for (int k = 0; k < 3 && first <= last; ++k) {
+      const double dy = double(to[k].y) - from[k].y;  // the edge function falls by dy per pixel
+      if (dy == 0.0) {
+        if (!inside_edge(k, first, y)) first = last + 1;
+        continue;
+      }
+      const double crossing = from[k].x + (double(to[k].x) - from[k].x) * (y - from[k].y) / dy;
+      if (dy < 0.0) {  // inside from the crossing rightwards
+        int x = int(std::ceil(std::clamp(crossing, double(first), last + 1.0)));
+        while (x > first && inside_edge(k, x - 1, y)) --x;
+        while (x <= last && !inside_edge(k, x, y)) ++x;
+        first = x;
+      } else {  // inside up to the crossing
+        int x = int(std::floor(std::clamp(crossing, first - 1.0, double(last))));
+        while (x < last && inside_edge(k, x + 1, y)) ++x;
+        while (x >= first && !inside_edge(k, x, y)) --x;
+        last = x;
+      }
     }
+    if (first <= last) visit_run(y, first, last);
   }
 }
 
-// plot(x, y, attributes) for every covered pixel inside a width x height image, in rows
-// [row_begin, row_end) only (the default: all).
+// visit(x, y) for every pixel centre the triangle covers inside `clip`, row by row, left to
+// right.
+template <class Visit>
+void for_each_covered_pixel_centre(glm::vec2 p0, glm::vec2 p1, glm::vec2 p2, PixelRect clip,
+                                   Visit&& visit) {
+  for_each_covered_run(p0, p1, p2, clip, [&](int y, int first, int last) {
+    for (int x = first; x <= last; ++x) visit(x, y);
+  });
+}
+
+// plot(x, y, attributes) for every covered pixel inside `clip` (the image, or a tile of it).
 template <class V, class Plot>
-void fill_triangle_pixel_centres(V v0, V v1, V v2, int width, int height, Plot&& plot,
-                                 int row_begin = 0, int row_end = -1) {
+void fill_triangle_pixel_centres(V v0, V v1, V v2, PixelRect clip, Plot&& plot) {
   using namespace pixel_centres_detail;
   glm::vec2 raw[3] = {v0.pixel, v1.pixel, v2.pixel};  // before snapping
   for (V* v : {&v0, &v1, &v2}) {
@@ -124,8 +178,7 @@ void fill_triangle_pixel_centres(V v0, V v1, V v2, int width, int height, Plot&&
     const V first = b2 < 1.0f ? lerp(v0, v1, b1 / (1.0f - b2)) : v0;
     plot(x, y, lerp(first, v2, b2));
   };
-  for_each_covered_pixel_centre(v0.pixel, v1.pixel, v2.pixel, width, height, covered, row_begin,
-                                row_end);
+  for_each_covered_pixel_centre(v0.pixel, v1.pixel, v2.pixel, clip, covered);
 }
 
 }  // namespace pipediff

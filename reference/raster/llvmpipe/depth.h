@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/always_inline.h"
+
 namespace pipediff {
 
 // A 24-bit depth buffer holds z (2^24 - 1) rounded; ties then go to the first drawn. As llvmpipe
@@ -12,7 +14,7 @@ namespace pipediff {
 // mantissa's plus one): the product in float, then rounded to nearest even. The float product is
 // itself rounded (to 1/2 or 1/4 step at the depths of most scenes), which decides which of two
 // nearly equal depths wins: the edge two triangles share in wireframe.
-inline float z24_depth(float window_z) {
+PIPEDIFF_ALWAYS_INLINE float z24_depth(float window_z) {
   constexpr float steps = 16777215.0f;
   return float(double(std::nearbyint(std::clamp(window_z, 0.0f, 1.0f) * steps)) / double(steps));
 }

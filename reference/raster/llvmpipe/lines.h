@@ -34,6 +34,7 @@
 #include <glm/vec2.hpp>
 
 #include "raster/llvmpipe/planes.h"
+#include "raster/pixel_rect.h"
 
 namespace pipediff {
 
@@ -195,12 +196,12 @@ class GlLine {
   }
 
   // visit(x, y) for each pixel the line covers, x and y its integer indices from GL's window
-  // origin (y up), inside a width x height framebuffer: the parallelogram's four edges as
+  // origin (y up), inside `clip` (in those coordinates too): the parallelogram's four edges as
   // lp_setup_line.c sets them up (c = dcdx x_i - dcdy y_i, one more on the edges that own their
   // ties) and the rasteriser tests them (inside where c + dcdy y - dcdx x > 0), over its bounding
   // box.
   template <class Visit>
-  void for_each_pixel(int width, int height, Visit&& visit) const {
+  void for_each_pixel(PixelRect clip, Visit&& visit) const {
     if (empty_) return;
     std::array<std::int64_t, 4> c, dcdx, dcdy;
     for (int i = 0; i < 4; ++i) {
@@ -212,10 +213,10 @@ class GlLine {
     }
     const auto [min_x, max_x] = std::minmax_element(x_.begin(), x_.end());
     const auto [min_y, max_y] = std::minmax_element(y_.begin(), y_.end());
-    const std::int64_t x0 = std::max<std::int64_t>((*min_x + 255) >> 8, 0);
-    const std::int64_t x1 = std::min<std::int64_t>(((*max_x + 255) >> 8) - 1, width - 1);
-    const std::int64_t y0 = std::max<std::int64_t>((*min_y + 255) >> 8, 0);
-    const std::int64_t y1 = std::min<std::int64_t>(((*max_y + 255) >> 8) - 1, height - 1);
+    const std::int64_t x0 = std::max<std::int64_t>((*min_x + 255) >> 8, clip.x0);
+    const std::int64_t x1 = std::min<std::int64_t>(((*max_x + 255) >> 8) - 1, clip.x1 - 1);
+    const std::int64_t y0 = std::max<std::int64_t>((*min_y + 255) >> 8, clip.y0);
+    const std::int64_t y1 = std::min<std::int64_t>(((*max_y + 255) >> 8) - 1, clip.y1 - 1);
     for (std::int64_t y = y0; y <= y1; ++y) {
       for (std::int64_t x = x0; x <= x1; ++x) {
         bool inside = true;

@@ -27,6 +27,8 @@
 
 #include <glm/vec2.hpp>
 
+#include "base/always_inline.h"
+
 namespace pipediff {
 
 // Whether llvmpipe's setup swaps v0 and v1: the fixed-point area on positions snapped to 1/256
@@ -42,7 +44,9 @@ inline bool llvmpipe_swaps_01(glm::vec2 w0, glm::vec2 w1, glm::vec2 w2) {
 struct AttributePlane {
   float a0 = 0.0f, dadx = 0.0f, dady = 0.0f;
   // The value at pixel (x, y), integer indices from the framebuffer origin (y up).
-  float at(float x, float y) const { return std::fma(dady, y, std::fma(dadx, x, a0)); }
+  PIPEDIFF_ALWAYS_INLINE float at(float x, float y) const {
+    return std::fma(dady, y, std::fma(dadx, x, a0));
+  }
 };
 
 // A triangle's setup, from its vertices in GL window coordinates (y up, pixel centres at

@@ -1,16 +1,22 @@
 // Tests of image loading and saving: PPM P3/P6 (comments, maxvals, 2-byte samples), PNG round
-// trips, JPEG through stb, and the errors for missing, damaged and absurd files.
+// trips (and our PNGs read by a decoder of python3's own, png_pixels.py), JPEG, and the errors
+// for missing, damaged and absurd files.
 // Expected 8-bit values are worked out by hand as round(v * 255 / maxval) in the comments.
 #include <unistd.h>
 
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "base/error.h"
 #include "image/image.h"
+#include "image/png_encoder.h"
 #include "image/ppm.h"
 #include "temp_dir.h"
 
@@ -214,6 +220,49 @@ TEST(LoadImageTest, PngRoundTrip) {
     EXPECT_EQ(entry.path().filename(), "round.png");
   }
   EXPECT_EQ(files, 1);
+}
+
+// The encoder's files are valid PNG to a decoder that shares no code with libpng: python3's
+// zlib and png_pixels.py's own unfiltering, which checks every CRC and the Adler-32 too.
+TEST(SavePngTest, AnIndependentDecoderReadsTheSamePixels) {
+  TempDir dir;
+  // An odd size, smooth ramps, noise and every alpha: each row filter and byte value matters.
+  Image image(257, 131);
+  std::uint32_t noise = 12345;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      noise = noise * 1664525u + 1013904223u;
+      image.at(x, y) = {std::uint8_t(x), std::uint8_t(y * 2 + x / 16), std::uint8_t(noise >> 24),
+                        std::uint8_t(x + y)};
+    }
+  }
+  const std::string png = dir.file("ours.png"), raw = dir.file("ours.rgba");
+  save_png(png, image);
+  const std::string command = "python3 " + std::string(PIPEDIFF_SOURCE_DIR) +
+                              "/tests/unit/image/png_pixels.py " + png + " " + raw + " >/dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::ifstream in(raw, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(bytes.size(), image.pixels.size() * 4);
+  EXPECT_EQ(std::memcmp(bytes.data(), image.pixels.data(), bytes.size()), 0);
+  EXPECT_EQ(load_image(png).pixels, image.pixels);  // and libpng agrees
+}
+
+// A view saves the pixels it names, a frame's own vector without a copy; a view whose pixel
+// count does not match its size is refused, naming the file.
+TEST(SavePngTest, ViewsAndTheirChecks) {
+  TempDir dir;
+  const std::vector<Rgba8> pixels = {{1, 2, 3, 4},     {5, 6, 7, 8},     {9, 10, 11, 12},
+                                     {13, 14, 15, 16}, {17, 18, 19, 20}, {21, 22, 23, 24}};
+  const std::string path = dir.file("view.png");
+  save_png(path, ImageView(3, 2, pixels));
+  const Image loaded = load_image(path);
+  EXPECT_EQ(loaded.width, 3);
+  EXPECT_EQ(loaded.pixels, pixels);
+  expect_input_error([&] { save_png(dir.file("short.png"), ImageView(4, 2, pixels)); },
+                     dir.file("short.png"));
+  expect_input_error([&] { encode_png(ImageView(), "empty.png"); }, "empty.png");
+  EXPECT_FALSE(fs::exists(dir.file("short.png")));
 }
 
 TEST(LoadImageTest, SizesComeFromTheHeaderAlone) {

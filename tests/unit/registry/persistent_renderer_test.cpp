@@ -80,8 +80,8 @@ TEST(PersistentRenderer, EachPipelineKeepsWhatDoesNotChangeAndRedoesWhatDoes) {
     }
     const SetupCounts& counts = renderer->setup_counts();
     EXPECT_EQ(counts.frames, 6) << name;
-    if (std::string(name) == "cpu-ray") {
-      EXPECT_EQ(counts.geometry_builds, 1) << name;  // the BVH
+    if (!pipeline.gl_context) {
+      EXPECT_EQ(counts.geometry_builds, 1) << name;  // the BVH, or the world-space meshes
     }
     if (!pipeline.gl_context) continue;
     EXPECT_EQ(counts.contexts, 1) << name;

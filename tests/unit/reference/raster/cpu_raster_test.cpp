@@ -15,7 +15,7 @@ namespace {
 
 // One frame through a fresh cpu-raster renderer.
 Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
-  return test::render_once(make_cpu_raster_renderer(), scene, request);
+  return test::render_once(make_cpu_raster_renderer(2), scene, request);
 }
 
 // A camera at the origin looking down -z with f = 1 and a 64-pixel image plane one unit high.

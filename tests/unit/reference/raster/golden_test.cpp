@@ -14,7 +14,7 @@ namespace {
 
 // One frame through a fresh cpu-raster renderer.
 Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
-  return test::render_once(make_cpu_raster_renderer(), scene, request);
+  return test::render_once(make_cpu_raster_renderer(2), scene, request);
 }
 
 void expect_matches_golden(Shading shading, const std::string& name) {

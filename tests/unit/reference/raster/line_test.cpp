@@ -18,7 +18,7 @@ using test::Point;
 std::vector<std::pair<int, int>> plotted(glm::vec2 a, glm::vec2 b, int width = 100,
                                          int height = 100) {
   std::vector<std::pair<int, int>> pixels;
-  draw_line(Point{a}, Point{b}, width, height, [&](int x, int y, const Point&) {
+  draw_line(Point{a}, Point{b}, whole_image(width, height), [&](int x, int y, const Point&) {
     pixels.push_back({x, y});
   });
   return pixels;

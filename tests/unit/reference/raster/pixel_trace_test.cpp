@@ -238,7 +238,7 @@ TEST(PixelTrace, ExplainsEveryTracedPixelOfTheFrame) {
   unsigned seed = 20240601;
   for (const std::string scene_name : {"cornell", "sphere", "cornell-textured"}) {
     const Scene scene = load_scene(scene_name);
-    auto renderer = make_cpu_raster_renderer();
+    auto renderer = make_cpu_raster_renderer(2);
     renderer->load(scene);
     // The sphere's 2,976 triangles make each trace cost milliseconds (the vertex stage runs for
     // every one): there, the presets only and fewer random pixels.
@@ -274,7 +274,7 @@ TEST(PixelTrace, ExplainsEveryTracedPixelOfTheFrame) {
 
 TEST(PixelTrace, BackgroundPixelHasNoHistory) {
   const Scene scene = load_scene("cornell");
-  auto renderer = make_cpu_raster_renderer();
+  auto renderer = make_cpu_raster_renderer(2);
   renderer->load(scene);
   RenderRequest request = request_for({"cornell", "notes", Shading::phong, true});
   const Frame frame = renderer->render(request);
@@ -293,7 +293,7 @@ TEST(PixelTrace, BackgroundPixelHasNoHistory) {
 TEST(PixelTrace, OverlappingSurfacesLeaveAHistory) {
   // The Cornell box's back wall lies behind its blocks: somewhere a fragment loses the test.
   const Scene scene = load_scene("cornell");
-  auto renderer = make_cpu_raster_renderer();
+  auto renderer = make_cpu_raster_renderer(2);
   renderer->load(scene);
   const RenderRequest request = request_for({"cornell", "notes", Shading::flat, false});
   int with_losers = 0;
@@ -306,7 +306,7 @@ TEST(PixelTrace, OverlappingSurfacesLeaveAHistory) {
 
 TEST(PixelTrace, TracingLeavesLaterRendersAsTheyWere) {
   const Scene scene = load_scene("sphere");
-  auto renderer = make_cpu_raster_renderer();
+  auto renderer = make_cpu_raster_renderer(2);
   renderer->load(scene);
   for (const std::string rules : {"notes", "gl"}) {
     const RenderRequest request = request_for({"sphere", rules, Shading::phong, false});
@@ -325,7 +325,7 @@ TEST(PixelTrace, TracingLeavesLaterRendersAsTheyWere) {
 
 TEST(PixelTrace, PixelOutsideTheImageThrowsOutOfRange) {
   const Scene scene = load_scene("cornell");
-  auto renderer = make_cpu_raster_renderer();
+  auto renderer = make_cpu_raster_renderer(2);
   renderer->load(scene);
   const RenderRequest request = request_for({"cornell", "notes", Shading::flat, false});
   for (glm::ivec2 p :
@@ -336,14 +336,14 @@ TEST(PixelTrace, PixelOutsideTheImageThrowsOutOfRange) {
 }
 
 TEST(PixelTrace, TraceBeforeLoadIsALogicError) {
-  auto renderer = make_cpu_raster_renderer();
+  auto renderer = make_cpu_raster_renderer(2);
   EXPECT_THROW(renderer->trace_pixel(request_for({"cornell", "notes", Shading::flat, false}), 0, 0),
                std::logic_error);
 }
 
 TEST(PixelTrace, PipelinesThatCannotTraceSayNothing) {
   const Scene scene = load_scene("cornell");
-  auto renderer = make_cpu_ray_renderer();
+  auto renderer = make_cpu_ray_renderer(2);
   renderer->load(scene);
   const RenderRequest request = test::fitted(
       request_for({"cornell", "notes", Shading::phong, false}), renderer->capabilities());

@@ -19,9 +19,10 @@ using test::Coverage;
 using test::Point;
 
 void fill(Coverage& coverage, glm::vec2 a, glm::vec2 b, glm::vec2 c, int size = 64) {
-  fill_triangle_rakes(Point{a}, Point{b}, Point{c}, size, size, [&](int x, int y, const Point&) {
-    ++coverage[{x, y}];
-  });
+  fill_triangle_rakes(Point{a}, Point{b}, Point{c}, whole_image(size, size),
+                      [&](int x, int y, const Point&) {
+                        ++coverage[{x, y}];
+                      });
 }
 
 }  // namespace
@@ -59,7 +60,7 @@ TEST(Rakes, TwoTrianglesSharingADiagonalBothFillIt) {
 TEST(Rakes, AttributesAreAffineAlongEachRake) {
   // A rake from x = 0 (value 0) to x = 4 (value 8): 5 pixels, values I(0, 8, 5) = 0, 2, 4, 6, 8.
   std::map<int, float> row0;
-  fill_triangle_rakes(Point{{0, 0}, 0}, Point{{4, 0}, 8}, Point{{0, 4}, 0}, 16, 16,
+  fill_triangle_rakes(Point{{0, 0}, 0}, Point{{4, 0}, 8}, Point{{0, 4}, 0}, whole_image(16, 16),
                       [&](int x, int y, const Point& p) {
                         if (y == 0) row0[x] = p.value;
                       });

@@ -2,6 +2,7 @@
 // shadows where a hand-placed occluder hides the light, and follows its rules.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 
@@ -17,10 +18,10 @@ namespace {
 
 // One frame through a fresh renderer of each pipeline.
 Frame render_cpu_ray(const Scene& scene, const RenderRequest& request) {
-  return test::render_once(make_cpu_ray_renderer(), scene, request);
+  return test::render_once(make_cpu_ray_renderer(2), scene, request);
 }
 Frame render_cpu_raster(const Scene& scene, const RenderRequest& request) {
-  return test::render_once(make_cpu_raster_renderer(), scene, request);
+  return test::render_once(make_cpu_raster_renderer(2), scene, request);
 }
 
 // Whether any of the 8 neighbours of (x, y) shows another primitive: the pixel is on an edge.
@@ -154,6 +155,28 @@ TEST(CpuRay, SoftShadowsAreSeededAndSoftenTheEdge) {
     penumbra += std::abs(s - h) > 5;
   }
   EXPECT_GT(penumbra, 20u);
+}
+
+TEST(CpuRay, DrawsTheSamePictureOnAnyNumberOfThreads) {
+  // Each thread keeps its own triangles' lighting and traces its own blocks' shadow rays: the
+  // frame must not depend on which thread drew which tile.
+  const Scene scene = load_scene("cornell");
+  for (const char* rules : {"notes", "gl,faces=cull-back"})
+    for (Shading shading : {Shading::flat, Shading::gouraud, Shading::phong})
+      for (int samples : {-1, 0, 3}) {
+        SCOPED_TRACE(testing::Message()
+                     << rules << " shading " << int(shading) << " samples " << samples);
+        RenderRequest r = with_rules(scene, rules, cpu_ray_capabilities());
+        r.width = 96, r.height = 80;  // not whole tiles
+        r.shading = shading;
+        r.shadows.enabled = samples >= 0;
+        r.shadows.samples = std::max(samples, 0);
+        const Frame one = test::render_once(make_cpu_ray_renderer(1), scene, r);
+        const Frame three = test::render_once(make_cpu_ray_renderer(3), scene, r);
+        EXPECT_EQ(one.colour, three.colour);
+        EXPECT_EQ(one.depth, three.depth);
+        EXPECT_EQ(one.primitive, three.primitive);
+      }
 }
 
 TEST(CpuRay, RefusesWireframeAndKeepsItsOwnCoverage) {

@@ -18,7 +18,7 @@ using test::Coverage;
 using test::Point;
 
 void fill(Coverage& coverage, glm::vec2 a, glm::vec2 b, glm::vec2 c, int size = 32) {
-  fill_triangle_pixel_centres(Point{a}, Point{b}, Point{c}, size, size,
+  fill_triangle_pixel_centres(Point{a}, Point{b}, Point{c}, whole_image(size, size),
                               [&](int x, int y, const Point&) {
                                 ++coverage[{x, y}];
                               });
@@ -84,4 +84,53 @@ TEST(PixelCentres, AWindowPositionSnapsInGlsFrameBeforeItIsFlipped) {
   EXPECT_EQ(double(snapped.y), (430.0 * 256.0 - 20097.0) / 256.0);
   EXPECT_EQ(double(snap_to_subpixel(431.0f - y - 0.5f)), (430.0 * 256.0 - 20098.0) / 256.0);
   EXPECT_EQ(double(snapped.x), std::nearbyint((326.2 - 0.5) * 256.0) / 256.0);  // 83379 steps
+}
+
+// The coverage walk finds each row's run of covered centres by the edges' crossings; the centres
+// it visits must be exactly those GL's edge test accepts, tested one by one here in the notes'
+// own terms (twice the signed area of each edge with the centre, snapped corners, the tie rule),
+// for triangles of every size and slant, on whole images and on tiles of them.
+TEST(PixelCentres, RowRunsVisitExactlyTheCentresTheEdgeTestAccepts) {
+  std::mt19937 random(20261218);
+  auto snap = [](float v) { return float(std::nearbyint(double(v) * 256.0) / 256.0); };
+  auto area2 = [](glm::dvec2 a, glm::dvec2 b, glm::dvec2 p) {
+    return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+  };
+  for (int trial = 0; trial < 3000; ++trial) {
+    const float spread = trial % 3 == 0 ? 3.0f : trial % 3 == 1 ? 40.0f : 400.0f;
+    std::uniform_real_distribution<float> coordinate(-spread * 0.2f, spread);
+    glm::vec2 p[3];
+    for (glm::vec2& v : p) {
+      v = {coordinate(random), coordinate(random)};
+      // Some corners exactly on centres and halves, where the tie rule decides.
+      if (trial % 5 == 0) v = glm::round(v * 2.0f) / 2.0f;
+    }
+    const int size = 48;
+    const PixelRect clip = trial % 2 ? whole_image(size, size) : PixelRect{7, 3, 30, 41};
+    std::map<std::pair<int, int>, int> visited;
+    for_each_covered_pixel_centre(p[0], p[1], p[2], clip, [&](int x, int y) { ++visited[{x, y}]; });
+
+    glm::dvec2 s[3];
+    for (int k = 0; k < 3; ++k) s[k] = {snap(p[k].x), snap(p[k].y)};
+    const double area = area2(s[0], s[1], s[2]);
+    if (area < 0.0) std::swap(s[1], s[2]);
+    auto owns = [](glm::dvec2 a, glm::dvec2 b) {
+      return b.y - a.y < 0.0 || (b.y == a.y && b.x - a.x < 0.0);
+    };
+    std::map<std::pair<int, int>, int> expected;
+    for (int y = clip.y0; y < clip.y1 && area != 0.0; ++y) {
+      for (int x = clip.x0; x < clip.x1; ++x) {
+        bool inside = true;
+        for (int k = 0; k < 3; ++k) {
+          const glm::dvec2 a = s[(k + 1) % 3], b = s[(k + 2) % 3];
+          const double w = area2(a, b, {x, y});
+          inside = inside && (w > 0.0 || (w == 0.0 && owns(a, b)));
+        }
+        if (inside) expected[{x, y}] = 1;
+      }
+    }
+    ASSERT_EQ(visited, expected) << "trial " << trial << ": (" << p[0].x << ", " << p[0].y << ") ("
+                                 << p[1].x << ", " << p[1].y << ") (" << p[2].x << ", " << p[2].y
+                                 << ")";
+  }
 }

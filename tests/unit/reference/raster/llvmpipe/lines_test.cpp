@@ -18,7 +18,7 @@ namespace {
 std::vector<std::pair<int, int>> gl_plotted(glm::vec2 a, glm::vec2 b) {
   auto window = [](glm::vec2 p) { return glm::vec2(p.x + 0.5f, 100.0f - 0.5f - p.y); };
   std::vector<std::pair<int, int>> pixels;
-  GlLine(window(a), window(b)).for_each_pixel(100, 100, [&](int x, int gl_y) {
+  GlLine(window(a), window(b)).for_each_pixel(whole_image(100, 100), [&](int x, int gl_y) {
     pixels.push_back({x, 99 - gl_y});
   });
   std::sort(pixels.begin(), pixels.end());

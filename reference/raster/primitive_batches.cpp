@@ -1,0 +1,136 @@
+// The vertex stage's runs: which triangles each batch takes, and the stage itself for one batch.
+#include "raster/primitive_batches.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <optional>
+
+#include "base/parallel_for.h"
+#include "raster/llvmpipe/vertex_transform.h"
+#include "raster/vertex_stage.h"
+#include "shading/surface_shading.h"
+
+namespace pipediff {
+namespace {
+
+// OBJ `l` and `p` elements: drawn in the material's colour, unlit (they have no normal). Their
+// ends go through the vertex stage as triangle corners do, so depth follows the same rule; one
+// behind the camera drops its element (notes 3.5).
+template <class VertexStage>
+void add_lines_and_points(const VertexStage& stage, const Mesh& mesh, const WorldMesh& world,
+                          std::uint32_t primitive, ScreenPrimitives& out) {
+  const Material& material = default_material();
+  auto end_point = [&](int position) -> std::optional<RasterVertex> {
+    Varyings v;
+    v.world = world.positions[position];
+    v.base = material.diffuse * vertex_colour(mesh, position);
+    v.diffuse_light = glm::vec3(1.0f);
+    const auto corner = stage.corner(world.positions[position], v);
+    if (behind_camera(corner.camera)) return std::nullopt;
+    const RasterVertex vertex = stage.to_raster(corner);
+    if (!finite_pixel(vertex)) return std::nullopt;
+    return vertex;
+  };
+  const Surface unlit{&material, false};
+  for (const auto& segment : mesh.lines) {
+    const std::uint32_t id = primitive++;
+    if (const auto a = end_point(segment[0])) {
+      if (const auto b = end_point(segment[1])) emit_line(*a, *b, unlit, id, out);
+    }
+  }
+  for (int position : mesh.points) {
+    const std::uint32_t id = primitive++;
+    if (const auto p = end_point(position)) {
+      out.push_back(
+          {ScreenPrimitive::Kind::point, {*p, RasterVertex{}, RasterVertex{}}, unlit, id});
+    }
+  }
+}
+
+// One batch's share of the scene: triangles [first, last) of an instance, or its lines and points.
+struct Run {
+  int instance;
+  std::size_t first, last;
+  bool lines_and_points;
+  std::uint32_t first_id;
+};
+
+// Runs of about an eighth of a thread's share, so that threads finishing early take more; each
+// instance's lines and points in a run after its triangles.
+std::vector<Run> cut_into_runs(const Scene& scene, int threads) {
+  std::size_t triangles = 0;
+  for (const Instance& instance : scene.instances)
+    triangles += scene.meshes[instance.mesh].triangles.size();
+  const std::size_t run_length = std::max<std::size_t>(4096, triangles / (8 * threads) + 1);
+  std::vector<Run> runs;
+  std::uint32_t triangle_id = 0, other_id = std::uint32_t(triangles);
+  for (int i = 0; i < int(scene.instances.size()); ++i) {
+    const Mesh& mesh = scene.meshes[scene.instances[i].mesh];
+    for (std::size_t first = 0; first < mesh.triangles.size(); first += run_length) {
+      const std::size_t last = std::min(mesh.triangles.size(), first + run_length);
+      runs.push_back({i, first, last, false, triangle_id});
+      triangle_id += std::uint32_t(last - first);
+    }
+    if (!mesh.lines.empty() || !mesh.points.empty()) {
+      runs.push_back({i, 0, 0, true, other_id});
+      other_id += std::uint32_t(mesh.lines.size() + mesh.points.size());
+    }
+  }
+  return runs;
+}
+
+// Every primitive once: each triangle lit at its vertices (shade_triangle), then taken to pixels
+// by the stage; lines and points after each mesh's triangles.
+template <class VertexStage>
+std::vector<PrimitiveBatch> run_stage(const VertexStage& stage, const Scene& scene,
+                                      const std::vector<WorldMesh>& worlds,
+                                      const RenderRequest& request, const LightingModel& lighting,
+                                      int threads, const TileGrid* grid) {
+  const std::vector<Run> runs = cut_into_runs(scene, threads);
+  std::vector<PrimitiveBatch> batches(runs.size());
+  parallel_for(int(runs.size()), threads, [&](int r) {
+    const Run& run = runs[r];
+    const Mesh& mesh = scene.meshes[scene.instances[run.instance].mesh];
+    const WorldMesh& world = worlds[run.instance];
+    ScreenPrimitives& out = batches[r].primitives;
+    if (run.lines_and_points) {
+      add_lines_and_points(stage, mesh, world, run.first_id, out);
+    } else {
+      out.reserve(run.last - run.first);
+      std::uint32_t id = run.first_id;
+      for (std::size_t t = run.first; t < run.last; ++t) {
+        stage.triangle(shade_triangle(scene, lighting, request.rules, request.shading, mesh, world,
+                                      mesh.triangles[t]),
+                       id++, out);
+      }
+    }
+    if (grid) batches[r].bins = TileBins(*grid, out);
+  });
+  return batches;
+}
+
+}  // namespace
+
+std::vector<WorldMesh> world_meshes(const Scene& scene, int threads) {
+  std::vector<WorldMesh> worlds(scene.instances.size());
+  parallel_for(int(worlds.size()), threads, [&](int i) {
+    const Instance& instance = scene.instances[i];
+    worlds[i] = to_world(scene.meshes[instance.mesh], instance.model_to_world, true);
+  });
+  return worlds;
+}
+
+std::vector<PrimitiveBatch> run_vertex_stage(const Scene& scene,
+                                             const std::vector<WorldMesh>& worlds,
+                                             const RenderRequest& request,
+                                             const LightingModel& lighting, int threads,
+                                             const TileGrid* grid) {
+  if (request.rules.transform == Transform::matrix) {
+    return run_stage(MatrixVertexStage(scene, request), scene, worlds, request, lighting, threads,
+                     grid);
+  }
+  return run_stage(NotesVertexStage(scene, request), scene, worlds, request, lighting, threads,
+                   grid);
+}
+
+}  // namespace pipediff
