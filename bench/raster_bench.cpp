@@ -5,12 +5,12 @@
 // pair by pair in one run and a burst of load on the machine hits both sides of a pair. It prints
 // the medians, their spread (the 25th to 75th percentile of the frames) and the median ratio;
 // then how frame time scales in triangles (UV spheres of 10k to 1M triangles at 1920x1080) and in
-// pixels (cornell from 256x256 to 3840x2160), as the slope of log time against log size; then
-// the wall time and peak memory of whole `pipediff render` and `diff` commands.
+// pixels (cornell from 256x256 to 3840x2160), as the slope of log time against log size. First
+// of all, the wall time and peak memory of whole `pipediff render` and `diff` commands.
 //
 // Usage: pipediff_raster_bench [--scenes cornell,bunny,bunnies] [--sizes 512x512,...]
 //          [--modes flat,gouraud,phong,textured,wireframe] [--frames N] [--threads N] [--quick]
-//          [--no-scaling] [--no-commands]
+//          [--no-scaling] [--no-commands] [--pipediff PATH]
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -47,6 +47,7 @@ struct Options {
   int threads = 0;
   bool scaling = true;
   bool commands = true;
+  std::string pipediff = PIPEDIFF_BINARY;  // whose commands are timed: another build's, to compare
 };
 
 std::vector<std::string> split(const std::string& text) {
@@ -288,6 +289,7 @@ struct CommandCost {
 };
 
 CommandCost run_command(const std::vector<std::string>& args) {
+  std::fflush(stdout);  // or the child's copy of the buffer is printed again
   const auto start = Clock::now();
   const pid_t pid = fork();
   if (pid == 0) {
@@ -307,12 +309,13 @@ CommandCost run_command(const std::vector<std::string>& args) {
 }
 
 void commands(const Options& options) {
-  const std::string pipediff = PIPEDIFF_BINARY;
+  const std::string& pipediff = options.pipediff;
   const std::string out =
       std::filesystem::temp_directory_path().string() + "/raster-bench-" + std::to_string(getpid());
   std::filesystem::create_directories(out);
   const std::string threads = std::to_string(options.threads > 0 ? options.threads : 0);
-  std::printf("\n## Whole commands: wall seconds (median of 3) and peak RSS\n\n");
+  std::printf("\n## Whole commands of %s: wall seconds (median of 3) and peak RSS\n\n",
+              pipediff.c_str());
   std::printf("| command | seconds | peak RSS MiB |\n| --- | --- | --- |\n");
   const std::string bunny = models_dir() + "/bunny-58k.obj";
   const std::vector<std::vector<std::string>> list = {
@@ -376,6 +379,8 @@ Options parse(int argc, char** argv) {
       o.modes = split(value());
     else if (arg == "--frames")
       o.frames = std::max(1, std::atoi(value().c_str()));
+    else if (arg == "--pipediff")
+      o.pipediff = value();
     else if (arg == "--threads")
       o.threads = std::max(0, std::atoi(value().c_str()));
     else if (arg == "--quick") {
@@ -397,7 +402,9 @@ Options parse(int argc, char** argv) {
           "  --threads N     threads for cpu-raster and llvmpipe (default: the machine's cores)\n"
           "  --quick         cornell and the bunny, 1920x1080 Gouraud only\n"
           "  --no-scaling    skip the scaling exponents\n"
-          "  --no-commands   skip the whole-command times and peak memory\n");
+          "  --no-commands   skip the whole-command times and peak memory\n"
+          "  --pipediff PATH the pipediff binary whose commands are timed (default: this "
+          "build's)\n");
       std::exit(0);
     } else {
       throw InputError("unknown option '" + arg + "' (try --help)");
@@ -419,9 +426,11 @@ int main(int argc, char** argv) {
         "# pipediff_raster_bench\n\nthreads: %s; load average at the start: %s\n",
         options.threads > 0 ? std::to_string(options.threads).c_str() : "the machine's cores",
         machine_load().c_str());
+    // The commands first: a child's peak RSS counts the pages it shared with this process
+    // until its exec, which are few before any renderer is made.
+    if (options.commands) commands(options);
     frame_table(options);
     if (options.scaling) scaling(options);
-    if (options.commands) commands(options);
     std::printf("\nload average at the end: %s\n", machine_load().c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pipediff_raster_bench: %s\n", e.what());
