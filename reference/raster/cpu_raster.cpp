@@ -203,8 +203,9 @@ struct FragmentStage : WritesWholeFragments<FragmentStage<store_depth, to_rgba8>
     if (passes_depth_test(depth, context.frame.depth[i])) keep(context, i, p, depth, attributes());
   }
   // A run of pixels [first, last] of row y (at most a tile wide), the depth and the attributes at
-  // x given as functions: the run's depths stored as the rule stores them first, a loop the
-  // compiler runs eight pixels at a time; then each pixel as write_deferred has it.
+  // x given as functions: the run's depths stored as the rule stores them first, in a loop of its
+  // own that the compiler vectorises (eight pixels at a time under the 24-bit store, with AVX2);
+  // then each pixel as write_deferred has it.
   template <class DepthAt, class AttributesAt>
   static void write_run(const RasterContext& context, int y, int first, int last,
                         const ScreenPrimitive& p, DepthAt&& depth_at,

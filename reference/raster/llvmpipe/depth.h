@@ -16,7 +16,10 @@ namespace pipediff {
 // nearly equal depths wins: the edge two triangles share in wireframe.
 PIPEDIFF_ALWAYS_INLINE float z24_depth(float window_z) {
   constexpr float steps = 16777215.0f;
-  return float(double(std::nearbyint(std::clamp(window_z, 0.0f, 1.0f) * steps)) / double(steps));
+  // min(max()) is clamp() to the bit, NaN and -0 included, and a loop over pixels runs it as one
+  // vector instruction each.
+  const float clamped = std::min(std::max(window_z, 0.0f), 1.0f);
+  return float(double(std::nearbyint(clamped * steps)) / double(steps));
 }
 
 }  // namespace pipediff
