@@ -36,14 +36,11 @@ TileGrid::Span TileGrid::tiles_reached(const ScreenPrimitive& p) const {
     }
   }
   // Two pixels of margin: rounding to pixels, the rakes' rounded rows, GL's lines half a pixel
-  // wide with ends moved by up to a pixel. A corner that is not a number reaches every tile.
+  // wide with ends moved by up to a pixel. std::min and std::max pass over a corner that is not a
+  // number (whose drawers draw nothing); with no corner a number, the box is every tile.
   constexpr float margin = 2.0f;
-  auto column = [&](float x) {
-    return std::isnan(x) ? -1 : int(std::clamp(x, 0.0f, float(width_ - 1))) / tile_size;
-  };
-  auto row = [&](float y) {
-    return std::isnan(y) ? -1 : int(std::clamp(y, 0.0f, float(height_ - 1))) / tile_size;
-  };
+  auto column = [&](float x) { return int(std::clamp(x, 0.0f, float(width_ - 1))) / tile_size; };
+  auto row = [&](float y) { return int(std::clamp(y, 0.0f, float(height_ - 1))) / tile_size; };
   if (std::isnan(min_x + max_x + min_y + max_y)) return {0, 0, columns_ - 1, rows_ - 1};
   if (max_x + margin < 0.0f || max_y + margin < 0.0f || min_x - margin > float(width_ - 1) ||
       min_y - margin > float(height_ - 1)) {
