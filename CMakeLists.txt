@@ -10,7 +10,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 # Golden images compare bit for bit: keep the floating-point results the same on every build.
-add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# -fno-math-errno changes no result (nothing reads errno after arithmetic); it lets a loop of
+# square roots become one instruction over its lanes (shading/lanes.h).
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno)
 # The building machine's AVX2 and FMA where it has them (x86-64-v3): llvmpipe's attribute planes
 # are fused multiply-adds (std::fma), otherwise a call into libm per plane and pixel, and loops over
 # pixels vectorise eight wide. -ffp-contract=off keeps every other sum as it is written, so the
@@ -130,7 +132,6 @@ add_library(pipediff_reference STATIC
   reference/raytrace/ray_packet.cpp
   reference/shading/lighting.cpp
   reference/shading/surface_shading.cpp
-  reference/shading/texture_sampling.cpp
 )
 target_include_directories(pipediff_reference PUBLIC reference)
 target_link_libraries(pipediff_reference PUBLIC pipediff_pipeline Threads::Threads)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,7 @@
 #include "raster/tiles.h"
 #include "scene/camera.h"
 #include "scene/scene.h"
+#include "shading/lanes.h"
 #include "shading/lighting.h"
 #include "shading/surface_shading.h"
 
@@ -46,6 +48,19 @@ struct RasterContext {
   const LightingModel& lighting;
   Frame& frame;
   PixelTracer* tracer = nullptr;  // a pixel's trace only: the pixel the fragment stage watches
+};
+
+// Fragments lit per pixel (Phong) that passed the depth test, waiting to be shaded Lanes::count at
+// a time: eight pixels of one primitive, from any of its runs in the tile.
+struct HeldFragments {
+  // Nothing made until a fragment is held: eight Varyings made (and zeroed, as GLM_FORCE_CTOR_INIT
+  // has it) for every triangle cost more than a small triangle's pixels.
+  HeldFragments() {}
+  union {
+    Varyings attributes[Lanes::count];  // [0, count) made by hold()
+  };
+  std::size_t pixel[Lanes::count];
+  int count = 0;
 };
 
 // Every drawer hands the fragment stage the pixel, its attributes and the sample: the point in
@@ -147,16 +162,22 @@ void fill_by_llvmpipe_planes(const RasterContext& context, const ScreenPrimitive
                              PixelRect clip) {
   const auto& c = p.corners;
   const int height = context.frame.height;
-  const LlvmpipeVaryings varyings(c, height, Fragments::components(p.surface));
+  // The planes are set up at the first covered run: of a million triangles, many cover no pixel
+  // centre in the tile.
+  std::optional<LlvmpipeVaryings> planes;
+  HeldFragments held;
   auto run = [&](int y, int first, int last) {
+    if (!planes) planes.emplace(c, height, Fragments::components(p.surface));
+    const LlvmpipeVaryings& varyings = *planes;
     Fragments::write_run(
         context, y, first, last, p,
         [&](int x) PIPEDIFF_ALWAYS_INLINE_LAMBDA { return varyings.inverse_depth_at(x, y); },
-        [&](int x) PIPEDIFF_ALWAYS_INLINE_LAMBDA { return varyings.at(x, y); });
+        [&](int x) PIPEDIFF_ALWAYS_INLINE_LAMBDA { return varyings.at(x, y); }, held);
   };
   for_each_covered_run(snapped_pixel_of_window(c[0].window, height),
                        snapped_pixel_of_window(c[1].window, height),
                        snapped_pixel_of_window(c[2].window, height), clip, run);
+  Fragments::shade_held(context, p, held);
 }
 
 // ---- The fragment stage: the depth test and write, then the colour.
@@ -205,17 +226,21 @@ struct FragmentStage : WritesWholeFragments<FragmentStage<store_depth, to_rgba8>
   // A run of pixels [first, last] of row y (at most a tile wide), the depth and the attributes at
   // x given as functions: the run's depths stored as the rule stores them first, in a loop of its
   // own that the compiler vectorises (eight pixels at a time under the 24-bit store, with AVX2);
-  // then each pixel as write_deferred has it.
+  // then each pixel as write_deferred has it, but that fragments lit per pixel wait in `held`
+  // (across the primitive's runs: shade_held after the last).
   template <class DepthAt, class AttributesAt>
   static void write_run(const RasterContext& context, int y, int first, int last,
-                        const ScreenPrimitive& p, DepthAt&& depth_at,
-                        AttributesAt&& attributes_at) {
+                        const ScreenPrimitive& p, DepthAt&& depth_at, AttributesAt&& attributes_at,
+                        HeldFragments& held) {
     float depth[TileGrid::tile_size];
     const int count = last - first + 1;
     for (int i = 0; i < count; ++i) depth[i] = store_depth(depth_at(first + i));
     const std::size_t row = context.frame.index(first, y);
     for (int i = 0; i < count; ++i) {
-      if (passes_depth_test(depth[i], context.frame.depth[row + i])) {
+      if (!passes_depth_test(depth[i], context.frame.depth[row + i])) continue;
+      if (p.surface.lit_per_pixel) {
+        hold(context, row + i, p, depth[i], attributes_at(first + i), held);
+      } else {
         keep(context, row + i, p, depth[i], attributes_at(first + i));
       }
     }
@@ -232,6 +257,32 @@ struct FragmentStage : WritesWholeFragments<FragmentStage<store_depth, to_rgba8>
     divide_by_w(attributes);
     frame.colour[i] = to_rgba8(
         shade_point(context.scene, context.lighting, context.rules, p.surface, attributes));
+  }
+
+  // A fragment lit per pixel (Phong) that passed the depth test at pixel i: its depth and id now,
+  // its colour when `held` is full or the primitive is done (shade_held).
+  PIPEDIFF_ALWAYS_INLINE static void hold(const RasterContext& context, std::size_t i,
+                                          const ScreenPrimitive& p, float depth,
+                                          const Varyings& attributes, HeldFragments& held) {
+    Frame& frame = context.frame;
+    frame.depth[i] = depth;
+    frame.primitive[i] = p.id;
+    divide_by_w(*std::construct_at(&held.attributes[held.count], attributes));
+    held.pixel[held.count++] = i;
+    if (held.count == Lanes::count) shade_held(context, p, held);
+  }
+
+ public:
+  // The colours of the held fragments, shaded Lanes::count at a time (shade_points) as llvmpipe's
+  // shader runs eight; the same colours as keep's, bit for bit.
+  static void shade_held(const RasterContext& context, const ScreenPrimitive& p,
+                         HeldFragments& held) {
+    if (held.count == 0) return;
+    glm::vec3 colours[Lanes::count];
+    shade_points(context.scene, context.lighting, context.rules, p.surface, held.attributes,
+                 held.count, colours);
+    for (int k = 0; k < held.count; ++k) context.frame.colour[held.pixel[k]] = to_rgba8(colours[k]);
+    held.count = 0;
   }
 };
 
@@ -276,10 +327,11 @@ struct TracingFragmentStage : WritesWholeFragments<TracingFragmentStage> {
         shade_point(context.scene, context.lighting, context.rules, p.surface, tracer.attributes);
     trace.rgba = tracer.to_rgba8(trace.colour);
   }
+  static void shade_held(const RasterContext&, const ScreenPrimitive&, HeldFragments&) {}
   template <class DepthAt, class AttributesAt>
   static void write_run(const RasterContext& context, int y, int first, int last,
-                        const ScreenPrimitive& p, DepthAt&& depth_at,
-                        AttributesAt&& attributes_at) {
+                        const ScreenPrimitive& p, DepthAt&& depth_at, AttributesAt&& attributes_at,
+                        HeldFragments& /*held: none, every fragment is shaded at once*/) {
     for (int x = first; x <= last; ++x) {
       write_deferred(
           context, x, y, p, depth_at(x), [&] { return attributes_at(x); }, pixel_centre(x, y));
@@ -353,8 +405,10 @@ LightingModel lighting_model(const Scene& scene, const PipelineRules& rules) {
 }
 
 // ---- The stage loop of one render.
+// `batches`: the vertex stage's output, in the storage the last frame left (run_vertex_stage).
 Frame render_cpu_raster(const Scene& scene, const std::vector<WorldMesh>& worlds,
-                        const RenderRequest& request, int threads) {
+                        const RenderRequest& request, int threads,
+                        std::vector<PrimitiveBatch>& batches) {
   Frame frame(request.width, request.height, to_rgba8_truncate(scene.settings.background), 0.0f);
   const LightingModel lighting = lighting_model(scene, request.rules);
   const RasterContext context{scene, request.rules, lighting, frame};
@@ -364,8 +418,7 @@ Frame render_cpu_raster(const Scene& scene, const std::vector<WorldMesh>& worlds
 
   // The vertex stage, once for every primitive, in batches binned by tile.
   const TileGrid grid(request.width, request.height);
-  const std::vector<PrimitiveBatch> batches =
-      run_vertex_stage(scene, worlds, request, lighting, threads, &grid);
+  run_vertex_stage(scene, worlds, request, lighting, threads, &grid, batches);
 
   // The raster stage a tile at a time, the fragment stage as each pixel is drawn. A tile sees its
   // primitives in scene order and owns its pixels, so the picture is the same on any number of
@@ -509,8 +562,8 @@ PixelTrace trace_cpu_raster(const Scene& scene, const std::vector<WorldMesh>& wo
   const LightingModel lighting = lighting_model(scene, request.rules);
   const RasterContext context{scene, request.rules, lighting, size_only, &tracer};
   const RasterStage raster_stage = raster_stage_into<TracingFragmentStage>(request);
-  const std::vector<PrimitiveBatch> batches =
-      run_vertex_stage(scene, worlds, request, lighting, threads, nullptr);
+  std::vector<PrimitiveBatch> batches;
+  run_vertex_stage(scene, worlds, request, lighting, threads, nullptr, batches);
   const PixelRect row{0, y, request.width, y + 1};
   for (const PrimitiveBatch& batch : batches) {
     for (const ScreenPrimitive& p : batch.primitives) raster_stage.draw(context, p, row);
@@ -526,7 +579,10 @@ class CpuRasterRenderer final : public Renderer {
       : Renderer(cpu_raster_capabilities()), threads_(threads) {}
 
  private:
-  void on_load(const Scene&) override { worlds_.reset(); }
+  void on_load(const Scene&) override {
+    worlds_.reset();
+    batches_.clear();  // the last scene's primitives, and their storage
+  }
 
   // The loaded scene's meshes in world space, made at the first render after a load.
   const std::vector<WorldMesh>& worlds(const Scene& scene) {
@@ -537,7 +593,7 @@ class CpuRasterRenderer final : public Renderer {
     return *worlds_;
   }
   Frame draw(const Scene& scene, const RenderRequest& request) override {
-    return render_cpu_raster(scene, worlds(scene), request, threads_);
+    return render_cpu_raster(scene, worlds(scene), request, threads_, batches_);
   }
   std::optional<PixelTrace> on_trace(const Scene& scene, const RenderRequest& request, int x,
                                      int y) override {
@@ -546,6 +602,7 @@ class CpuRasterRenderer final : public Renderer {
 
   int threads_;
   std::optional<std::vector<WorldMesh>> worlds_;
+  std::vector<PrimitiveBatch> batches_;  // the last frame's primitives: their storage is reused
 };
 
 }  // namespace

@@ -82,17 +82,17 @@ std::vector<Run> cut_into_runs(const Scene& scene, int threads) {
 // Every primitive once: each triangle lit at its vertices (shade_triangle), then taken to pixels
 // by the stage; lines and points after each mesh's triangles.
 template <class VertexStage>
-std::vector<PrimitiveBatch> run_stage(const VertexStage& stage, const Scene& scene,
-                                      const std::vector<WorldMesh>& worlds,
-                                      const RenderRequest& request, const LightingModel& lighting,
-                                      int threads, const TileGrid* grid) {
+void run_stage(const VertexStage& stage, const Scene& scene, const std::vector<WorldMesh>& worlds,
+               const RenderRequest& request, const LightingModel& lighting, int threads,
+               const TileGrid* grid, std::vector<PrimitiveBatch>& batches) {
   const std::vector<Run> runs = cut_into_runs(scene, threads);
-  std::vector<PrimitiveBatch> batches(runs.size());
+  batches.resize(runs.size());
   parallel_for(int(runs.size()), threads, [&](int r) {
     const Run& run = runs[r];
     const Mesh& mesh = scene.meshes[scene.instances[run.instance].mesh];
     const WorldMesh& world = worlds[run.instance];
     ScreenPrimitives& out = batches[r].primitives;
+    out.clear();  // its capacity kept
     if (run.lines_and_points) {
       add_lines_and_points(stage, mesh, world, run.first_id, out);
     } else {
@@ -104,9 +104,8 @@ std::vector<PrimitiveBatch> run_stage(const VertexStage& stage, const Scene& sce
                        id++, out);
       }
     }
-    if (grid) batches[r].bins = TileBins(*grid, out);
+    if (grid) batches[r].bins.bin(*grid, out);
   });
-  return batches;
 }
 
 }  // namespace
@@ -120,17 +119,16 @@ std::vector<WorldMesh> world_meshes(const Scene& scene, int threads) {
   return worlds;
 }
 
-std::vector<PrimitiveBatch> run_vertex_stage(const Scene& scene,
-                                             const std::vector<WorldMesh>& worlds,
-                                             const RenderRequest& request,
-                                             const LightingModel& lighting, int threads,
-                                             const TileGrid* grid) {
+void run_vertex_stage(const Scene& scene, const std::vector<WorldMesh>& worlds,
+                      const RenderRequest& request, const LightingModel& lighting, int threads,
+                      const TileGrid* grid, std::vector<PrimitiveBatch>& batches) {
   if (request.rules.transform == Transform::matrix) {
-    return run_stage(MatrixVertexStage(scene, request), scene, worlds, request, lighting, threads,
-                     grid);
+    run_stage(MatrixVertexStage(scene, request), scene, worlds, request, lighting, threads, grid,
+              batches);
+  } else {
+    run_stage(NotesVertexStage(scene, request), scene, worlds, request, lighting, threads, grid,
+              batches);
   }
-  return run_stage(NotesVertexStage(scene, request), scene, worlds, request, lighting, threads,
-                   grid);
 }
 
 }  // namespace pipediff

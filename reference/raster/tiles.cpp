@@ -49,24 +49,23 @@ TileGrid::Span TileGrid::tiles_reached(const ScreenPrimitive& p) const {
   return {column(min_x - margin), row(min_y - margin), column(max_x + margin), row(max_y + margin)};
 }
 
-TileBins::TileBins(const TileGrid& grid, const ScreenPrimitives& primitives)
-    : starts_(grid.count() + 1, 0) {
+void TileBins::bin(const TileGrid& grid, const ScreenPrimitives& primitives) {
   // Counted first, then placed: two passes over the primitives, no list per tile.
-  std::vector<TileGrid::Span> spans;
-  spans.reserve(primitives.size());
-  for (const ScreenPrimitive& p : primitives) spans.push_back(grid.tiles_reached(p));
+  starts_.assign(grid.count() + 1, 0);
+  spans_.clear();
+  for (const ScreenPrimitive& p : primitives) spans_.push_back(grid.tiles_reached(p));
   const int per_row = grid.columns();
-  for (const TileGrid::Span& s : spans) {
+  for (const TileGrid::Span& s : spans_) {
     for (int r = s.row0; r <= s.row1; ++r)
       for (int c = s.column0; c <= s.column1; ++c) ++starts_[r * per_row + c + 1];
   }
   for (std::size_t t = 1; t < starts_.size(); ++t) starts_[t] += starts_[t - 1];
   entries_.resize(starts_.back());
-  std::vector<std::uint32_t> next(starts_.begin(), starts_.end() - 1);
-  for (std::uint32_t i = 0; i < spans.size(); ++i) {
-    const TileGrid::Span& s = spans[i];
+  next_.assign(starts_.begin(), starts_.end() - 1);
+  for (std::uint32_t i = 0; i < spans_.size(); ++i) {
+    const TileGrid::Span& s = spans_[i];
     for (int r = s.row0; r <= s.row1; ++r)
-      for (int c = s.column0; c <= s.column1; ++c) entries_[next[r * per_row + c]++] = i;
+      for (int c = s.column0; c <= s.column1; ++c) entries_[next_[r * per_row + c]++] = i;
   }
 }
 

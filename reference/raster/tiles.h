@@ -36,8 +36,8 @@ class TileGrid {
 // indices in batch order of those that reach tile t are entries[starts[t] .. starts[t + 1]).
 class TileBins {
  public:
-  TileBins() = default;
-  TileBins(const TileGrid& grid, const ScreenPrimitives& primitives);
+  // The primitives binned afresh, in the storage the last binning left.
+  void bin(const TileGrid& grid, const ScreenPrimitives& primitives);
 
   template <class F>
   void for_each_in(int tile, F&& f) const {
@@ -47,6 +47,8 @@ class TileBins {
  private:
   std::vector<std::uint32_t> starts_;
   std::vector<std::uint32_t> entries_;
+  std::vector<TileGrid::Span> spans_;  // each primitive's tiles, while binning
+  std::vector<std::uint32_t> next_;    // each tile's next free entry, while binning
 };
 
 }  // namespace pipediff

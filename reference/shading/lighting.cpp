@@ -2,18 +2,27 @@
 #include "shading/lighting.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+
+#include "base/always_inline.h"
 
 namespace pipediff {
 namespace {
 
 constexpr float pi = 3.14159265358979f;
 
+// The equation is written once, over a Real that is float (one point) or Lanes (eight points,
+// lanes.h): where a float returns early, Lanes compute every lane and keep the lanes that go on.
+template <class Real>
+constexpr bool is_lanes = std::is_same_v<Real, Lanes>;
+
 // notes 5.1: inverse square, scaled by the light's strength over the sphere's area; or GL's
 // 1 / (kc + kl d + kq d^2).
-float proximity(const Light& light, float distance, Falloff falloff) {
+template <class Real>
+PIPEDIFF_ALWAYS_INLINE Real proximity(const Light& light, const Real& distance, Falloff falloff) {
   if (falloff == Falloff::gl_attenuation) {
     const glm::vec3 k = light.attenuation;
     return 1.0f / (k.x + k.y * distance + k.z * distance * distance);
@@ -25,80 +34,109 @@ float proximity(const Light& light, float distance, Falloff falloff) {
 // is max(0, cos)^n for every n > 0; it also decides n = 0 (an MTL's `Ns 0`), where max(0, cos)^0
 // would light the far side of the highlight as fully as its centre and GLSL leaves pow(0, 0)
 // undefined.
-float highlight(float cosine, float n) { return cosine > 0.0f ? std::pow(cosine, n) : 0.0f; }
-
-// The terms of one light: kept in `each_light` when tracing, else in a local that the compiler
-// keeps in registers, so that the render's sum stores nothing.
-template <bool traced>
-TracedLight& terms_of_light(std::vector<TracedLight>* each_light, TracedLight& untraced) {
-  if constexpr (traced) {
-    return each_light->emplace_back();
-  } else {
-    return untraced;
-  }
+template <class Real>
+PIPEDIFF_ALWAYS_INLINE Real highlight(const Real& cosine, float n) {
+  return power_where_positive(cosine, n);
 }
 
-// light_point, once for the render (traced = false) and once for a pixel's trace.
-template <bool traced>
-LightTerms sum_lights(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
-                      float shininess, std::vector<TracedLight>* each_light) {
-  LightTerms terms;
-  const glm::vec3 n = glm::normalize(normal);
-  const glm::vec3 to_eye = glm::normalize(model.eye - position);
-  for (std::size_t i = 0; i < model.lights->size(); ++i) {
-    const Light& light = (*model.lights)[i];
-    TracedLight untraced;
-    TracedLight& term = terms_of_light<traced>(each_light, untraced);
-    term.light = int(i);
-    const glm::vec3 to_light = light.position - position;
-    term.distance = glm::length(to_light);
-    if (!(term.distance > 0.0f)) continue;  // a light inside the surface lights nothing
-    const glm::vec3 l = to_light / term.distance;
+// What one light gives a point: a pixel's trace shows every field (TracedLight).
+template <class Real>
+struct OneLightTerms {
+  Real distance{0.0f};
+  Real visibility{1.0f};
+  Real falloff{0.0f};
+  Real incidence{0.0f};
+  Real specular_factor{0.0f};
+  Vec3Of<Real> diffuse{0.0f};
+  Vec3Of<Real> specular{0.0f};
+};
+
+// Light `i` at the point, whose unit normal is n and unit vector to the eye to_eye.
+template <class Real>
+PIPEDIFF_ALWAYS_INLINE OneLightTerms<Real> light_one(const LightingModel& model, std::size_t i,
+                                                     const Vec3Of<Real>& position,
+                                                     const Vec3Of<Real>& n,
+                                                     const Vec3Of<Real>& to_eye, float shininess) {
+  using Vec3 = Vec3Of<Real>;
+  const Light& light = (*model.lights)[i];
+  OneLightTerms<Real> term;
+  const Vec3 to_light = Vec3(light.position) - position;
+  term.distance = length(to_light);
+  const auto reaches = term.distance > Real(0.0f);  // a light inside the surface lights nothing
+  if (!any(reaches)) return term;
+  const Vec3 l = to_light / term.distance;
+  if constexpr (!is_lanes<Real>) {  // shadows are cpu-ray's, a point at a time
     term.visibility = model.visibility ? (*model.visibility)(position, n, i) : 1.0f;
-    if (term.visibility == 0.0f) continue;  // in shadow
-    term.falloff = term.visibility * proximity(light, term.distance, model.falloff);
-    const float n_dot_l = glm::dot(n, l);
+    if (term.visibility == 0.0f) return term;  // in shadow
+  }
+  term.falloff = term.visibility * proximity(light, term.distance, model.falloff);
+  const Real n_dot_l = dot(n, l);
 
-    // notes 5.2: angle of incidence; none through the surface.
-    term.incidence = std::max(0.0f, n_dot_l);
-    term.diffuse = light.colour * (term.falloff * term.incidence);
-    terms.diffuse += term.diffuse;
+  // notes 5.2: angle of incidence; none through the surface.
+  term.incidence = max_of(Real(0.0f), n_dot_l);
+  term.diffuse = Vec3(light.colour) * (term.falloff * term.incidence);
 
-    if (model.specular == Specular::reflected_ray) {
-      // notes 5.3: the incident ray runs from the light to the surface.
-      const glm::vec3 r = reflect_ray(-l, n);
-      term.specular_factor = highlight(glm::dot(r, to_eye), shininess);
-    } else if (n_dot_l > 0.0f) {
-      const glm::vec3 h = glm::normalize(l + to_eye);
-      term.specular_factor = highlight(glm::dot(n, h), shininess);
+  if (model.specular == Specular::reflected_ray) {
+    // notes 5.3: the incident ray runs from the light to the surface.
+    const Vec3 r = reflect_ray(-l, n);
+    term.specular_factor = highlight(dot(r, to_eye), shininess);
+  } else if (const auto toward_light = n_dot_l > Real(0.0f); any(toward_light)) {
+    const Vec3 h = normalize(l + to_eye);
+    term.specular_factor = select(toward_light, highlight(dot(n, h), shininess), Real(0.0f));
+  }
+  term.specular = Vec3(light.colour) * (term.falloff * term.specular_factor);
+  if constexpr (is_lanes<Real>) {
+    // The lanes it does not reach get none of it, as a float returns early.
+    term.diffuse = select(reaches, term.diffuse, Vec3(0.0f));
+    term.specular = select(reaches, term.specular, Vec3(0.0f));
+  }
+  return term;
+}
+
+// light_point, once for the render (traced = false) and once for a pixel's trace; over Lanes,
+// light_points.
+template <class Real, bool traced>
+PIPEDIFF_ALWAYS_INLINE BasicLightTerms<Vec3Of<Real>> sum_lights(
+    const LightingModel& model, const Vec3Of<Real>& position, const Vec3Of<Real>& normal,
+    float shininess, std::vector<TracedLight>* each_light) {
+  using Vec3 = Vec3Of<Real>;
+  BasicLightTerms<Vec3> terms;
+  const Vec3 n = normalize(normal);
+  const Vec3 to_eye = normalize(Vec3(model.eye) - position);
+  for (std::size_t i = 0; i < model.lights->size(); ++i) {
+    const OneLightTerms<Real> term = light_one<Real>(model, i, position, n, to_eye, shininess);
+    if constexpr (traced) {
+      each_light->push_back({int(i), term.distance, term.visibility, term.falloff, term.incidence,
+                             term.specular_factor, term.diffuse, term.specular});
     }
-    term.specular = light.colour * (term.falloff * term.specular_factor);
+    terms.diffuse += term.diffuse;
     terms.specular += term.specular;
   }
 
   // notes 5.4: ambient light as a floor under the diffuse light, or added to it.
   if (model.ambient_rule == Ambient::floor) {
-    terms.diffuse = glm::max(terms.diffuse, glm::vec3(model.ambient));
+    terms.diffuse = max_of(terms.diffuse, Vec3(model.ambient));
   } else {
-    terms.diffuse += glm::vec3(model.ambient);
+    terms.diffuse += Vec3(model.ambient);
   }
   return terms;
 }
 
 }  // namespace
 
-glm::vec3 reflect_ray(glm::vec3 incident, glm::vec3 normal) {
-  return incident - 2.0f * glm::dot(incident, normal) * normal;
-}
-
 LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
                        float shininess) {
-  return sum_lights<false>(model, position, normal, shininess, nullptr);
+  return sum_lights<float, false>(model, position, normal, shininess, nullptr);
 }
 
 LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
                        float shininess, std::vector<TracedLight>& each_light) {
-  return sum_lights<true>(model, position, normal, shininess, &each_light);
+  return sum_lights<float, true>(model, position, normal, shininess, &each_light);
+}
+
+LaneLightTerms light_points(const LightingModel& model, const LaneVec3& positions,
+                            const LaneVec3& normals, float shininess) {
+  return sum_lights<Lanes, false>(model, positions, normals, shininess, nullptr);
 }
 
 }  // namespace pipediff

@@ -19,6 +19,7 @@
 #include "pipeline/pixel_trace.h"
 #include "pipeline/rules.h"
 #include "scene/scene.h"
+#include "shading/lanes.h"
 
 namespace pipediff {
 
@@ -40,11 +41,15 @@ struct LightingModel {
   const LightVisibility* visibility = nullptr;
 };
 
-// The light arriving at a point, before it meets the material's colours.
-struct LightTerms {
-  glm::vec3 diffuse{0.0f};   // multiplies the base colour (Kd, texel, vertex colour)
-  glm::vec3 specular{0.0f};  // multiplies Ks
+// The light arriving at a point (or at eight, over LaneVec3), before it meets the material's
+// colours.
+template <class Vec3>
+struct BasicLightTerms {
+  Vec3 diffuse{0.0f};   // multiplies the base colour (Kd, texel, vertex colour)
+  Vec3 specular{0.0f};  // multiplies Ks
 };
+using LightTerms = BasicLightTerms<glm::vec3>;
+using LaneLightTerms = BasicLightTerms<LaneVec3>;
 
 // `normal` need not be unit length; it is normalised here.
 LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
@@ -56,8 +61,17 @@ LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3
 LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
                        float shininess, std::vector<TracedLight>& each_light);
 
-// notes 5.3: the reflection of the incident ray i about the unit normal n.
-glm::vec3 reflect_ray(glm::vec3 incident, glm::vec3 normal);
+// light_point at eight points at once, each lane's terms light_point's bit for bit: the same
+// equation over Lanes, for a rasteriser's run of pixels. Without shadows (model.visibility null).
+LaneLightTerms light_points(const LightingModel& model, const LaneVec3& positions,
+                            const LaneVec3& normals, float shininess);
+
+// notes 5.3: the reflection of the incident ray i about the unit normal n (a glm::vec3, or
+// eight as a LaneVec3).
+template <class Vec3>
+Vec3 reflect_ray(const Vec3& incident, const Vec3& normal) {
+  return incident - 2.0f * dot(incident, normal) * normal;
+}
 
 inline glm::vec3 surface_colour(const LightTerms& light, glm::vec3 base, glm::vec3 specular) {
   return base * light.diffuse + specular * light.specular;

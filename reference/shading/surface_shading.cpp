@@ -1,6 +1,7 @@
 // notes 5.5 and 5.6: lighting at the vertices or at each point, shared by cpu-raster and cpu-ray.
 #include "shading/surface_shading.h"
 
+#include <algorithm>
 #include <cstddef>
 
 #include <glm/common.hpp>
@@ -9,7 +10,6 @@
 
 #include "raster/interpolation.h"
 #include "scene/normals.h"
-#include "shading/texture_sampling.h"
 
 namespace pipediff {
 
@@ -84,15 +84,6 @@ ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
   return out;
 }
 
-glm::vec3 texture_texel(const Scene& scene, const PipelineRules& rules, const Material& material,
-                        const Varyings& v) {
-  // GL looks a texture up projectively, at (s, t) / q with q = 1 interpolated as every varying
-  // is: after the perspective divide, q is 1 or an ulp from it (one_over_w times w).
-  const glm::vec2 st = rules.texture == TextureFilter::notes_nearest ? v.uv : v.uv / v.one_over_w;
-  return sample_texture(scene.textures[material.diffuse_texture].image, st, rules.texture,
-                        material.clamp_texture ? TextureWrap::clamp_to_edge : TextureWrap::repeat);
-}
-
 // for_each_component visits the fields in declaration order, and Varyings holds floats only:
 // a field's components are the bits from its offset in floats.
 static_assert(sizeof(Varyings) == varying_components * sizeof(float));
@@ -116,6 +107,31 @@ std::uint32_t shaded_components(const Surface& surface) {
     if (!surface.clamped_at_vertices) used |= bits_at<glm::vec3>(offsetof(Varyings, base));
   }
   return used;
+}
+
+void shade_points(const Scene& scene, const LightingModel& lighting, const PipelineRules& rules,
+                  const Surface& surface, const Varyings* points, int count, glm::vec3* colours) {
+  if (!surface.lit_per_pixel) {
+    for (int k = 0; k < count; ++k)
+      colours[k] = shade_point(scene, lighting, rules, surface, points[k]);
+    return;
+  }
+  // notes 5.6, as shade_point lights a point. Lanes past `count` repeat the last point: every lane
+  // is computed, and a real point keeps the unused ones finite.
+  const Material& material = *surface.material;
+  LaneVec3 positions, normals;
+  for (int k = 0; k < Lanes::count; ++k) {
+    const Varyings& v = points[std::min(k, count - 1)];
+    positions.set(k, v.world);
+    normals.set(k, v.normal);
+  }
+  const LaneLightTerms light = light_points(lighting, positions, normals, material.shininess);
+  for (int k = 0; k < count; ++k) {
+    const Varyings& v = points[k];
+    const glm::vec3 texel = surface_texel(scene, rules, material, v);
+    colours[k] = surface_colour({light.diffuse.at(k), light.specular.at(k)}, v.base * texel,
+                                material.specular);
+  }
 }
 
 }  // namespace pipediff

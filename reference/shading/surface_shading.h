@@ -16,6 +16,7 @@
 #include "raster/interpolation.h"
 #include "scene/scene.h"
 #include "shading/lighting.h"
+#include "shading/texture_sampling.h"
 
 namespace pipediff {
 
@@ -123,8 +124,14 @@ ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
                               const WorldMesh& world, const Triangle& triangle);
 
 // The material's map_Kd at the point, as the texture rule samples it.
-glm::vec3 texture_texel(const Scene& scene, const PipelineRules& rules, const Material& material,
-                        const Varyings& v);
+PIPEDIFF_ALWAYS_INLINE glm::vec3 texture_texel(const Scene& scene, const PipelineRules& rules,
+                                               const Material& material, const Varyings& v) {
+  // GL looks a texture up projectively, at (s, t) / q with q = 1 interpolated as every varying
+  // is: after the perspective divide, q is 1 or an ulp from it (one_over_w times w).
+  const glm::vec2 st = rules.texture == TextureFilter::notes_nearest ? v.uv : v.uv / v.one_over_w;
+  return sample_texture(scene.textures[material.diffuse_texture].image, st, rules.texture,
+                        material.clamp_texture ? TextureWrap::clamp_to_edge : TextureWrap::repeat);
+}
 
 // The material's texture at the point (texture_texel), 1 without one.
 PIPEDIFF_ALWAYS_INLINE glm::vec3 surface_texel(const Scene& scene, const PipelineRules& rules,
@@ -154,5 +161,11 @@ PIPEDIFF_ALWAYS_INLINE glm::vec3 shade_point(const Scene& scene, const LightingM
   }
   return surface_colour({v.diffuse_light, v.specular_light}, v.base * texel, material.specular);
 }
+
+// shade_point at `count` points of one surface (1 to Lanes::count), colours[k] shade_point's at
+// points[k] bit for bit: Phong's lighting runs over Lanes (light_points), eight pixels at once as
+// llvmpipe's shader runs them. A rasteriser's: no shadows.
+void shade_points(const Scene& scene, const LightingModel& lighting, const PipelineRules& rules,
+                  const Surface& surface, const Varyings* points, int count, glm::vec3* colours);
 
 }  // namespace pipediff

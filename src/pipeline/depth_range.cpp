@@ -2,6 +2,7 @@
 #include "pipeline/depth_range.h"
 
 #include <algorithm>
+#include <vector>
 
 #include "scene/camera.h"
 
@@ -20,14 +21,23 @@ DepthRange scene_depth_range(const Scene& scene) {
     any = true;
   };
   // Every vertex drawn: triangles' corners, and the ends of OBJ lines and points, which GL's
-  // clipper would otherwise cut at a plane that cpu-raster does not have.
+  // clipper would otherwise cut at a plane that cpu-raster does not have. Each position once, at
+  // its first use (a position is a corner of about six triangles): the same minimum and maximum,
+  // NaN included, as visiting every use in this order.
+  std::vector<bool> seen;
   for (const Instance& instance : scene.instances) {
     const Mesh& mesh = scene.meshes[instance.mesh];
+    seen.assign(mesh.positions.size(), false);
+    auto use = [&](int position) {
+      if (seen[position]) return;
+      seen[position] = true;
+      include(instance, mesh.positions[position]);
+    };
     for (const Triangle& t : mesh.triangles)
-      for (const Corner& corner : t.corners) include(instance, mesh.positions[corner.position]);
+      for (const Corner& corner : t.corners) use(corner.position);
     for (const auto& line : mesh.lines)
-      for (int end : line) include(instance, mesh.positions[end]);
-    for (int point : mesh.points) include(instance, mesh.positions[point]);
+      for (int end : line) use(end);
+    for (int point : mesh.points) use(point);
   }
   if (!any) return {};
   // Room either side, so that no corner lands on the range's ends.

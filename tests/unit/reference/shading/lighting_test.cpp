@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -30,7 +33,7 @@ struct OneLight {
 
 TEST(Lighting, ReflectionVectorByHandAndAgainstGlm) {
   // notes 5.3: r = i - 2 (i.n) n. i = (1, -1, 0) onto the floor n = (0, 1, 0) gives (1, 1, 0).
-  const glm::vec3 r = reflect_ray({1, -1, 0}, {0, 1, 0});
+  const glm::vec3 r = reflect_ray(glm::vec3{1, -1, 0}, glm::vec3{0, 1, 0});
   EXPECT_FLOAT_EQ(r.x, 1.0f);
   EXPECT_FLOAT_EQ(r.y, 1.0f);
   EXPECT_FLOAT_EQ(r.z, 0.0f);
@@ -120,4 +123,47 @@ TEST(Lighting, SurfaceColourCombinesBaseAndSpecular) {
   EXPECT_FLOAT_EQ(c.r, 0.7f);
   EXPECT_FLOAT_EQ(c.g, 0.45f);
   EXPECT_FLOAT_EQ(c.b, 0.2f);
+}
+
+// light_points runs the equation over eight lanes; each lane must be light_point's answer at its
+// point, to the bit, under every rule, with lights at the point itself (distance 0), behind the
+// surface and beside it, and shininess 0, 1 and fractional.
+TEST(Lighting, EightLanesGiveEachPointsLightBitForBit) {
+  std::mt19937 random(20261218);
+  std::uniform_real_distribution<float> coordinate(-2.0f, 2.0f);
+  auto any_vector = [&] {
+    return glm::vec3(coordinate(random), coordinate(random), coordinate(random));
+  };
+  const glm::vec3 shared_point(0.25f, -0.5f, 1.0f);
+  std::vector<Light> lights = {{shared_point, {1.0f, 0.9f, 0.8f}, 20.0f, {1.0f, 0.2f, 0.05f}},
+                               {any_vector(), {0.3f, 0.6f, 1.0f}, 7.5f, {0.5f, 0.0f, 1.5f}},
+                               {any_vector(), {1.0f, 1.0f, 1.0f}, 1.0f, {1.0f, 0.0f, 0.0f}}};
+  auto same_bits = [](glm::vec3 a, glm::vec3 b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  int compared = 0;
+  for (Specular specular : {Specular::reflected_ray, Specular::half_vector})
+    for (Falloff falloff : {Falloff::inverse_square, Falloff::gl_attenuation})
+      for (Ambient ambient : {Ambient::floor, Ambient::add})
+        for (float shininess : {0.0f, 1.0f, 12.5f, 64.0f})
+          for (int round = 0; round < 50; ++round) {
+            LightingModel model;
+            model.lights = &lights;
+            model.eye = any_vector();
+            model.ambient = 0.1f;
+            model.specular = specular;
+            model.falloff = falloff;
+            model.ambient_rule = ambient;
+            LaneVec3 positions, normals;
+            for (int k = 0; k < Lanes::count; ++k) {
+              positions.set(k, k == 3 ? shared_point : any_vector());
+              normals.set(k, any_vector());
+            }
+            const LaneLightTerms lanes = light_points(model, positions, normals, shininess);
+            for (int k = 0; k < Lanes::count; ++k) {
+              const LightTerms one = light_point(model, positions.at(k), normals.at(k), shininess);
+              ASSERT_TRUE(same_bits(lanes.diffuse.at(k), one.diffuse)) << "lane " << k;
+              ASSERT_TRUE(same_bits(lanes.specular.at(k), one.specular)) << "lane " << k;
+              ++compared;
+            }
+          }
+  EXPECT_EQ(compared, 2 * 2 * 2 * 4 * 50 * Lanes::count);
 }
