@@ -60,6 +60,7 @@ pipediff_test_binary(pipediff_reference_tests
     unit/reference/raster/llvmpipe/lines_test.cpp
     unit/reference/raster/llvmpipe/points_test.cpp
     unit/reference/shading/lighting_test.cpp
+    unit/reference/shading/surface_shading_test.cpp
     unit/reference/shading/texture_sampling_test.cpp
     unit/reference/raytrace/cpu_ray_test.cpp
     unit/reference/raytrace/ray_intersect_test.cpp

@@ -79,12 +79,43 @@ std::vector<Run> cut_into_runs(const Scene& scene, int threads) {
   return runs;
 }
 
+// Gouraud: every position of each instance of one material lit once (shading/surface_shading.h,
+// light_positions), in runs of positions on every thread; none for instances of several.
+std::vector<std::vector<LightTerms>> lit_positions_of_instances(
+    const Scene& scene, const std::vector<WorldMesh>& worlds, const LightingModel& lighting,
+    int threads) {
+  struct Positions {
+    int instance;
+    std::size_t first, last;
+  };
+  constexpr std::size_t run_length = 8192;
+  std::vector<std::vector<LightTerms>> lit(worlds.size());
+  std::vector<Positions> runs;
+  for (int i = 0; i < int(worlds.size()); ++i) {
+    if (!worlds[i].one_material) continue;
+    const std::size_t count = worlds[i].positions.size();
+    lit[i].resize(count);
+    for (std::size_t first = 0; first < count; first += run_length)
+      runs.push_back({i, first, std::min(count, first + run_length)});
+  }
+  parallel_for(int(runs.size()), threads, [&](int r) {
+    const Positions& run = runs[r];
+    light_positions(scene, lighting, worlds[run.instance], run.first, run.last,
+                    lit[run.instance].data());
+  });
+  return lit;
+}
+
 // Every primitive once: each triangle lit at its vertices (shade_triangle), then taken to pixels
 // by the stage; lines and points after each mesh's triangles.
 template <class VertexStage>
 void run_stage(const VertexStage& stage, const Scene& scene, const std::vector<WorldMesh>& worlds,
                const RenderRequest& request, const LightingModel& lighting, int threads,
                const TileGrid* grid, std::vector<PrimitiveBatch>& batches) {
+  const std::vector<std::vector<LightTerms>> lit =
+      request.shading == Shading::gouraud
+          ? lit_positions_of_instances(scene, worlds, lighting, threads)
+          : std::vector<std::vector<LightTerms>>();
   const std::vector<Run> runs = cut_into_runs(scene, threads);
   batches.resize(runs.size());
   parallel_for(int(runs.size()), threads, [&](int r) {
@@ -98,9 +129,11 @@ void run_stage(const VertexStage& stage, const Scene& scene, const std::vector<W
     } else {
       out.reserve(run.last - run.first);
       std::uint32_t id = run.first_id;
+      const LightTerms* lit_positions =
+          lit.empty() || lit[run.instance].empty() ? nullptr : lit[run.instance].data();
       for (std::size_t t = run.first; t < run.last; ++t) {
         stage.triangle(shade_triangle(scene, lighting, request.rules, request.shading, mesh, world,
-                                      mesh.triangles[t]),
+                                      mesh.triangles[t], lit_positions),
                        id++, out);
       }
     }

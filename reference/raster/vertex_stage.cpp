@@ -34,14 +34,12 @@ CameraVertex NotesVertexStage::corner(glm::vec3 world, const Varyings& v) const 
 }
 
 RasterVertex NotesVertexStage::to_raster(const CameraVertex& c) const {
-  RasterVertex r;
-  r.pixel = project_to_pixel(c.camera, plane_);
+  const glm::vec2 pixel = project_to_pixel(c.camera, plane_);
   // GL's window coordinates of the notes' projection, for GL's lines (llvmpipe/lines.h).
-  r.window = {r.pixel.x + 0.5f, float(height_) - 0.5f - r.pixel.y};
-  r.v = c.v;
+  RasterVertex r{pixel, c.v, {pixel.x + 0.5f, float(height_) - 0.5f - pixel.y}};
   // notes 3.4's w = f + |z|: perspective-correct attributes travel divided by it.
   if (rules_.interpolation == Interpolation::perspective) {
-    r.v = scaled(r.v, 1.0f / (plane_.focal_length - c.camera.z));
+    scale(r.v, 1.0f / (plane_.focal_length - c.camera.z));
   }
   r.v.inverse_depth = rules_.depth == DepthRule::window_z24
                           ? window_depth(depth_, plane_.focal_length, c.camera.z)
@@ -51,12 +49,11 @@ RasterVertex NotesVertexStage::to_raster(const CameraVertex& c) const {
 
 void NotesVertexStage::triangle(const ShadedTriangle& shaded, std::uint32_t primitive,
                                 ScreenPrimitives& out) const {
-  std::array<CameraVertex, 3> corners;
+  const std::array<CameraVertex, 3> corners = {corner(shaded.positions[0], shaded.corners[0]),
+                                               corner(shaded.positions[1], shaded.corners[1]),
+                                               corner(shaded.positions[2], shaded.corners[2])};
   bool any_near = false;
-  for (int k = 0; k < 3; ++k) {
-    corners[k] = corner(shaded.positions[k], shaded.corners[k]);
-    any_near = any_near || -corners[k].camera.z < near_distance_;
-  }
+  for (const CameraVertex& c : corners) any_near = any_near || -c.camera.z < near_distance_;
   if (culled_behind_camera(rules_.near_plane, corners)) return;  // notes 3.5
   const Surface& surface = shaded.surface;
   if (rules_.near_plane == NearPlane::clip && any_near) {

@@ -23,12 +23,30 @@ WorldMesh to_world(const Mesh& mesh, const glm::mat4& model_to_world, bool need_
   const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model_to_world)));
   for (glm::vec3 n : mesh.normals) world.normals.push_back(normal_matrix * n);
   world.mean_normals = mean_vertex_normals(world.positions, mesh.triangles);
+  if (!mesh.triangles.empty()) {
+    world.one_material = mesh.triangles[0].material;
+    for (const Triangle& t : mesh.triangles) {
+      if (t.material != *world.one_material) {
+        world.one_material.reset();
+        break;
+      }
+    }
+  }
   return world;
+}
+
+void light_positions(const Scene& scene, const LightingModel& lighting, const WorldMesh& world,
+                     std::size_t first, std::size_t last, LightTerms* lit) {
+  const float shininess = material_of(scene, world.one_material.value()).shininess;
+  for (std::size_t p = first; p < last; ++p) {
+    lit[p] = light_point(lighting, world.positions[p], world.mean_normals[p], shininess);
+  }
 }
 
 ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
                               const PipelineRules& rules, Shading shading, const Mesh& mesh,
-                              const WorldMesh& world, const Triangle& triangle) {
+                              const WorldMesh& world, const Triangle& triangle,
+                              const LightTerms* lit_positions) {
   const Material& material = material_of(scene, triangle.material);
   ShadedTriangle out;
   for (int k = 0; k < 3; ++k) {
@@ -59,13 +77,17 @@ ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
   } else {
     for (int k = 0; k < 3; ++k) {
       const Corner& corner = triangle.corners[k];
+      const bool mean_normal = corner.normal < 0;
       glm::vec3 n =
-          corner.normal >= 0 ? world.normals[corner.normal] : world.mean_normals[corner.position];
-      if (glm::dot(n, n) == 0.0f) n = face;  // a position no face voted for a normal
+          mean_normal ? world.mean_normals[corner.position] : world.normals[corner.normal];
+      const bool voted = glm::dot(n, n) != 0.0f;
+      if (!voted) n = face;  // a position no face voted for a normal
       out.corners[k].normal = n;
       if (shading == Shading::gouraud) {
         // notes 5.5: light the vertices; the rakes interpolate the light.
-        const LightTerms light = light_point(lighting, positions[k], n, material.shininess);
+        const LightTerms light = lit_positions && mean_normal && voted
+                                     ? lit_positions[corner.position]
+                                     : light_point(lighting, positions[k], n, material.shininess);
         out.corners[k].diffuse_light = light.diffuse;
         out.corners[k].specular_light = light.specular;
       }

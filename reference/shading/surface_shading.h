@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -99,6 +100,8 @@ struct WorldMesh {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;       // the mesh's own `vn`, transformed
   std::vector<glm::vec3> mean_normals;  // notes 5.5, per position, for corners without `vn`
+  // The material every triangle has, where they all have one (-1 is the default material).
+  std::optional<int> one_material;
 };
 WorldMesh to_world(const Mesh& mesh, const glm::mat4& model_to_world, bool need_normals);
 
@@ -119,9 +122,18 @@ struct ShadedTriangle {
 
 // The vertex stage's lighting of one triangle: flat (one lighting of the face, at its centroid
 // or as GL_FLAT at its last vertex), Gouraud (each vertex), or Phong (normals only, lit later).
+// `lit_positions`: light_positions(world) under the same lighting, or null; Gouraud then takes a
+// corner's light from there where the corner has the position's mean normal.
 ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
                               const PipelineRules& rules, Shading shading, const Mesh& mesh,
-                              const WorldMesh& world, const Triangle& triangle);
+                              const WorldMesh& world, const Triangle& triangle,
+                              const LightTerms* lit_positions = nullptr);
+
+// notes 5.5: Gouraud's light at positions [first, last) of a mesh of one material (one_material),
+// each lit with its mean normal: what shade_triangle gives every corner with that normal, bit for
+// bit, worked out once per position instead of at each of the (about six) corners that share it.
+void light_positions(const Scene& scene, const LightingModel& lighting, const WorldMesh& world,
+                     std::size_t first, std::size_t last, LightTerms* lit);
 
 // The material's map_Kd at the point, as the texture rule samples it.
 PIPEDIFF_ALWAYS_INLINE glm::vec3 texture_texel(const Scene& scene, const PipelineRules& rules,

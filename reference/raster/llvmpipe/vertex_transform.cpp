@@ -41,14 +41,12 @@ MatrixVertexStage::MatrixVertexStage(const Scene& scene, const RenderRequest& re
           model_view_projection(scene, clip_mapping(scene, request.width, request.height))) {}
 
 ClipVertex MatrixVertexStage::corner(glm::vec3 world, const Varyings& v) const {
-  ClipVertex c;
-  c.camera = world_to_camera(camera_, world);
   // Summed column by column from the left, as GLSL's matrix times vector is compiled (Mesa's
   // NIR, without fused multiply-adds on llvmpipe); glm adds the pairs (0, 1) and (2, 3) first.
   const glm::mat4& m = model_view_projection_;
-  c.clip = ((m[0] * world.x + m[1] * world.y) + m[2] * world.z) + m[3];
-  c.v = v;
-  return c;
+  // Made whole, each field once: a million triangles' corners are made per frame.
+  return {world_to_camera(camera_, world),
+          ((m[0] * world.x + m[1] * world.y) + m[2] * world.z) + m[3], v};
 }
 
 // GL's way from clip coordinates to the window: divide by w, then the viewport transform
@@ -65,11 +63,8 @@ RasterVertex MatrixVertexStage::to_raster(const ClipVertex& c) const {
                                            : std::fma(c.clip.x * one_over_w, half_w, half_w);
   const float y_window = c.made_by_clipper ? c.clip.y * one_over_w * half_h + half_h
                                            : std::fma(c.clip.y * one_over_w, half_h, half_h);
-  RasterVertex r;
-  r.pixel = {x_window - 0.5f, float(height_) - y_window - 0.5f};
-  r.window = {x_window, y_window};
-  r.v = c.v;
-  if (rules_.interpolation == Interpolation::perspective) r.v = scaled(r.v, one_over_w);
+  RasterVertex r{{x_window - 0.5f, float(height_) - y_window - 0.5f}, c.v, {x_window, y_window}};
+  if (rules_.interpolation == Interpolation::perspective) scale(r.v, one_over_w);
   // The depth rule: GL's window z (z_ndc / 2 + 1/2), or the notes' 1/|z| (3.4.1).
   r.v.inverse_depth = rules_.depth == DepthRule::window_z24 ? c.clip.z * one_over_w * 0.5f + 0.5f
                                                             : inverse_depth(c.camera);
@@ -78,8 +73,9 @@ RasterVertex MatrixVertexStage::to_raster(const ClipVertex& c) const {
 
 void MatrixVertexStage::triangle(const ShadedTriangle& shaded, std::uint32_t primitive,
                                  ScreenPrimitives& out) const {
-  std::array<ClipVertex, 3> corners;
-  for (int k = 0; k < 3; ++k) corners[k] = corner(shaded.positions[k], shaded.corners[k]);
+  const std::array<ClipVertex, 3> corners = {corner(shaded.positions[0], shaded.corners[0]),
+                                             corner(shaded.positions[1], shaded.corners[1]),
+                                             corner(shaded.positions[2], shaded.corners[2])};
   if (culled_behind_camera(rules_.near_plane, corners)) return;  // notes 3.5
   const Surface& surface = shaded.surface;
 
