@@ -24,7 +24,7 @@ namespace texture_detail {
 
 // Position in [0, 1) of a repeating coordinate as the notes' code takes it, or the coordinate
 // held to [0, 1]; NaN maps to 0.
-inline float wrap(float t, TextureWrap mode) {
+PIPEDIFF_ALWAYS_INLINE float wrap(float t, TextureWrap mode) {
   if (mode == TextureWrap::clamp_to_edge) return t > 0.0f ? std::min(t, 1.0f) : 0.0f;
   const float w = t - std::floor(t);
   return w >= 0.0f && w < 1.0f ? w : 0.0f;
@@ -32,21 +32,21 @@ inline float wrap(float t, TextureWrap mode) {
 
 // The fraction as llvmpipe takes it (lp_build_fract_safe): t - floor(t), held at the float
 // just below 1 where it rounds up to 1; NaN maps to 0.
-inline float gl_fraction(float t) {
+PIPEDIFF_ALWAYS_INLINE float gl_fraction(float t) {
   const float f = t - std::floor(t);
   return f >= 0.0f ? std::min(f, std::nextafter(1.0f, 0.0f)) : 0.0f;
 }
 
 // The texel GL_NEAREST takes along one axis of `size` texels. Clamped: llvmpipe truncates t
 // size and holds it to [0, size - 1] (the same as floor there); NaN maps to 0.
-inline int gl_nearest_index(float t, int size, TextureWrap mode) {
+PIPEDIFF_ALWAYS_INLINE int gl_nearest_index(float t, int size, TextureWrap mode) {
   if (mode == TextureWrap::repeat) return int(gl_fraction(t) * float(size));
   const float u = t * float(size);
   return u > 0.0f ? int(std::min(u, float(size - 1))) : 0;
 }
 
 // Texel index i along an axis of `size` texels, wrapped around or held to the edge.
-inline int wrap_index(int i, int size, TextureWrap mode) {
+PIPEDIFF_ALWAYS_INLINE int wrap_index(int i, int size, TextureWrap mode) {
   if (mode == TextureWrap::clamp_to_edge) return std::clamp(i, 0, size - 1);
   return ((i % size) + size) % size;
 }
@@ -84,7 +84,7 @@ PIPEDIFF_ALWAYS_INLINE glm::vec3 sample_bilinear(const Image& texture, glm::vec2
   const float y = texture_detail::wrap(uv.y, mode) * float(texture.height) - 0.5f;
   const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
   const float fx = x - float(x0), fy = y - float(y0);
-  auto texel = [&](int i, int j) {
+  auto texel = [&](int i, int j) PIPEDIFF_ALWAYS_INLINE_LAMBDA {
     i = texture_detail::wrap_index(i, texture.width, mode);
     j = texture_detail::wrap_index(j, texture.height, mode);
     return to_float(texture.at(i, texture.height - 1 - j));
