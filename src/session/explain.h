@@ -2,7 +2,8 @@
 // against side B with GL's, switch A one rule at a time from the notes' value to GL's, in the
 // rule table's order, and measure what each step changes. The steps telescope: the start's
 // differing pixels plus every step's change are the final comparison's. Also each rule's effect
-// alone, and a second view with both sides on the notes' values wherever B can follow them.
+// alone, each rule's share whatever the order (its Shapley value), and a second view with both
+// sides on the notes' values wherever B can follow them.
 // Every comparison is exact: each differing pixel counts.
 #pragma once
 
@@ -40,6 +41,31 @@ struct ExplainSolo {
   std::string setting;
   std::size_t differing = 0;          // against B
   long long change_in_differing = 0;  // against the start's
+  bool changes_a = false;             // A's colours differ from the start's
+};
+
+// One rule's order-free share of the change from the start to the end: its Shapley value. The
+// players are the steps' rules A drew; a set of them is worth the pixels differing from B with
+// those rules at GL's values and the rest at the notes'. A rule's share is the change it makes
+// when it joins the rules before it, averaged over the orders the rules can be switched in, so
+// that the shares add up to the final figure less the start's in any case.
+struct ExplainShare {
+  RuleId rule{};
+  std::string setting;
+  double change_in_differing = 0.0;
+};
+
+struct ExplainShares {
+  std::vector<ExplainShare> rules;  // the steps' rules A drew, in table order
+  // The rules that changed A's picture at their step or alone: the others, which changed no pixel
+  // either way, are taken to change none anywhere (share 0). Confirmed when these rules together
+  // draw the final picture's figure; otherwise every rule plays.
+  std::vector<std::string> players;
+  bool exact = false;    // averaged over every order of the players, through all their subsets
+  long long orders = 0;  // the orders averaged: n! when exact, else those sampled
+  int renders = 0;       // the subsets drawn for the shares alone
+  // Up to this many players are shared exactly (2^n subsets); more are sampled.
+  static constexpr int exact_limit = 8;
 };
 
 // Both sides on the notes' values, B as far as it can follow them.
@@ -58,6 +84,7 @@ struct ExplainResult {
   long long sum_of_changes = 0;    // of the steps A drew
   bool telescopes = false;         // start + sum_of_changes == final_result's differing pixels
   std::vector<ExplainSolo> solo;   // the rules A can follow, in table order
+  ExplainShares shares;            // each step's rule, order-free
   ExplainNotesView notes_view;
   // Set when `cancel` stopped the work between two renders: the other fields are incomplete.
   bool cancelled = false;
@@ -75,8 +102,10 @@ using ExplainProgress = std::function<void(int done, int total, std::string_view
 // the notes view draws it again with the notes preset fitted to its pipeline. `cancel`, when
 // given, is read before each render; once it is true the result comes back with `cancelled`
 // set. The scene's camera must not move while this runs. Throws what the renderers throw.
+// `sampled_orders`: how many orders estimate the shares when there are more than
+// ExplainShares::exact_limit steps (in pairs, each order with its reverse; rounded up to even).
 ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const PreparedSide& a,
                             const PreparedSide& b, const ExplainProgress& progress = {},
-                            const std::atomic<bool>* cancel = nullptr);
+                            const std::atomic<bool>* cancel = nullptr, int sampled_orders = 16);
 
 }  // namespace pipediff

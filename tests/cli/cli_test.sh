@@ -525,7 +525,37 @@ assert d["final"]["causes"]["coverage"] == 0 and d["final"]["pixels_differing"] 
 for s in steps:
     assert os.path.getsize(os.path.join(os.path.dirname(sys.argv[1]), s["picture"])) > 0
 assert "coverage=pixel-centre (gl-shader cannot do rakes)" in d["notes_view"]["rules_only_the_cpu_side_follows"]
-' "$work/explain/report.json"; then pass "explain: the steps telescope to the final figures"; else fail "explain: exit $rc $(tail -3 "$work/out")"; fi
+shares = d["shares"]
+assert abs(shares["sum"] - (d["final"]["pixels_differing"] - d["start"]["pixels_differing"])) < 1e-6, shares
+assert shares["final_less_start"] == d["final"]["pixels_differing"] - d["start"]["pixels_differing"]
+assert abs(sum(r["change_in_differing"] for r in shares["rules"]) - shares["sum"]) < 1e-6
+assert len(shares["rules"]) == len(d["solo"]) and shares["orders"] >= 2 and shares["players"]
+assert all("alone" in s and "share" in s for s in steps)
+assert d["baselines"]["explain_differing"] == d["start"]["pixels_differing"]
+assert d["baselines"]["diff_differing"] == d["notes_view"]["figures"]["pixels_differing"]
+' "$work/explain/report.json"; then pass "explain: the steps telescope to the final figures; the shares add up"; else fail "explain: exit $rc $(tail -3 "$work/out")"; fi
+    # The terminal prints the ordered steps, each rule alone and the order-free shares, whose sum
+    # is the final figure less the start's, and names both baselines.
+    if python3 - "$work/out" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+rows = re.findall(r"^(\S+=\S+)\s+([+-]\d+)\s+([+-]\d+)\s+([+-]\d+\.\d)$", text, re.M)
+assert len(rows) >= 8, text
+total = re.search(r"^sum\s+([+-]\d+)\s+([+-]\d+\.\d)\s+= final (\d+) - start (\d+)$", text, re.M)
+assert total, text
+final, start = int(total.group(3)), int(total.group(4))
+assert int(total.group(1)) == final - start
+assert abs(sum(float(r[3]) for r in rows) - (final - start)) <= 0.05 * len(rows) + 1e-9
+assert abs(float(total.group(2)) - (final - start)) < 0.05
+assert "Shapley value" in text and "baselines: explain starts from" in text
+PY
+    then pass "explain: the terminal shows steps, solo effects and shares that add up"; else fail "explain's terminal table: $(tail -5 "$work/out")"; fi
+    run explain --scene cornell --size 48x48 --b cpu-ray --out "$work/explain-ray"
+    if [ "$rc" -eq 0 ] && grep -q "against cpu-ray with GL's rules\." "$work/explain-ray/report.html" && ! grep -q "()" "$work/explain-ray/report.html"; then
+      pass "explain --b cpu-ray: the report names no empty GL renderer"
+    else
+      fail "explain --b cpu-ray: exit $rc"
+    fi
     expect_error "diff: unknown pipeline" "gl-banana" diff --scene cornell --a cpu-raster --b gl-banana --out "$work/d2"
     ;;
   export)

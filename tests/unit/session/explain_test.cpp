@@ -2,7 +2,11 @@
 // every figure it returns is checked against renders and comparisons made here, apart from it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdint>
+#include <map>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -182,20 +186,88 @@ TEST_F(Explain, ProgressCountsEveryRenderUpToTheTotal) {
   for (const RuleDescriptor& rule : rule_descriptors()) {
     followed += rule.notes_value != rule.gl_value && cpu_raster_follows_gl_value(rule);
   }
-  // B, A at the start, each step, each rule alone, B on the notes' rules.
-  const int renders = 3 + 2 * followed;
-  std::vector<int> done;
+  // B, A at the start, each step, each rule alone, the shares' subsets (counted in once the
+  // steps and solos are drawn), B on the notes' rules.
+  std::vector<int> done, totals;
   std::vector<std::string> what;
   const ExplainResult r =
       explain_rules(*scene_, *renderers_, *a_, *b_, [&](int d, int total, std::string_view w) {
-        EXPECT_EQ(total, renders);
         done.push_back(d);
+        totals.push_back(total);
         what.emplace_back(w);
       });
   EXPECT_FALSE(r.cancelled);
+  const int renders = 3 + 2 * followed + r.shares.renders;
   ASSERT_EQ(int(done.size()), renders + 1);
   for (int i = 0; i <= renders; ++i) EXPECT_EQ(done[i], i);
+  EXPECT_EQ(totals.front(), 3 + 2 * followed);
+  EXPECT_EQ(totals.back(), renders);
+  EXPECT_TRUE(std::is_sorted(totals.begin(), totals.end()));
   for (const std::string& w : what) EXPECT_FALSE(w.empty());
+}
+
+// The order-free shares: each rule's Shapley value, worked out here from renders of every subset
+// of the rules explain says play (drawn here, apart from it) by averaging each rule's change over
+// every order, not through explain's subset weights; the shares add up to the whole change.
+TEST_F(Explain, SharesAreShapleyValuesAndAddUpToTheWholeChange) {
+  const ExplainResult& r = *result_;
+  const ExplainShares& shares = r.shares;
+  std::vector<const RuleDescriptor*> followed;
+  for (const RuleDescriptor& rule : rule_descriptors()) {
+    if (rule.notes_value != rule.gl_value && cpu_raster_follows_gl_value(rule))
+      followed.push_back(&rule);
+  }
+  ASSERT_EQ(shares.rules.size(), followed.size());
+  double sum = 0.0;
+  for (const ExplainShare& share : shares.rules) sum += share.change_in_differing;
+  EXPECT_NEAR(
+      sum, double((long long)r.final_result.pixels_differing - (long long)r.start.pixels_differing),
+      1e-6);
+
+  ASSERT_TRUE(shares.exact) << "the Cornell box has few rules that change cpu-raster's picture";
+  std::vector<int> players;
+  for (int k = 0; k < int(followed.size()); ++k) {
+    const std::string setting = followed[k]->setting(followed[k]->gl_value);
+    if (std::find(shares.players.begin(), shares.players.end(), setting) != shares.players.end())
+      players.push_back(k);
+  }
+  ASSERT_GE(players.size(), 2u);
+  ASSERT_LE(players.size(), 8u);
+  const ComparePolicy exact;
+  std::map<std::uint32_t, long long> worth;  // by bits of `players`
+  for (std::uint32_t set = 0; set < (1u << players.size()); ++set) {
+    PipelineRules rules = notes_rules();
+    for (std::size_t i = 0; i < players.size(); ++i) {
+      if (set >> i & 1u) followed[players[i]]->set(rules, followed[players[i]]->gl_value);
+    }
+    const Frame a = test::render_once(create_renderer("cpu-raster"), *scene_,
+                                      cornell_request(*scene_, rules, "cpu-raster"));
+    worth[set] = (long long)compare(a, r.b_frame, exact).pixels_differing;
+  }
+  // The players together draw the final figure: the others changed nothing.
+  EXPECT_EQ(worth[(1u << players.size()) - 1], (long long)r.final_result.pixels_differing);
+  std::vector<int> order(players.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::vector<long long> total(players.size(), 0);
+  long long orders = 0;
+  do {
+    std::uint32_t before = 0;
+    for (const int i : order) {
+      total[i] += worth[before | 1u << i] - worth[before];
+      before |= 1u << i;
+    }
+    ++orders;
+  } while (std::next_permutation(order.begin(), order.end()));
+  EXPECT_EQ(shares.orders, orders);
+  for (std::size_t i = 0; i < players.size(); ++i) {
+    EXPECT_NEAR(shares.rules[players[i]].change_in_differing, double(total[i]) / double(orders),
+                1e-6)
+        << shares.rules[players[i]].setting;
+  }
+  for (int k = 0; k < int(followed.size()); ++k) {
+    if (std::find(players.begin(), players.end(), k) == players.end())
+      EXPECT_EQ(shares.rules[k].change_in_differing, 0.0) << shares.rules[k].setting;
+  }
 }
 
 TEST_F(Explain, CancellingStopsBeforeTheNextRender) {
