@@ -64,11 +64,15 @@ class Reader {
   }
 
   // Unknown keys are most often typos: say so rather than ignore them silently.
-  void expect_keys(const json& object, const std::string& where,
-                   const std::set<std::string>& known) const {
-    if (!object.is_object()) fail("'" + where + "' must be an object");
+  void expect_keys(const json& object, std::string_view where) const {
+    if (!object.is_object()) fail("'" + std::string(where) + "' must be an object");
+    const auto& table = scene_file_keys();
+    const auto place = std::find_if(table.begin(), table.end(),
+                                    [&](const SceneFileKeys& k) { return k.where == where; });
     for (const auto& [key, value] : object.items()) {
-      if (!known.count(key)) warn(file_ + ": unknown key '" + key + "' in " + where + " (ignored)");
+      if (std::find(place->keys.begin(), place->keys.end(), key) == place->keys.end()) {
+        warn(file_ + ": unknown key '" + key + "' in " + std::string(where) + " (ignored)");
+      }
     }
   }
 
@@ -88,6 +92,8 @@ glm::mat4 model_transform(const json& model, const Reader& read) {
   }
   if (model.contains("scale")) {
     const json& s = model["scale"];
+    if (!s.is_number() && !(s.is_array() && s.size() == 3))
+      read.fail("'scale' must be a number or an array of three numbers");
     const glm::vec3 factors =
         s.is_number() ? glm::vec3(read.number(s, "scale")) : read.vec3(s, "scale");
     if (factors.x == 0 || factors.y == 0 || factors.z == 0) read.fail("'scale' must not be zero");
@@ -97,8 +103,7 @@ glm::mat4 model_transform(const json& model, const Reader& read) {
 }
 
 void read_camera(const json& j, Scene& scene, const Reader& read) {
-  read.expect_keys(j, "camera",
-                   {"position", "look_at", "orientation", "focal_length", "plane_height"});
+  read.expect_keys(j, "camera");
   Camera& camera = scene.camera;
   if (j.contains("position")) camera.position = read.vec3(j["position"], "camera.position");
   if (j.contains("look_at") && j.contains("orientation")) {
@@ -140,7 +145,7 @@ void read_camera(const json& j, Scene& scene, const Reader& read) {
 void read_lights(const json& j, Scene& scene, const Reader& read) {
   if (!j.is_array()) read.fail("'lights' must be an array");
   for (const json& l : j) {
-    read.expect_keys(l, "lights[]", {"position", "colour", "strength", "attenuation"});
+    read.expect_keys(l, "lights[]");
     Light light;
     if (!l.contains("position")) read.fail("every light needs a 'position'");
     light.position = read.vec3(l["position"], "light.position");
@@ -194,9 +199,7 @@ Scene load_scene_text(std::string_view text, const std::string& path) {
     // A number out of range (1e400) and the like: no position, but the file and the reason.
     throw InputError(path, 0, "not valid JSON: " + json_reason(e));
   }
-  read.expect_keys(j, "the scene",
-                   {"models", "camera", "lights", "shading", "ambient", "width", "height",
-                    "background", "description"});
+  read.expect_keys(j, "the scene");
 
   Scene scene;
   const fs::path base = fs::path(path).parent_path();
@@ -205,7 +208,7 @@ Scene load_scene_text(std::string_view text, const std::string& path) {
   }
   std::map<std::string, int> loaded;  // a file placed twice is one mesh, instanced twice
   for (const json& model : j["models"]) {
-    read.expect_keys(model, "models[]", {"file", "translate", "rotate", "scale"});
+    read.expect_keys(model, "models[]");
     if (!model.contains("file")) read.fail("every model needs a 'file'");
     const std::string file = (base / read.string(model["file"], "file")).string();
     const auto found = loaded.find(file);
@@ -333,6 +336,18 @@ void check_image_size(long long width, long long height, const std::string& wher
                          " is out of range: each side 1 to " + std::to_string(max_image_side) +
                          ", at most 64 Mi pixels");
   }
+}
+
+const std::vector<SceneFileKeys>& scene_file_keys() {
+  static const std::vector<SceneFileKeys> keys = {
+      {"the scene",
+       {"description", "models", "camera", "lights", "shading", "ambient", "background", "width",
+        "height"}},
+      {"models[]", {"file", "scale", "rotate", "translate"}},
+      {"camera", {"position", "look_at", "orientation", "focal_length", "plane_height"}},
+      {"lights[]", {"position", "colour", "strength", "attenuation"}},
+  };
+  return keys;
 }
 
 }  // namespace pipediff

@@ -19,6 +19,15 @@ std::vector<std::string> builtin_scene_names();
 // Throws InputError naming the file (and line) on any bad input.
 Scene load_scene(const std::string& spec);
 
+// Every key a scene file may hold, by where it stands: "the scene" (the top level), "camera",
+// "lights[]" and "models[]". The parser reads these and warns of any other, and
+// docs/scene-files.md has a line for each (tests/unit/scene/scene_file_test.cpp holds them to it).
+struct SceneFileKeys {
+  std::string_view where;
+  std::vector<std::string_view> keys;
+};
+const std::vector<SceneFileKeys>& scene_file_keys();
+
 // The file a scene spec names: the .obj or .json given, or a built-in scene's file. Throws
 // InputError listing the built-in names for anything else.
 std::string scene_spec_file(const std::string& spec);

@@ -157,6 +157,11 @@ PreparedSide prepare_side(const RenderOptions& options, const Scene& scene) {
 void check_render_options(const RenderOptions& options) {
   find_pipeline(options.pipeline);
   check_renderer_options({options.context});
+  if (options.light_radius > 0.0f && options.soft_shadows == 0) {
+    throw InputError(
+        "--light-radius has no effect without --soft-shadows N: only soft shadows grow the lights "
+        "to spheres");
+  }
 }
 
 Renderer& Renderers::for_side(const PreparedSide& side, const Scene& scene, PhaseClock* clock) {

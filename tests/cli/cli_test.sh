@@ -376,6 +376,19 @@ assert [c["width"] for c in a[:4]] != [c["width"] for c in b]
     expect_error "compare: unreadable file" "missing.png" compare "$work/a.png" "$work/missing.png"
     expect_error "compare: bad policy" "--policy" compare "$work/a.png" "$work/b.png" --policy fuzzy
     expect_error "compare: bad fraction" "--max-fraction" compare "$work/a.png" "$work/b.png" --max-fraction 2
+    # An option the policy does not read is refused, not ignored.
+    expect_error "compare: --tolerance under exact" "--tolerance has no effect under --policy exact" compare "$work/a.png" "$work/b.png" --policy exact --tolerance 255
+    expect_error "compare: --hard-fail under exact" "--hard-fail has no effect" compare "$work/a.png" "$work/b.png" --policy exact --hard-fail 200
+    expect_error "compare: --radius under threshold" "--radius has no effect under --policy threshold" compare "$work/a.png" "$work/b.png" --radius 3
+    expect_error "compare: --max-fraction under position-tolerant" "--max-fraction has no effect" compare "$work/a.png" "$work/b.png" --policy position-tolerant --max-fraction 0.5
+    expect_error "render: --light-radius without --soft-shadows" "--light-radius has no effect without --soft-shadows" render --scene cornell --pipeline cpu-ray --light-radius 0.1 --size 32x32 -o "$work/x.png"
+    # A FAIL states the limit it passed, in the terminal and in the JSON.
+    run compare "$work/a.png" "$work/b.png" --hard-fail 200 --tolerance 255
+    if [ "$rc" -eq 1 ] && grep -q "^FAIL (hard fail: max_abs [0-9]* >= 200)" "$work/out"; then
+      pass "compare: a hard fail says its limit"
+    else
+      fail "compare --hard-fail 200 --tolerance 255: exit $rc $(cat "$work/out")"
+    fi
     version=$("$pipediff" --version)
     run compare "$work/a.png" "$work/b.png" --json - --heatmap "$work/heat.png"
     if [ "$rc" -eq 1 ] && python3 -c '

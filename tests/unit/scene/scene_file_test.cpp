@@ -4,6 +4,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <set>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "base/error.h"
 #include "base/warnings.h"
@@ -164,4 +169,60 @@ TEST(SceneFile, ImageSizeLimits) {
   EXPECT_THROW(check_image_size(0, 10, "t"), InputError);
   EXPECT_THROW(check_image_size(16385, 1, "t"), InputError);
   EXPECT_THROW(check_image_size(16384, 16384, "t"), InputError);  // 256 Mi pixels
+}
+
+// docs/scene-files.md lists every key the parser reads, where it stands, and nothing else: a key
+// added to the parser without a line in the table (or a line for a key it does not read) fails.
+TEST(SceneFile, TheDocsTableListsEveryKeyTheParserReads) {
+  std::ifstream docs(std::string(PIPEDIFF_SOURCE_DIR) + "/docs/scene-files.md");
+  ASSERT_TRUE(docs) << "docs/scene-files.md";
+  std::set<std::pair<std::string, std::string>> documented, parsed;
+  const std::regex row(R"(^\| `([a-z_]+)` \| ([a-z\[\] ]+) \|)");
+  for (std::string line; std::getline(docs, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, row)) documented.insert({m[2].str(), m[1].str()});
+  }
+  for (const SceneFileKeys& place : scene_file_keys()) {
+    for (std::string_view key : place.keys)
+      parsed.insert({std::string(place.where), std::string(key)});
+  }
+  EXPECT_EQ(documented, parsed);
+  EXPECT_GE(parsed.size(), 20u);
+}
+
+// Each listed key is read, not warned of as unknown; a key outside the table is.
+TEST(SceneFile, TheListedKeysAreReadAndOthersWarned) {
+  const std::string text = R"({
+    "description": "every key", "shading": "gouraud", "ambient": 0.2, "background": [0.1, 0.2, 0.3],
+    "width": 64, "height": 48,
+    "models": [{"file": "cube.obj", "scale": 2, "rotate": [0, 10, 0], "translate": [1, 0, 0]}],
+    "camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], "focal_length": 1, "plane_height": 1},
+    "lights": [{"position": [0, 5, 5], "colour": [1, 1, 1], "strength": 10, "attenuation": [1, 0, 1]}],
+    "kc": 1
+  })";
+  const std::string folder = ::testing::TempDir() + "/every-key";
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder + "/cube.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  WarningCapture capture;
+  const Scene scene = load_scene_text(text, folder + "/scene.json");
+  const std::vector<std::string>& warned = capture.messages;
+  ASSERT_EQ(warned.size(), 1u) << (warned.empty() ? "" : warned[0]);
+  EXPECT_NE(warned[0].find("unknown key 'kc'"), std::string::npos) << warned[0];
+  EXPECT_EQ(scene.settings.width, 64);
+  EXPECT_FLOAT_EQ(scene.settings.background.z, 0.3f);
+  EXPECT_FLOAT_EQ(scene.lights[0].attenuation.z, 1.0f);
+}
+
+TEST(SceneFile, AScaleOfTheWrongShapeSaysANumberOrThree) {
+  try {
+    const std::string folder = ::testing::TempDir() + "/bad-scale";
+    std::filesystem::create_directories(folder);
+    std::ofstream(folder + "/x.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    load_scene_text(R"({"models": [{"file": "x.obj", "scale": [1, 2]}]})", folder + "/bad.json");
+    FAIL() << "a scale of two numbers was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'scale' must be a number or an array of three numbers"),
+              std::string::npos)
+        << e.what();
+  }
 }
