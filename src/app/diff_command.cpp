@@ -9,6 +9,7 @@
 #include "base/output_folder.h"
 #include "commands.h"
 #include "compare/fail_reason.h"
+#include "compare/report.h"
 #include "session/diff_folder.h"
 #include "session/phase_clock.h"
 #include "session/policy_options.h"
@@ -104,10 +105,26 @@ Command add_diff_command(CLI::App& app) {
           std::printf("%-26s coverage %zu, visibility %zu, shading %zu\n", "causes",
                       result.causes->coverage, result.causes->visibility, result.causes->shading);
         }
+        // The rules on which the sides differ, and the command that attributes the difference.
+        const std::vector<RuleDifference> differences =
+            differing_rules({.settings = rule_settings(a.request.rules)},
+                            {.settings = rule_settings(b.request.rules)});
+        std::string rules;
+        for (const RuleDifference& d : differences) {
+          rules += (rules.empty() ? "" : ", ") + d.rule + " " + d.a + "/" + d.b;
+        }
+        std::printf("%-26s %s\n", "rules that differ (A/B)",
+                    rules.empty() ? "none" : rules.c_str());
+        if (!differences.empty() && result.pixels_differing > 0) {
+          std::printf("%-26s pipediff explain --scene %s --a %s --b %s --out DIR\n", "attribute it",
+                      o->render.scene.c_str(), o->a.c_str(), o->b.c_str());
+        }
         const std::string verdict =
             result.pass ? "pass" : "FAIL: " + fail_reason(result, policy) + " (exit 1)";
-        std::printf("%-26s %s\n%-26s %s/composite.png, report.html\n", "result", verdict.c_str(),
-                    "wrote", o->out.c_str());
+        std::printf(
+            "%-26s %s\n%-26s %s/: a.png, b.png, heatmap.png, mask.png, composite.png, "
+            "report.json, report.html\n",
+            "result", verdict.c_str(), "wrote", o->out.c_str());
         return result.pass ? 0 : 1;
       }};
 }

@@ -80,6 +80,10 @@ nlohmann::json diff_json(const CompareResult& result, const ComparePolicy& polic
   j["a"] = side_json(a);
   j["b"] = side_json(b);
   j["policy"] = policy_json(policy);
+  j["rules_that_differ"] = nlohmann::json::array();
+  for (const RuleDifference& d : differing_rules(a, b)) {
+    j["rules_that_differ"].push_back({{"rule", d.rule}, {"a", d.a}, {"b", d.b}});
+  }
   return j;
 }
 
@@ -107,6 +111,17 @@ std::string histogram_svg(const CompareResult& result) {
 }
 
 }  // namespace
+
+std::vector<RuleDifference> differing_rules(const SideInfo& a, const SideInfo& b) {
+  std::vector<RuleDifference> differences;
+  if (a.settings.size() != b.settings.size()) return differences;
+  for (std::size_t i = 0; i < a.settings.size(); ++i) {
+    if (a.settings[i].second != b.settings[i].second) {
+      differences.push_back({a.settings[i].first, a.settings[i].second, b.settings[i].second});
+    }
+  }
+  return differences;
+}
 
 std::string compare_report_json(const CompareResult& result, const ComparePolicy& policy,
                                 const ReportInputs& inputs) {
@@ -157,10 +172,28 @@ std::string diff_report_html(const CompareResult& result, const ComparePolicy& p
           std::to_string(result.densest.y) + "): " + std::to_string(result.densest.count) +
           " pixels differ</td></tr>\n";
   if (report.contains("causes")) {
+    const char* meanings[] = {"one side drew something here and the other nothing",
+                              "both drew, but different primitives won the depth test",
+                              "the same primitive won on both sides, in different colours"};
+    int k = 0;
     for (const char* cause : {"coverage", "visibility", "shading"}) {
       rows += "<tr><th>cause: " + std::string(cause) + "</th><td>" +
-              report["causes"][cause].dump() + "</td></tr>\n";
+              report["causes"][cause].dump() + " <small>(" + meanings[k++] +
+              ")</small></td></tr>\n";
     }
+  }
+  std::string rules = "<p>A and B follow the same rules.</p>\n";
+  const std::vector<RuleDifference> differences = differing_rules(a, b);
+  if (!differences.empty()) {
+    rules = "<table><tr><th>rule</th><th>A</th><th>B</th></tr>\n";
+    for (const RuleDifference& d : differences) {
+      rules += "<tr><td>" + escape_html(d.rule) + "</td><td>" + escape_html(d.a) + "</td><td>" +
+               escape_html(d.b) + "</td></tr>\n";
+    }
+    rules += "</table>\n<p><code>pipediff explain --scene " + escape_html(scene) + " --a " +
+             escape_html(a.pipeline) + " --b " + escape_html(b.pipeline) +
+             " --out DIR</code> attributes the difference: it switches A from the notes' rules to "
+             "GL's a rule at a time and measures each rule's share.</p>\n";
   }
   return "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>pipediff: " +
          escape_html(scene) +
@@ -178,10 +211,11 @@ std::string diff_report_html(const CompareResult& result, const ComparePolicy& p
          "</p>\n"
          "<h2>At a glance</h2>\n" +
          image("composite.png", "A, B and their difference") + "\n<h2>Figures</h2>\n<table>\n" +
-         rows + "</table>\n<h2>Errors</h2>\n" + histogram_svg(result) +
-         "\n<h2>Pictures</h2>\n<div class=\"panels\">\n<figure>" + image("a.png", "A") +
-         "<figcaption>A</figcaption></figure>\n<figure>" + image("b.png", "B") +
-         "<figcaption>B</figcaption></figure>\n<figure>" + image("heatmap.png", "error heatmap") +
+         rows + "</table>\n<h2>Rules on which A and B differ</h2>\n" + rules + "<h2>Errors</h2>\n" +
+         histogram_svg(result) + "\n<h2>Pictures</h2>\n<div class=\"panels\">\n<figure>" +
+         image("a.png", "A") + "<figcaption>A</figcaption></figure>\n<figure>" +
+         image("b.png", "B") + "<figcaption>B</figcaption></figure>\n<figure>" +
+         image("heatmap.png", "error heatmap") +
          "<figcaption>per-pixel error</figcaption></figure>\n<figure>" +
          image("mask.png", "causes") +
          "<figcaption>cause of each difference</figcaption></figure>\n</div>\n"

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "compare/compare.h"
@@ -15,7 +16,17 @@ struct SideInfo {
   std::string pipeline, context, rules;
   DeviceInfo device;
   std::vector<std::string> kept_rules;
+  // Each rule's value, {name, value} in the rule table's order (rule_settings); empty for a side
+  // no pipeline drew.
+  std::vector<std::pair<std::string, std::string>> settings;
 };
+
+// A rule on which the two sides differ, with each side's value.
+struct RuleDifference {
+  std::string rule, a, b;
+};
+// In the rule table's order; none when either side has no settings.
+std::vector<RuleDifference> differing_rules(const SideInfo& a, const SideInfo& b);
 
 // What was compared, as the command line named it: compare's two files, or diff's two
 // pipelines and its scene (scene empty for compare: left out).
@@ -27,7 +38,8 @@ struct ReportInputs {
 // identical, width, height, max_abs, mean_abs, rmse, psnr, pixels_differing,
 // pixels_over_tolerance, fraction_over_tolerance, worst {x, y, a, b}, causes (when known), pass,
 // reason (fail_reason, only when pass is false); then `compare` adds policy, and `diff` adds a,
-// b and policy. diff's inputs are a's and b's pipelines and `scene`.
+// b, policy and rules_that_differ [{rule, a, b}]. diff's inputs are a's and b's pipelines and
+// `scene`.
 std::string compare_report_json(const CompareResult& result, const ComparePolicy& policy,
                                 const ReportInputs& inputs);
 std::string diff_report_json(const CompareResult& result, const ComparePolicy& policy,

@@ -177,6 +177,14 @@ RuleSpec parse_rules(std::string_view spec) {
   return out;
 }
 
+std::vector<std::pair<std::string, std::string>> rule_settings(const PipelineRules& rules) {
+  std::vector<std::pair<std::string, std::string>> settings;
+  for (const RuleDescriptor& rule : descriptors) {
+    settings.emplace_back(std::string(rule.name), std::string(rule.labels[rule.get(rules)]));
+  }
+  return settings;
+}
+
 std::string describe_rules(const PipelineRules& rules) {
   std::string out;
   for (const RuleDescriptor& rule : descriptors) {

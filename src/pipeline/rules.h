@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace pipediff {
@@ -141,6 +142,9 @@ RuleSpec parse_rules(std::string_view spec);
 
 // "coverage=rakes,interpolation=affine,..." in table order.
 std::string describe_rules(const PipelineRules& rules);
+
+// Each rule's {name, value}, in the rule table's order.
+std::vector<std::pair<std::string, std::string>> rule_settings(const PipelineRules& rules);
 
 // The shortest --rules specification for `rules`: the nearer preset, then each rule that
 // differs from it ("gl,coverage=rakes"); parse_rules gives `rules` back.

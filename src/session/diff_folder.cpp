@@ -19,8 +19,12 @@ namespace pipediff {
 namespace {
 
 SideInfo side_info(const DiffSide& s) {
-  return {std::string(s.side.pipeline->pipeline), s.options.context,
-          describe_rules(s.side.request.rules), s.frame.device, s.side.kept_rules};
+  return {std::string(s.side.pipeline->pipeline),
+          s.options.context,
+          describe_rules(s.side.request.rules),
+          s.frame.device,
+          s.side.kept_rules,
+          rule_settings(s.side.request.rules)};
 }
 
 std::string figures_text(const CompareResult& r) {
@@ -38,6 +42,9 @@ std::string figures_text(const CompareResult& r) {
     std::snprintf(line, sizeof line, ":  coverage %zu   visibility %zu   shading %zu",
                   r.causes->coverage, r.causes->visibility, r.causes->shading);
     text += line;
+    text +=
+        "\ncoverage: one side drew nothing there   visibility: another primitive won the depth "
+        "test   shading: the same primitive, another colour";
   }
   return text;
 }

@@ -227,7 +227,8 @@ CaseRunner::Side CaseRunner::draw_side(const SuiteCase& c, const SuiteSide& side
               options.context,
               describe_rules(prepared.request.rules),
               {},
-              prepared.kept_rules};
+              prepared.kept_rules,
+              rule_settings(prepared.request.rules)};
 
   if (side.kind == SuiteSide::Kind::command) {
     // The outside renderer gets what cpu-raster would draw, as `pipediff export` writes it.

@@ -482,7 +482,7 @@ import json, sys
 d = json.load(open(sys.argv[1]))
 keys = {"identical", "width", "height", "max_abs", "mean_abs", "rmse", "psnr", "pixels_differing",
         "pixels_over_tolerance", "fraction_over_tolerance", "worst", "causes", "pass", "a", "b", "policy",
-        "version", "inputs"} | ({"reason"} if not d["pass"] else set())
+        "version", "inputs", "rules_that_differ"} | ({"reason"} if not d["pass"] else set())
 assert set(d) == keys, set(d) ^ keys
 assert d["version"] == sys.argv[2], d["version"]
 assert d["inputs"] == {"a": "cpu-raster", "b": "gl-shader", "scene": "cornell"}, d["inputs"]
@@ -491,7 +491,19 @@ assert set(d["causes"]) == {"coverage", "visibility", "shading"}
 assert d["a"]["pipeline"] == "cpu-raster" and d["b"]["pipeline"] == "gl-shader"
 assert d["a"]["gl_renderer"] is None and "llvmpipe" in d["b"]["gl_renderer"], d["b"]
 assert sum(d["causes"].values()) == d["pixels_differing"]
-' "$work/diff/report.json" "$version"; then pass "diff report.json has exactly the contract's keys"; else fail "diff report.json: $(head -c 300 "$work/diff/report.json")"; fi
+# Only the rules whose values differ, each with both values, as describe_rules gives them.
+a_rules = dict(kv.split("=") for kv in d["a"]["rules"].split(","))
+b_rules = dict(kv.split("=") for kv in d["b"]["rules"].split(","))
+expected = [{"rule": k, "a": a_rules[k], "b": b_rules[k]} for k in a_rules if a_rules[k] != b_rules[k]]
+assert d["rules_that_differ"] == expected and expected, d["rules_that_differ"]
+' "$work/diff/report.json" "$version"; then pass "diff report.json has exactly the contract's keys, and the rules that differ"; else fail "diff report.json: $(head -c 300 "$work/diff/report.json")"; fi
+    if grep -q "^rules that differ (A/B)  *coverage rakes/pixel-centre" "$work/out" && grep -q "^attribute it  *pipediff explain --scene cornell --a cpu-raster --b gl-shader" "$work/out" \
+       && grep -q "^wrote .*a.png, b.png, heatmap.png, mask.png, composite.png, report.json, report.html$" "$work/out" \
+       && grep -q "Rules on which A and B differ" "$work/diff/report.html" && grep -q "one side drew something here and the other nothing" "$work/diff/report.html"; then
+      pass "diff names the rules that differ, the command that attributes them, and every file it wrote"
+    else
+      fail "diff's summary: $(tail -5 "$work/out")"
+    fi
     if [ "$rc" -eq 1 ] && grep -q "^result  *FAIL: threshold: .* over tolerance 0 (limit 0%) (exit 1)$" "$work/out"; then pass "diff's result line says why it failed: $(grep '^result' "$work/out")"; else fail "diff's result line: exit $rc: $(grep '^result' "$work/out")"; fi
     # report.json's figures against ImageMagick and OpenImageIO on the same a.png and b.png.
     im_ae=$(compare -metric AE "$work/diff/a.png" "$work/diff/b.png" null: 2>&1 || true)
