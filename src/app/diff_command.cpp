@@ -7,6 +7,7 @@
 #include "base/error.h"
 #include "base/output_file.h"
 #include "base/output_folder.h"
+#include "base/warnings.h"
 #include "commands.h"
 #include "compare/fail_reason.h"
 #include "compare/report.h"
@@ -121,10 +122,13 @@ Command add_diff_command(CLI::App& app) {
         }
         const std::string verdict =
             result.pass ? "pass" : "FAIL: " + fail_reason(result, policy) + " (exit 1)";
-        std::printf(
-            "%-26s %s\n%-26s %s/: a.png, b.png, heatmap.png, mask.png, composite.png, "
-            "report.json, report.html\n",
-            "result", verdict.c_str(), "wrote", o->out.c_str());
+        std::printf("%-26s %s\n", "result", verdict.c_str());
+        if (!quiet()) {
+          std::printf(
+              "%-26s %s/: a.png, b.png, heatmap.png, mask.png, composite.png, "
+              "report.json, report.html\n",
+              "wrote", o->out.c_str());
+        }
         return result.pass ? 0 : 1;
       }};
 }

@@ -14,6 +14,7 @@
 #include "base/error.h"
 #include "base/output_file.h"
 #include "base/output_folder.h"
+#include "base/warnings.h"
 #include "commands.h"
 #include "compare/diff_pictures.h"
 #include "compare/html_text.h"
@@ -69,7 +70,7 @@ Command add_explain_command(CLI::App& app) {
         const PreparedSide a = prepare_side(a_options, scene);
         Renderers renderers;
         // On a terminal, one live line of progress (renders done of all); nothing in a log.
-        const bool terminal = isatty(fileno(stderr));
+        const bool terminal = isatty(fileno(stderr)) && !quiet();
         const ExplainResult explained = explain_rules(
             scene, renderers, a, b, [terminal](int done, int total, std::string_view what) {
               if (!terminal) return;
@@ -284,10 +285,10 @@ Command add_explain_command(CLI::App& app) {
         std::printf(
             "baselines: explain starts from %s on the notes' rules against %s on GL's (%zu "
             "differ); pipediff diff draws %s on the notes' rules where it can (the notes "
-            "view: %zu differ; rules only %s follows: %zu)\nwrote %s/report.html\n",
+            "view: %zu differ; rules only %s follows: %zu)\n",
             o->a.c_str(), o->b.c_str(), start.pixels_differing, o->b.c_str(),
-            notes_view.pixels_differing, o->a.c_str(), explained.notes_view.kept_rules.size(),
-            o->out.c_str());
+            notes_view.pixels_differing, o->a.c_str(), explained.notes_view.kept_rules.size());
+        if (!quiet()) std::printf("wrote %s/report.html\n", o->out.c_str());
         return 0;
       }};
 }

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "base/output_file.h"
+#include "base/warnings.h"
 #include "commands.h"
 #include "session/export_scene.h"
 #include "session/render_options.h"
@@ -33,9 +34,11 @@ Command add_export_command(CLI::App& app) {
               return std::fflush(stdout) == 0 ? 0 : 2;
             }
             write_file_atomically(*output, text);
-            std::printf("wrote %s: %s, %s, %dx%d\n", output->c_str(), options->scene.c_str(),
-                        shading_name(side.request.shading), side.request.width,
-                        side.request.height);
+            if (!quiet()) {
+              std::printf("wrote %s: %s, %s, %dx%d\n", output->c_str(), options->scene.c_str(),
+                          shading_name(side.request.shading), side.request.width,
+                          side.request.height);
+            }
             return 0;
           }};
 }

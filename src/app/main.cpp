@@ -5,6 +5,7 @@
 #include "base/error.h"
 #include "base/frame_memory.h"
 #include "base/version.h"
+#include "base/warnings.h"
 #include "commands.h"
 
 int main(int argc, char** argv) {
@@ -13,6 +14,13 @@ int main(int argc, char** argv) {
       "pipediff: render one scene through several graphics pipelines and measure, pixel "
       "by pixel, where their images differ and why."};
   app.require_subcommand(1);
+  // --quiet anywhere on the line (before or after the command): for scripts.
+  bool quiet = false;
+  app.add_flag(
+      "-q,--quiet", quiet,
+      "for scripts: no notes, no progress lines and no 'wrote' lines (warnings, errors and "
+      "results still print)");
+  app.fallthrough();
   app.set_version_flag("--version", pipediff::pipediff_version);
   const pipediff::Command commands[] = {
       pipediff::add_render_command(app), pipediff::add_compare_command(app),
@@ -34,6 +42,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  pipediff::set_quiet(quiet);
   try {
     for (const pipediff::Command& command : commands) {
       if (command.options->parsed()) return command.run();

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "base/output_file.h"
+#include "base/warnings.h"
 #include "commands.h"
 #include "session/phase_clock.h"
 #include "session/render_options.h"
@@ -28,9 +29,11 @@ Command add_render_command(CLI::App& app) {
             const double ms = clock.total("drawn");
             save_png(*output, ImageView(frame.width, frame.height, frame.colour));
             clock.lap("write " + *output);
-            std::printf("wrote %s: %s, %s, %s, %dx%d in %.0f ms\n", output->c_str(),
-                        options->scene.c_str(), options->pipeline.c_str(),
-                        shading_name(side.request.shading), frame.width, frame.height, ms);
+            if (!quiet()) {
+              std::printf("wrote %s: %s, %s, %s, %dx%d in %.0f ms\n", output->c_str(),
+                          options->scene.c_str(), options->pipeline.c_str(),
+                          shading_name(side.request.shading), frame.width, frame.height, ms);
+            }
             clock.total();
             return 0;
           }};

@@ -14,6 +14,7 @@
 #include "base/error.h"
 #include "base/output_file.h"
 #include "base/version.h"
+#include "base/warnings.h"
 #include "commands.h"
 #include "suite/baseline.h"
 #include "suite/html_report.h"
@@ -50,7 +51,7 @@ std::string clock_time(double seconds) {
 // On a terminal, one line redrawn in place; otherwise a line per case that did not pass.
 class Progress {
  public:
-  explicit Progress(std::size_t total) : total_(total), live_(isatty(2)) {}
+  explicit Progress(std::size_t total) : total_(total), live_(isatty(2) && !quiet()) {}
 
   void finished(const CaseResult& r, std::size_t done) {
     if (is_failure(r.outcome)) ++failing_;
@@ -171,9 +172,10 @@ int summarise(const SuiteOptions& o, const SuiteResult& result,
     }
   }
   for (const auto& [file, what] : {std::pair{o.junit, "JUnit"}, std::pair{o.json, "JSON"}}) {
-    if (!file.empty()) std::printf("wrote %s (%s)\n", file.c_str(), what);
+    if (!file.empty() && !quiet()) std::printf("wrote %s (%s)\n", file.c_str(), what);
   }
-  if (!o.html.empty()) std::printf("wrote %s/index.html (HTML summary)\n", o.html.c_str());
+  if (!o.html.empty() && !quiet())
+    std::printf("wrote %s/index.html (HTML summary)\n", o.html.c_str());
   std::printf("result: %s\n", new_failures ? "new failures (exit 1)" : "pass");
   return new_failures ? 1 : 0;
 }

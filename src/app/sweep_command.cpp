@@ -10,6 +10,7 @@
 #include "base/error.h"
 #include "base/output_file.h"
 #include "base/output_folder.h"
+#include "base/warnings.h"
 #include "commands.h"
 #include "registry/registry.h"
 #include "sweep/case_scene.h"
@@ -25,12 +26,11 @@ struct SweepCommandOptions {
   std::string context = "egl";
   int threads = 0;
   std::string out;
-  bool quiet = false;
 };
 
 // A progress line on a terminal, redrawn in place; elsewhere (CI logs) a line each tenth.
-std::function<void(int, int, std::size_t)> progress_line(bool quiet) {
-  if (quiet) return {};
+std::function<void(int, int, std::size_t)> progress_line() {
+  if (quiet()) return {};
   const bool terminal = isatty(fileno(stderr));
   return [terminal](int done, int total, std::size_t failing) {
     if (terminal) {
@@ -78,7 +78,6 @@ Command add_sweep_command(CLI::App& app) {
                    "folder for summary.txt, sweep.json, the generated models and, per failing "
                    "case, failures/case-N/scene.json and command.txt")
       ->required();
-  command->add_flag("--quiet", o->quiet, "no progress line");
 
   return {
       command, [o]() {
@@ -93,7 +92,7 @@ Command add_sweep_command(CLI::App& app) {
         options.seed = o->seed;
         options.context = o->context;
         options.threads = o->threads;
-        options.progress = progress_line(o->quiet);
+        options.progress = progress_line();
         SweepResult result = run_sweep(options);
         result.left_out = left_out;
 
@@ -132,7 +131,7 @@ Command add_sweep_command(CLI::App& app) {
               "command.txt (the diff that shows it)\n",
               failing, o->out.c_str());
         }
-        std::printf("wrote %s/summary.txt, sweep.json\n", o->out.c_str());
+        if (!quiet()) std::printf("wrote %s/summary.txt, sweep.json\n", o->out.c_str());
         return failing ? 1 : 0;
       }};
 }

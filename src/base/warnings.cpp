@@ -1,6 +1,7 @@
 // The warning sink behind warn(): stderr unless a sink is installed.
 #include "base/warnings.h"
 
+#include <atomic>
 #include <cstdio>
 #include <mutex>
 
@@ -25,6 +26,17 @@ void warn(const std::string& message) {
   } else {
     std::fprintf(stderr, "pipediff: warning: %s\n", line.c_str());
   }
+}
+
+namespace {
+std::atomic<bool> quiet_mode = false;
+}  // namespace
+
+void set_quiet(bool quiet) { quiet_mode = quiet; }
+bool quiet() { return quiet_mode; }
+
+void note(const std::string& message) {
+  if (!quiet()) std::fprintf(stderr, "pipediff: note: %s\n", printable(message).c_str());
 }
 
 WarningCapture::WarningCapture() {

@@ -1,5 +1,5 @@
 // Where warnings go: stderr by default ("pipediff: warning: ..."), or a sink that a test or a
-// report installs. WarningCapture collects them for the lifetime of a scope.
+// report installs. WarningCapture collects them for the lifetime of a scope. Notes, and --quiet.
 #pragma once
 
 #include <functional>
@@ -12,6 +12,15 @@ namespace pipediff {
 
 // nullptr restores the default (print to stderr).
 void set_warning_sink(std::function<void(const std::string&)> sink);
+
+// --quiet, for scripts: no notes, no progress lines and no "wrote" lines. Warnings, errors and
+// the figures a command exists to print still come.
+void set_quiet(bool quiet);
+bool quiet();
+
+// What pipediff did that was not asked for in so many words (a rule a pipeline keeps at its own
+// value): "pipediff: note: ..." on stderr, unless quiet.
+void note(const std::string& message);
 
 struct WarningCapture {
   WarningCapture();

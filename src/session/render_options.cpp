@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "base/error.h"
+#include "base/warnings.h"
 #include "pipeline/capabilities.h"
 #include "pipeline/rules.h"
 #include "scene/scene_file.h"
@@ -143,8 +144,18 @@ PreparedSide prepare_side(const RenderOptions& options, const Scene& scene) {
                      options.light_radius};
   check_request(*side.pipeline, request);
   const std::string name(side.pipeline->pipeline);
-  for (const std::string& kept : rules.kept) {
-    std::fprintf(stderr, "pipediff: note: %s: rule %s\n", name.c_str(), kept.c_str());
+  if (options.verbose) {
+    for (const std::string& kept : rules.kept) note(name + ": rule " + kept);
+  } else if (!rules.kept.empty()) {
+    // One line: the rules without their reasons ("coverage=pixel-centre (gl-fixed cannot do
+    // rakes)"), which -v gives.
+    std::string list;
+    for (const std::string& kept : rules.kept) {
+      list += (list.empty() ? "" : ", ") + kept.substr(0, kept.find(" ("));
+    }
+    note(name + " keeps " + std::to_string(rules.kept.size()) +
+         (rules.kept.size() == 1 ? " rule" : " rules") +
+         " at its own value, as it cannot follow the one asked: " + list + " (-v says why)");
   }
   if (options.verbose) {
     std::fprintf(stderr, "pipeline %s, %s shading%s, %dx%d\nrules %s\n", name.c_str(),

@@ -98,7 +98,16 @@ case "$group" in
     run render --scene cornell --wireframe --size 320x200 -o "$work/wire.png"
     expect_picture "render cornell wireframe 320x200" "$work/wire.png" 320x200
     run render --scene cornell --pipeline gl-shader --rules notes -o "$work/gl.png"
-    if [ "$rc" -eq 0 ] && grep -q "note: gl-shader: rule coverage=pixel-centre (gl-shader cannot do rakes)" "$work/err"; then pass "a preset names the rules the pipeline kept"; else fail "--rules notes on gl-shader: exit $rc: $(cat "$work/err")"; fi
+    if [ "$rc" -eq 0 ] && [ "$(grep -c 'note: ' "$work/err")" -eq 1 ] && grep -q "note: gl-shader keeps 3 rules at its own value, as it cannot follow the one asked: coverage=pixel-centre, depth=window-z24, lines=gl (-v says why)" "$work/err"; then pass "a preset names the rules the pipeline kept, in one line"; else fail "--rules notes on gl-shader: exit $rc: $(cat "$work/err")"; fi
+    run render --scene cornell --pipeline gl-shader --rules notes -v -o "$work/gl.png"
+    if [ "$rc" -eq 0 ] && grep -q "note: gl-shader: rule coverage=pixel-centre (gl-shader cannot do rakes)" "$work/err"; then pass "-v says why each rule was kept"; else fail "--rules notes -v on gl-shader: exit $rc: $(cat "$work/err")"; fi
+    # --quiet, before or after the command: no notes and no "wrote" line; the picture is written.
+    for where in before after; do
+      rm -f "$work/q.png"
+      if [ $where = before ]; then run --quiet render --scene cornell --pipeline gl-fixed --shading gouraud --size 64x48 -o "$work/q.png"
+      else run render --scene cornell --pipeline gl-fixed --shading gouraud --size 64x48 -o "$work/q.png" --quiet; fi
+      if [ "$rc" -eq 0 ] && [ ! -s "$work/err" ] && [ ! -s "$work/out" ] && [ -s "$work/q.png" ]; then pass "--quiet $where the command: nothing printed"; else fail "--quiet $where: exit $rc: $(cat "$work/out" "$work/err")"; fi
+    done
     run render --scene cornell --verbose -o "$work/v.png"
     grep -q "38 triangles" "$work/err" && grep -q "rules coverage=rakes" "$work/err" && pass "render --verbose" || fail "render --verbose: $(cat "$work/err")"
     run info "$here/../../scenes/cornell.obj" --json
@@ -112,6 +121,10 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
     [ "$rc" -eq 0 ] && grep -q "textures" "$work/out" && pass "info spider.obj" || fail "info spider.obj: exit $rc"
     ;;
   models)
+    # A model's warning is said once, though diff loads the scene into two pipelines.
+    run diff --scene "$assimp/OBJ/box.obj" --size 48x48 --out "$work/box-diff"
+    n=$(grep -c "warning: .*box.obj:22: material 'Default' is not defined" "$work/err")
+    [ "$rc" -le 1 ] && [ "$n" -eq 1 ] && pass "diff says a model's warning once" || fail "diff box.obj: exit $rc, the warning $n times: $(cat "$work/err")"
     for obj in "$assimp"/OBJ/*.obj; do
       name=$(basename "$obj" .obj)
       run render --scene "$obj" --size 256x256 -o "$work/$name.png"
