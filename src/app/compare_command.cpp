@@ -20,7 +20,10 @@ struct Options {
 
 int run_compare(const Options& options) {
   const ComparePolicy policy = make_policy(options.policy);
-  if (!options.heatmap.empty()) check_output_path(options.heatmap, "--heatmap");
+  if (options.heatmap == "-") {
+    throw InputError("--heatmap -: standard output carries the figures; name a .png file");
+  }
+  if (!options.heatmap.empty()) check_png_output_path(options.heatmap, "--heatmap");
   if (!options.json.empty() && options.json != "-") check_output_path(options.json, "--json");
   // Sizes from the headers first: a mismatch is refused before either is decoded.
   const ImageSize a = read_image_size(options.a), b = read_image_size(options.b);

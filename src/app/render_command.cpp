@@ -2,9 +2,11 @@
 #include <cstdio>
 #include <memory>
 
+#include "base/error.h"
 #include "base/output_file.h"
 #include "base/warnings.h"
 #include "commands.h"
+#include "image/png_encoder.h"
 #include "session/phase_clock.h"
 #include "session/render_options.h"
 
@@ -15,19 +17,29 @@ Command add_render_command(CLI::App& app) {
   auto options = std::make_shared<RenderOptions>();
   add_render_options(*command, *options);
   auto output = std::make_shared<std::string>();
-  command->add_option("-o,--output", *output, "PNG file to write")->required();
+  command->add_option("-o,--output", *output, "PNG file to write (.png), or - for standard output")
+      ->required();
 
   return {command, [options, output]() {
             PhaseClock clock(options->verbose);
             check_render_options(*options);
-            check_output_path(*output, "-o");
+            check_png_output_path(*output, "-o");
             const Scene scene = load_render_scene(*options);
             clock.lap("scene load");
             const PreparedSide side = prepare_side(*options, scene);
             Renderers renderers;
             const Frame frame = render_side(renderers, side, scene, options->verbose, &clock);
             const double ms = clock.total("drawn");
-            save_png(*output, ImageView(frame.width, frame.height, frame.colour));
+            const ImageView image(frame.width, frame.height, frame.colour);
+            if (*output == "-") {
+              const std::string png = encode_png(image, "standard output");
+              if (std::fwrite(png.data(), 1, png.size(), stdout) != png.size() ||
+                  std::fflush(stdout) != 0) {
+                throw InputError("-o -: standard output could not be written");
+              }
+              return 0;
+            }
+            save_png(*output, image);
             clock.lap("write " + *output);
             if (!quiet()) {
               std::printf("wrote %s: %s, %s, %s, %dx%d in %.0f ms\n", output->c_str(),

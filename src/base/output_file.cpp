@@ -34,10 +34,34 @@ void check_output_path(const std::string& path, std::string_view option) {
   if (fs::is_directory(path, ec)) {
     throw InputError(path, 0, "is a folder; " + std::string(option) + " names a file to write");
   }
+  // As diff, explain, sweep and suite make their --out folders: the folders an output goes in
+  // are made, here, before the work.
   const fs::path parent = fs::path(path).parent_path();
   if (!parent.empty() && !fs::is_directory(parent, ec)) {
-    throw InputError(path, 0, "its folder " + parent.string() + " does not exist; make it first");
+    fs::create_directories(parent, ec);
+    if (!fs::is_directory(parent, ec)) {
+      throw InputError(path, 0,
+                       "its folder " + parent.string() + " cannot be made" +
+                           (ec ? " (" + ec.message() + ")" : std::string()) +
+                           "; check the path and its permissions");
+    }
   }
+}
+
+void check_png_output_path(const std::string& path, std::string_view option) {
+  if (path == "-") return;
+  std::error_code ec;
+  if (path.empty() || std::filesystem::is_directory(path, ec)) check_output_path(path, option);
+  const std::string extension = std::filesystem::path(path).extension().string();
+  std::string lower;
+  for (char c : extension) lower += char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  if (lower != ".png") {
+    throw InputError(path, 0,
+                     std::string(option) +
+                         " writes PNG only: name the file .png, or - for "
+                         "standard output");
+  }
+  check_output_path(path, option);
 }
 
 std::string unique_sibling_name(const std::string& path, std::string_view tag) {

@@ -10,8 +10,13 @@ namespace pipediff {
 void write_file_atomically(const std::string& path, std::string_view bytes);
 
 // Throws InputError when `path` cannot be an output file: empty, a folder, or in a folder that
-// does not exist. Checked before the work that makes the output, so a typo fails at once.
+// cannot be made (missing folders are made, as every command makes them). Checked before the
+// work that makes the output, so a typo fails at once.
 void check_output_path(const std::string& path, std::string_view option);
+
+// The same for a PNG output: its name must end in .png (any case), or be "-" for standard
+// output. A .jpg is refused rather than filled with PNG bytes.
+void check_png_output_path(const std::string& path, std::string_view option);
 
 // A name beside `path` that nothing else uses yet, most likely: path.TAG-xxxxxx (random).
 std::string unique_sibling_name(const std::string& path, std::string_view tag);

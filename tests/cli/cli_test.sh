@@ -153,7 +153,17 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
     expect_error "directory as the model" "mesh_is_a_directory.obj" render --scene "$data/mesh_is_a_directory.obj" -o "$work/x.png"
     expect_error "directory as the scene file's model" "mesh_is_a_directory.obj" render --scene "$data/model_is_directory.json" -o "$work/x.png"
     expect_error "directory as the output" "$work" render --scene "$data/ok_triangle.obj" -o "$work"
-    expect_error "output in a missing folder" "no/such/dir" render --scene "$data/ok_triangle.obj" -o "$work/no/such/dir/x.png"
+    # Every command makes the folders its outputs go in: render -o as diff --out.
+    run render --scene "$data/ok_triangle.obj" --size 32x32 -o "$work/no/such/dir/x.png"
+    [ "$rc" -eq 0 ] && [ -s "$work/no/such/dir/x.png" ] && pass "render -o makes missing folders" || fail "render -o into missing folders: exit $rc $(cat "$work/err")"
+    run diff --scene "$data/ok_triangle.obj" --size 32x32 --out "$work/no/such/diff"
+    [ "$rc" -le 1 ] && [ -s "$work/no/such/diff/report.json" ] && pass "diff --out makes missing folders too" || fail "diff --out into missing folders: exit $rc"
+    # The format follows the name: PNG for .png, PNG bytes on standard output for -, and a .jpg refused.
+    expect_error "render -o x.jpg" "-o writes PNG only" render --scene "$data/ok_triangle.obj" --size 32x32 -o "$work/x.jpg"
+    [ ! -e "$work/x.jpg" ] && pass "no x.jpg left behind" || fail "render -o x.jpg wrote a file"
+    (cd "$work" && timeout 60 "$pipediff" render --scene "$data/ok_triangle.obj" --size 40x30 -o - >"$work/stdout.png" 2>"$work/err"); rc=$?
+    if [ "$rc" -eq 0 ] && [ ! -e "$work/-" ] && identify -format '%m %wx%h' "$work/stdout.png" 2>/dev/null | grep -q "^PNG 40x30$"; then pass "render -o - writes the PNG to standard output"; else fail "render -o -: exit $rc $(cat "$work/err")"; fi
+    expect_error "compare --heatmap -" "--heatmap -" compare "$work/no/such/dir/x.png" "$work/no/such/dir/x.png" --heatmap -
     expect_error "huge --size" "--size" render --scene "$data/ok_triangle.obj" --size 100000x100000 -o "$work/x.png"
     expect_error "malformed --size" "--size" render --scene "$data/ok_triangle.obj" --size 12by4 -o "$work/x.png"
     expect_error "huge size in a scene file" "huge_size.json" render --scene "$data/huge_size.json" -o "$work/x.png"
@@ -680,7 +690,8 @@ PY
     if [ "$rc" -eq 0 ] && python3 -c 'import json, sys; assert "Terraind\u00e6k" in json.load(open(sys.argv[1]))["models"][0]["materials"]' "$work/regr01.json"; then pass "export regr01.obj: a Latin-1 material name as its characters"; else fail "export regr01.obj: exit $rc $(head -c 300 "$work/err")"; fi
     expect_error "export: malformed --size" "--size" export --scene cornell --size 12by4 -o "$work/x.png"
     expect_error "export: huge --size" "--size" export --scene cornell --size 100000x100000 -o "$work/x.png"
-    expect_error "export: -o in a missing folder" "no/such/dir" export --scene cornell -o "$work/no/such/dir/x.png"
+    run export --scene cornell -o "$work/no/such/dir/x.json"
+    [ "$rc" -eq 0 ] && [ -s "$work/no/such/dir/x.json" ] && pass "export -o makes missing folders, as every command does" || fail "export -o into missing folders: exit $rc"
     expect_error "export: cpu-raster casts no shadows" "--shadows" export --scene cornell --shadows -o "$work/x.png"
     # A folder it may not write in (as nobody when root: root writes anywhere): no file left.
     chmod 755 "$work"

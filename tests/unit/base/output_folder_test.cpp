@@ -127,7 +127,23 @@ TEST(OutputPath, IsCheckedBeforeTheWork) {
   TempDir dir;
   EXPECT_THROW(check_output_path("", "-o"), InputError);
   EXPECT_THROW(check_output_path(dir.file(""), "-o"), InputError);  // a folder
-  EXPECT_THROW(check_output_path(dir.file("no/such/x.png"), "-o"), InputError);
+  // Missing folders are made, as OutputFolder makes --out's; one that cannot be (a file is in
+  // the way) is refused.
+  EXPECT_NO_THROW(check_output_path(dir.file("no/such/x.png"), "-o"));
+  EXPECT_TRUE(std::filesystem::is_directory(dir.file("no/such")));
+  std::ofstream(dir.file("a-file")) << "x";
+  EXPECT_THROW(check_output_path(dir.file("a-file/x.png"), "-o"), InputError);
   EXPECT_NO_THROW(check_output_path(dir.file("x.png"), "-o"));
   EXPECT_NO_THROW(check_output_path("relative.png", "-o"));
+}
+
+TEST(OutputPath, APngOutputIsNamedPngOrIsStandardOutput) {
+  TempDir dir;
+  EXPECT_NO_THROW(check_png_output_path(dir.file("x.png"), "-o"));
+  EXPECT_NO_THROW(check_png_output_path(dir.file("X.PNG"), "-o"));
+  EXPECT_NO_THROW(check_png_output_path("-", "-o"));
+  for (const char* name : {"x.jpg", "x.jpeg", "x", "x.png.txt"}) {
+    EXPECT_THROW(check_png_output_path(dir.file(name), "-o"), InputError) << name;
+  }
+  EXPECT_THROW(check_png_output_path("", "-o"), InputError);
 }
