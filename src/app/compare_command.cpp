@@ -34,7 +34,7 @@ int run_compare(const Options& options) {
                          std::to_string(a.height) + ": only images of one size compare");
   }
   const CompareResult result = compare(load_image(options.a), load_image(options.b), policy);
-  if (!options.heatmap.empty()) save_png(options.heatmap, error_heatmap(result));
+  if (!options.heatmap.empty()) save_png(options.heatmap, error_map(result));  // over A and B
   const std::string report = compare_report_json(result, policy, {options.a, options.b, ""});
   if (options.json == "-") {
     std::printf("%s\n", report.c_str());
@@ -77,7 +77,9 @@ Command add_compare_command(CLI::App& app) {
   add_policy_options(*command, options->policy);
   command->add_option("--json", options->json,
                       "write the figures as JSON to FILE, or - for stdout");
-  command->add_option("--heatmap", options->heatmap, "write the error heatmap to FILE (PNG)");
+  command->add_option(
+      "--heatmap", options->heatmap,
+      "write the error heatmap to FILE (PNG, the inputs' size: viridis on a log scale)");
 
   return {command, [options]() {
             try {

@@ -119,21 +119,27 @@ void write_diff_folder(OutputFolder& out, const FolderSide& a, const FolderSide&
   // The frames' own pixels, not copies: at 4K each is 33 MB.
   const ImageView image_a(a.frame.width, a.frame.height, a.frame.colour);
   const ImageView image_b(b.frame.width, b.frame.height, b.frame.colour);
-  const Image heatmap = error_heatmap(result);  // the composite shows it too
+  // heatmap.png and mask.png lie pixel for pixel over a.png and b.png; their scale and key are
+  // in the composite, whose last two panels are the same pictures with them drawn underneath.
+  const Image heatmap = error_map(result);
   if (clock) clock->lap("heatmap");
   const std::string heatmap_label =
       "difference (log scale), max " + std::to_string(result.max_abs_overall);
   std::vector<Picture> pictures = {
       {"composite.png",
        [&](Image& made) -> ImageView {
-         made = composite({{image_a, a.label}, {image_b, b.label}, {heatmap, heatmap_label}},
+         const Image scaled_heatmap = error_heatmap(result), keyed_mask = cause_mask(result);
+         made = composite({{image_a, a.label},
+                           {image_b, b.label},
+                           {&scaled_heatmap, heatmap_label},
+                           {&keyed_mask, "cause of each difference"}},
                           figures_text(result));
          return made;
        }},
       {"a.png", [&](Image&) { return image_a; }},
       {"b.png", [&](Image&) { return image_b; }},
       {"heatmap.png", [&](Image&) -> ImageView { return heatmap; }},
-      {"mask.png", [&](Image& made) -> ImageView { return made = cause_mask(result); }},
+      {"mask.png", [&](Image& made) -> ImageView { return made = cause_map_picture(result); }},
   };
   save_pictures(out, pictures);
   if (clock) {
