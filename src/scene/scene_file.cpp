@@ -297,6 +297,41 @@ Scene load_scene(const std::string& spec) {
   return ends_with(file, ".obj") ? load_bare_model(file) : load_scene_file(file);
 }
 
+namespace {
+
+// Where a fitted camera looks from: the front (+z), a little above and to the right, unless the
+// model shows little of itself that way (under a quarter of the area it shows along its best
+// axis: a flat model seen edge on). Then from the axis it shows most of itself along, on the side
+// most of that area faces (its front faces); a flat model face on.
+glm::vec3 fitted_view_direction(const Scene& scene) {
+  glm::vec3 shown(0.0f), facing(0.0f);  // twice the projected areas, and their signed sums
+  for (const Instance& instance : scene.instances) {
+    const Mesh& mesh = scene.meshes[instance.mesh];
+    auto world = [&](int position) {
+      return glm::vec3(instance.model_to_world * glm::vec4(mesh.positions[position], 1.0f));
+    };
+    for (const Triangle& t : mesh.triangles) {
+      const glm::vec3 a = world(t.corners[0].position), b = world(t.corners[1].position),
+                      c = world(t.corners[2].position);
+      const glm::vec3 n = glm::cross(b - a, c - a);
+      if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z)) continue;
+      shown += glm::abs(n);
+      facing += n;
+    }
+  }
+  const float most = std::max({shown.x, shown.y, shown.z});
+  if (!(most > 0.0f) || shown.z >= 0.25f * most) return glm::normalize(glm::vec3(0.4f, 0.3f, 1.0f));
+  const int axis = shown.x >= shown.y ? 0 : 1;
+  const float side = facing[axis] < 0.0f ? -1.0f : 1.0f;
+  const float other = axis == 0 ? shown.y : shown.x;
+  const bool flat = other < 1e-3f * most && shown.z < 1e-3f * most;
+  glm::vec3 direction = flat ? glm::vec3(0.0f) : glm::vec3(0.4f, 0.3f, 0.3f);
+  direction[axis] = side;
+  return glm::normalize(direction);
+}
+
+}  // namespace
+
 void fit_camera_to_bounds(Scene& scene) {
   const Bounds bounds = scene_stats(scene).bounds;
   const glm::vec3 centre = bounds.empty ? glm::vec3(0.0f) : bounds.centre();
@@ -308,7 +343,7 @@ void fit_camera_to_bounds(Scene& scene) {
   Camera& camera = scene.camera;
   camera.focal_length = 0.5f * radius;
   camera.plane_height = 2.0f * camera.focal_length * std::tan(fitted_half_angle);
-  const glm::vec3 direction = glm::normalize(glm::vec3(0.4f, 0.3f, 1.0f));
+  const glm::vec3 direction = fitted_view_direction(scene);
   const float eye_distance = 1.05f * radius / std::sin(fitted_half_angle);
   camera.position = centre + direction * (eye_distance - camera.focal_length);
   look_at(camera, centre);

@@ -1,6 +1,8 @@
 // Scene files, built-in scenes and framing of bare models.
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -225,4 +227,30 @@ TEST(SceneFile, AScaleOfTheWrongShapeSaysANumberOrThree) {
               std::string::npos)
         << e.what();
   }
+}
+
+// A bare OBJ's fitted camera: from the front (+z), a little above and to the right, for a model
+// that shows itself that way; a flat model face on, from the side its faces face.
+TEST(SceneFile, AFittedCameraSeesAFlatModelFaceOn) {
+  const std::string folder = ::testing::TempDir() + "/fitted";
+  std::filesystem::create_directories(folder);
+  auto forward_of = [&](const std::string& name, const std::string& obj) {
+    std::ofstream(folder + "/" + name) << obj;
+    const Scene scene = load_scene(folder + "/" + name);
+    return glm::vec3(scene.camera.orientation[2]);  // from the scene towards the camera
+  };
+  // The floor y = 0, counter-clockwise from above: seen from straight above.
+  const glm::vec3 floor =
+      forward_of("floor.obj", "v -1 0 1\nv 1 0 1\nv 1 0 -1\nv -1 0 -1\nf 1 2 3 4\n");
+  EXPECT_NEAR(floor.y, 1.0f, 1e-5f) << floor.x << " " << floor.y << " " << floor.z;
+  // A wall x = 2 facing -x: seen from -x, face on.
+  const glm::vec3 wall = forward_of("wall.obj", "v 2 0 0\nv 2 1 0\nv 2 1 1\nv 2 0 1\nf 1 4 3 2\n");
+  EXPECT_NEAR(wall.x, -1.0f, 1e-5f) << wall.x << " " << wall.y << " " << wall.z;
+  // A cube shows itself from the front: the view the fitted camera always had.
+  const glm::vec3 cube =
+      forward_of("cube.obj",
+                 "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                 "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
+  const glm::vec3 front = glm::normalize(glm::vec3(0.4f, 0.3f, 1.0f));
+  EXPECT_NEAR(glm::dot(cube, front), 1.0f, 1e-5f);
 }
