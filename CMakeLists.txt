@@ -199,6 +199,7 @@ target_link_libraries(pipediff_sweep PUBLIC pipediff_registry pipediff_compare
 add_library(pipediff_session STATIC
   src/session/policy_options.cpp
   src/session/phase_clock.cpp
+  src/session/progress_line.cpp
   src/session/render_options.cpp
   src/session/diff_folder.cpp
   src/session/view_scene.cpp

@@ -14,6 +14,7 @@
 #include "session/diff_folder.h"
 #include "session/phase_clock.h"
 #include "session/policy_options.h"
+#include "session/progress_line.h"
 #include "session/render_options.h"
 
 namespace pipediff {
@@ -72,6 +73,8 @@ Command add_diff_command(CLI::App& app) {
         const RenderOptions b_options = side_options(*o, o->b, o->b_rules, o->b_context);
         check_render_options(a_options);
         check_render_options(b_options);
+        ProgressLine progress("diff");
+        progress.phase("loading " + o->render.scene);
         const Scene scene = load_render_scene(o->render);
         clock.lap("scene load");
         const PreparedSide a = prepare_side(a_options, scene);
@@ -79,9 +82,12 @@ Command add_diff_command(CLI::App& app) {
         Frame frame_a, frame_b;
         {
           Renderers renderers;
+          progress.phase("drawing A through " + o->a);
           frame_a = render_side(renderers, a, scene, o->render.verbose, &clock);
+          progress.phase("drawing B through " + o->b);
           frame_b = render_side(renderers, b, scene, o->render.verbose, &clock);
         }  // their framebuffers and buffers (at 4K, 100 MB for GL) go before the pictures come
+        progress.phase("comparing and writing " + o->out);
         clock.lap("renderers released");
         if (frame_a.width != frame_b.width || frame_a.height != frame_b.height) {
           throw InputError("the two pipelines drew different sizes");
@@ -97,6 +103,7 @@ Command add_diff_command(CLI::App& app) {
         clock.lap("commit " + o->out);
         clock.total();
 
+        progress.finish();
         std::printf("%-26s %s\n%-26s %s\n", "A", o->a.c_str(), "B", o->b.c_str());
         std::printf("%-26s %d\n%-26s %.4f\n%-26s %.4f\n", "max_abs", result.max_abs_overall,
                     "mean_abs", result.mean_abs, "rmse", result.rmse);

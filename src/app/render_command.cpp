@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "image/png_encoder.h"
 #include "session/phase_clock.h"
+#include "session/progress_line.h"
 #include "session/render_options.h"
 
 namespace pipediff {
@@ -24,14 +25,19 @@ Command add_render_command(CLI::App& app) {
             PhaseClock clock(options->verbose);
             check_render_options(*options);
             check_png_output_path(*output, "-o");
+            ProgressLine progress("render");
+            progress.phase("loading " + options->scene);
             const Scene scene = load_render_scene(*options);
             clock.lap("scene load");
             const PreparedSide side = prepare_side(*options, scene);
+            progress.phase("drawing through " + options->pipeline);
             Renderers renderers;
             const Frame frame = render_side(renderers, side, scene, options->verbose, &clock);
+            progress.phase("writing " + *output);
             const double ms = clock.total("drawn");
             const ImageView image(frame.width, frame.height, frame.colour);
             if (*output == "-") {
+              progress.finish();
               const std::string png = encode_png(image, "standard output");
               if (std::fwrite(png.data(), 1, png.size(), stdout) != png.size() ||
                   std::fflush(stdout) != 0) {
@@ -40,6 +46,7 @@ Command add_render_command(CLI::App& app) {
               return 0;
             }
             save_png(*output, image);
+            progress.finish();
             clock.lap("write " + *output);
             if (!quiet()) {
               std::printf("wrote %s: %s, %s, %s, %dx%d in %.0f ms\n", output->c_str(),

@@ -10,6 +10,11 @@ namespace {
 
 std::mutex sink_mutex;
 std::function<void(const std::string&)> current_sink;
+std::atomic<bool> quiet_mode = false;
+std::atomic<bool> progress_shown = false;
+
+// A message's line starts at the left edge, over any progress line there.
+const char* line_start() { return progress_shown.exchange(false) ? "\r\033[K" : ""; }
 
 }  // namespace
 
@@ -24,19 +29,19 @@ void warn(const std::string& message) {
   if (current_sink) {
     current_sink(line);
   } else {
-    std::fprintf(stderr, "pipediff: warning: %s\n", line.c_str());
+    std::fprintf(stderr, "%spipediff: warning: %s\n", line_start(), line.c_str());
   }
 }
 
-namespace {
-std::atomic<bool> quiet_mode = false;
-}  // namespace
+void set_progress_line_shown(bool shown) { progress_shown = shown; }
 
 void set_quiet(bool quiet) { quiet_mode = quiet; }
 bool quiet() { return quiet_mode; }
 
 void note(const std::string& message) {
-  if (!quiet()) std::fprintf(stderr, "pipediff: note: %s\n", printable(message).c_str());
+  if (!quiet()) {
+    std::fprintf(stderr, "%spipediff: note: %s\n", line_start(), printable(message).c_str());
+  }
 }
 
 WarningCapture::WarningCapture() {

@@ -18,6 +18,10 @@ void set_warning_sink(std::function<void(const std::string&)> sink);
 void set_quiet(bool quiet);
 bool quiet();
 
+// Whether a progress line (session/progress_line.h) is on stderr now: a warning or a note then
+// clears it before its own line, and the progress line is drawn again at its next tick.
+void set_progress_line_shown(bool shown);
+
 // What pipediff did that was not asked for in so many words (a rule a pipeline keeps at its own
 // value): "pipediff: note: ..." on stderr, unless quiet.
 void note(const std::string& message);

@@ -101,6 +101,14 @@ case "$group" in
     if [ "$rc" -eq 0 ] && [ "$(grep -c 'note: ' "$work/err")" -eq 1 ] && grep -q "note: gl-shader keeps 3 rules at its own value, as it cannot follow the one asked: coverage=pixel-centre, depth=window-z24, lines=gl (-v says why)" "$work/err"; then pass "a preset names the rules the pipeline kept, in one line"; else fail "--rules notes on gl-shader: exit $rc: $(cat "$work/err")"; fi
     run render --scene cornell --pipeline gl-shader --rules notes -v -o "$work/gl.png"
     if [ "$rc" -eq 0 ] && grep -q "note: gl-shader: rule coverage=pixel-centre (gl-shader cannot do rakes)" "$work/err"; then pass "-v says why each rule was kept"; else fail "--rules notes -v on gl-shader: exit $rc: $(cat "$work/err")"; fi
+    # A progress line on a terminal (script(1) gives the command one; the hook draws it at once
+    # instead of after two seconds), cleared before the result; none in a log or under --quiet.
+    PIPEDIFF_PROGRESS_AFTER_MS=0 script -qec "'$pipediff' diff --scene cornell --size 64x64 --out '$work/tty-diff'" /dev/null >"$work/tty.txt" 2>&1
+    if grep -q "diff: drawing [AB] through\|diff: loading cornell" "$work/tty.txt" && grep -q "^result " <(tr '\r' '\n' <"$work/tty.txt"); then pass "diff draws a progress line on a terminal"; else fail "no progress line on a terminal: $(cat -v "$work/tty.txt" | head -c 400)"; fi
+    PIPEDIFF_PROGRESS_AFTER_MS=0 script -qec "'$pipediff' render --scene cornell --size 64x64 -o '$work/tty.png' --quiet" /dev/null >"$work/tty.txt" 2>&1
+    [ ! -s "$work/tty.txt" ] && pass "--quiet draws no progress line" || fail "--quiet on a terminal printed: $(cat -v "$work/tty.txt" | head -c 300)"
+    PIPEDIFF_PROGRESS_AFTER_MS=0 run diff --scene cornell --size 64x64 --out "$work/log-diff"
+    ! grep -q $'\r' "$work/err" "$work/out" && pass "no progress line in a log" || fail "a log got carriage returns: $(cat -v "$work/err" | head -c 300)"
     # --quiet, before or after the command: no notes and no "wrote" line; the picture is written.
     for where in before after; do
       rm -f "$work/q.png"
