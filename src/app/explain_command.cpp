@@ -30,6 +30,7 @@ struct ExplainOptions {
   RenderOptions render;
   std::string a = "cpu-raster", b = "gl-shader";
   std::string out;
+  int share_orders = 16;
 };
 
 nlohmann::json figures(const CompareResult& r) {
@@ -55,6 +56,13 @@ Command add_explain_command(CLI::App& app) {
   command->add_option("--b", o->b, "the GL pipeline it is measured against")->capture_default_str();
   command->add_option("--out", o->out, "folder for the step pictures, report.json and report.html")
       ->required();
+  command
+      ->add_option("--share-orders", o->share_orders,
+                   "orders that estimate the order-free shares when more than 8 rules change A's "
+                   "picture (fewer are shared exactly); 0: no shares, for a scene whose renders "
+                   "are slow")
+      ->check(CLI::Range(0, 4096))
+      ->capture_default_str();
 
   return {command, [o]() {
             OutputFolder out(o->out);  // before drawing, so a bad --out fails at once
@@ -71,12 +79,14 @@ Command add_explain_command(CLI::App& app) {
             // On a terminal, one live line of progress (renders done of all); nothing in a log.
             const bool terminal = isatty(fileno(stderr)) && !quiet();
             const ExplainResult explained = explain_rules(
-                scene, renderers, a, b, [terminal](int done, int total, std::string_view what) {
+                scene, renderers, a, b,
+                [terminal](int done, int total, std::string_view what) {
                   if (!terminal) return;
                   std::fprintf(stderr, "\rexplain: %d of %d renders: %-40.*s", done, total,
                                int(what.size()), what.data());
                   if (done == total) std::fprintf(stderr, "\r%*s\r", 80, "");
-                });
+                },
+                nullptr, o->share_orders);
             // The second view's B, prepared as the other sides are only so that prepare_side says
             // on stderr which rules it keeps: explain_rules drew it with the same rules.
             RenderOptions b_notes = b_options;
@@ -271,22 +281,33 @@ Command add_explain_command(CLI::App& app) {
             // Each rule three ways: in the steps' order, alone, and order-free.
             std::printf("\n%-28s %10s %10s %12s   change in pixels differing from %s\n", "rule",
                         "step", "alone", "share", o->b.c_str());
-            for (std::size_t k = 0; k < shares.rules.size(); ++k) {
+            const bool shared = !shares.rules.empty();
+            for (std::size_t k = 0; k < explained.solo.size(); ++k) {
               long long in_step = 0;
               for (const ExplainStep& step : explained.steps) {
-                if (!step.skipped && step.rule == shares.rules[k].rule)
+                if (!step.skipped && step.rule == explained.solo[k].rule)
                   in_step = step.change_in_differing;
               }
-              std::printf("%-28s %+10lld %+10lld %+12.1f\n", shares.rules[k].setting.c_str(),
-                          in_step, explained.solo[k].change_in_differing,
-                          shares.rules[k].change_in_differing);
+              char share[32] = "           -";
+              if (shared)
+                std::snprintf(share, sizeof share, "%+12.1f", shares.rules[k].change_in_differing);
+              std::printf("%-28s %+10lld %+10lld %s\n", explained.solo[k].setting.c_str(), in_step,
+                          explained.solo[k].change_in_differing, share);
             }
-            std::printf("%-28s %+10lld %10s %+12.1f   = final %zu - start %zu\n", "sum", sum, "",
-                        share_sum, final_result.pixels_differing, start.pixels_differing);
-            std::printf(
-                "step: on top of the rules above it; alone: from the notes' rules; share: the "
-                "Shapley value, %s (%d more renders)\n",
-                share_method.c_str(), shares.renders);
+            char share_total[32] = "           -";
+            if (shared) std::snprintf(share_total, sizeof share_total, "%+12.1f", share_sum);
+            std::printf("%-28s %+10lld %10s %s   = final %zu - start %zu\n", "sum", sum, "",
+                        share_total, final_result.pixels_differing, start.pixels_differing);
+            if (shared) {
+              std::printf(
+                  "step: on top of the rules above it; alone: from the notes' rules; share: the "
+                  "Shapley value, %s (%d more renders)\n",
+                  share_method.c_str(), shares.renders);
+            } else {
+              std::printf(
+                  "step: on top of the rules above it; alone: from the notes' rules; share: not "
+                  "worked out (--share-orders 0)\n");
+            }
             std::printf(
                 "baselines: explain starts from %s on the notes' rules against %s on GL's (%zu "
                 "differ); pipediff diff draws %s on the notes' rules where it can (the notes "

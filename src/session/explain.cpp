@@ -228,72 +228,75 @@ ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const Prep
                            alone_frame.colour != result.a_start_frame.colour});
   }
 
-  // Each step's rule whatever the order: its Shapley value, from the worth of sets of the rules
-  // (a bit each, in table order). The start, the end, each step's rules so far and each rule
-  // alone are drawn already.
-  std::map<std::uint32_t, std::size_t> worth;
-  const std::uint32_t everyone = followed == 0 ? 0u : (1u << followed) - 1u;
-  worth[0] = result.start.pixels_differing;
-  worth[everyone] = result.final_result.pixels_differing;
-  std::uint32_t so_far = 0, changers = 0;
-  int bit = 0;
-  for (const ExplainStep& step : result.steps) {
-    if (step.skipped) continue;
-    so_far |= 1u << bit;
-    worth[so_far] = step.after.pixels_differing;
-    if (step.change.pixels_differing > 0 || result.solo[bit].changes_a) changers |= 1u << bit;
-    ++bit;
-  }
-  for (int k = 0; k < followed; ++k) worth[1u << k] = result.solo[k].differing;
-  // Draws the sets not drawn yet; false when cancelled.
-  auto draw_sets = [&](const std::vector<std::uint32_t>& sets) {
-    std::vector<std::uint32_t> missing;
-    for (const std::uint32_t set : sets) {
-      if (!worth.contains(set)) missing.push_back(set);
+  // sampled_orders 0: no shares (explain --share-orders 0, for a scene whose renders are slow).
+  if (sampled_orders > 0) {
+    // Each step's rule whatever the order: its Shapley value, from the worth of sets of the rules
+    // (a bit each, in table order). The start, the end, each step's rules so far and each rule
+    // alone are drawn already.
+    std::map<std::uint32_t, std::size_t> worth;
+    const std::uint32_t everyone = followed == 0 ? 0u : (1u << followed) - 1u;
+    worth[0] = result.start.pixels_differing;
+    worth[everyone] = result.final_result.pixels_differing;
+    std::uint32_t so_far = 0, changers = 0;
+    int bit = 0;
+    for (const ExplainStep& step : result.steps) {
+      if (step.skipped) continue;
+      so_far |= 1u << bit;
+      worth[so_far] = step.after.pixels_differing;
+      if (step.change.pixels_differing > 0 || result.solo[bit].changes_a) changers |= 1u << bit;
+      ++bit;
     }
-    renders.add(int(missing.size()));
-    for (const std::uint32_t set : missing) {
-      if (!renders.next("share: " + std::to_string(std::popcount(set)) + " of " +
-                        std::to_string(followed) + " rules at GL's value")) {
-        return false;
+    for (int k = 0; k < followed; ++k) worth[1u << k] = result.solo[k].differing;
+    // Draws the sets not drawn yet; false when cancelled.
+    auto draw_sets = [&](const std::vector<std::uint32_t>& sets) {
+      std::vector<std::uint32_t> missing;
+      for (const std::uint32_t set : sets) {
+        if (!worth.contains(set)) missing.push_back(set);
       }
-      PipelineRules rules = notes_rules();
+      renders.add(int(missing.size()));
+      for (const std::uint32_t set : missing) {
+        if (!renders.next("share: " + std::to_string(std::popcount(set)) + " of " +
+                          std::to_string(followed) + " rules at GL's value")) {
+          return false;
+        }
+        PipelineRules rules = notes_rules();
+        for (int k = 0; k < followed; ++k) {
+          if (set >> k & 1u) players[k]->set(rules, players[k]->gl_value);
+        }
+        worth[set] = compare(render_a(fitted_for_a(rules)), result.b_frame, exact).pixels_differing;
+        ++result.shares.renders;
+      }
+      return true;
+    };
+    // The rules that changed A's picture play, the rest taken to change nothing: confirmed when the
+    // players alone draw the final figure, else every rule plays.
+    std::uint32_t playing = changers;
+    std::vector<std::vector<int>> orders;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      std::vector<int> bits;
       for (int k = 0; k < followed; ++k) {
-        if (set >> k & 1u) players[k]->set(rules, players[k]->gl_value);
+        if (playing >> k & 1u) bits.push_back(k);
       }
-      worth[set] = compare(render_a(fitted_for_a(rules)), result.b_frame, exact).pixels_differing;
-      ++result.shares.renders;
+      orders = sampled_share_orders(bits, sampled_orders);
+      std::vector<std::uint32_t> sets = share_sets(playing, orders);
+      sets.push_back(playing);
+      if (!draw_sets(sets)) return stopped(std::move(result));
+      if (worth.at(playing) == worth.at(everyone)) break;
+      playing = everyone;
     }
-    return true;
-  };
-  // The rules that changed A's picture play, the rest taken to change nothing: confirmed when the
-  // players alone draw the final figure, else every rule plays.
-  std::uint32_t playing = changers;
-  std::vector<std::vector<int>> orders;
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    std::vector<int> bits;
+    const std::vector<double> share = shapley_values(playing, orders, worth);
+    ExplainShares& shares = result.shares;
+    shares.exact = orders.empty();
+    shares.orders = (long long)orders.size();
+    if (shares.exact) {
+      shares.orders = 1;
+      for (int i = 2; i <= std::popcount(playing); ++i) shares.orders *= i;
+    }
     for (int k = 0; k < followed; ++k) {
-      if (playing >> k & 1u) bits.push_back(k);
+      const std::string setting = players[k]->setting(players[k]->gl_value);
+      shares.rules.push_back({players[k]->id, setting, share[k]});
+      if (playing >> k & 1u) shares.players.push_back(setting);
     }
-    orders = sampled_share_orders(bits, sampled_orders);
-    std::vector<std::uint32_t> sets = share_sets(playing, orders);
-    sets.push_back(playing);
-    if (!draw_sets(sets)) return stopped(std::move(result));
-    if (worth.at(playing) == worth.at(everyone)) break;
-    playing = everyone;
-  }
-  const std::vector<double> share = shapley_values(playing, orders, worth);
-  ExplainShares& shares = result.shares;
-  shares.exact = orders.empty();
-  shares.orders = (long long)orders.size();
-  if (shares.exact) {
-    shares.orders = 1;
-    for (int i = 2; i <= std::popcount(playing); ++i) shares.orders *= i;
-  }
-  for (int k = 0; k < followed; ++k) {
-    const std::string setting = players[k]->setting(players[k]->gl_value);
-    shares.rules.push_back({players[k]->id, setting, share[k]});
-    if (playing >> k & 1u) shares.players.push_back(setting);
   }
 
   // The second view: both sides on the notes' values wherever B can follow. A's picture is the

@@ -102,8 +102,8 @@ using ExplainProgress = std::function<void(int done, int total, std::string_view
 // the notes view draws it again with the notes preset fitted to its pipeline. `cancel`, when
 // given, is read before each render; once it is true the result comes back with `cancelled`
 // set. The scene's camera must not move while this runs. Throws what the renderers throw.
-// `sampled_orders`: how many orders estimate the shares when there are more than
-// ExplainShares::exact_limit steps (in pairs, each order with its reverse; rounded up to even).
+// `sampled_orders`: how many orders estimate the shares when more than ExplainShares::exact_limit
+// rules play (in pairs, each order with its reverse; rounded up to even); 0: no shares at all.
 ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const PreparedSide& a,
                             const PreparedSide& b, const ExplainProgress& progress = {},
                             const std::atomic<bool>* cancel = nullptr, int sampled_orders = 16);

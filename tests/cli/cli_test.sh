@@ -615,6 +615,12 @@ assert abs(float(total.group(2)) - (final - start)) < 0.05
 assert "Shapley value" in text and "baselines: explain starts from" in text
 PY
     then pass "explain: the terminal shows steps, solo effects and shares that add up"; else fail "explain's terminal table: $(tail -5 "$work/out")"; fi
+    run explain --scene cornell --size 48x48 --share-orders 0 --out "$work/explain-no-shares"
+    if [ "$rc" -eq 0 ] && grep -q "share: not worked out (--share-orders 0)" "$work/out" && python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["shares"]["rules"] == [] and d["shares"]["renders"] == 0 and d["solo"], d["shares"]
+' "$work/explain-no-shares/report.json"; then pass "explain --share-orders 0 draws no shares"; else fail "explain --share-orders 0: exit $rc $(tail -3 "$work/out")"; fi
     run explain --scene cornell --size 48x48 --b cpu-ray --out "$work/explain-ray"
     if [ "$rc" -eq 0 ] && grep -q "against cpu-ray with GL's rules\." "$work/explain-ray/report.html" && ! grep -q "()" "$work/explain-ray/report.html"; then
       pass "explain --b cpu-ray: the report names no empty GL renderer"
