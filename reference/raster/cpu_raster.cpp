@@ -575,8 +575,8 @@ PixelTrace trace_cpu_raster(const Scene& scene, const std::vector<WorldMesh>& wo
 
 class CpuRasterRenderer final : public Renderer {
  public:
-  explicit CpuRasterRenderer(int threads)
-      : Renderer(cpu_raster_capabilities()), threads_(threads) {}
+  CpuRasterRenderer(int threads, bool keep_primitives)
+      : Renderer(cpu_raster_capabilities()), threads_(threads), keep_primitives_(keep_primitives) {}
 
  private:
   void on_load(const Scene&) override {
@@ -593,7 +593,9 @@ class CpuRasterRenderer final : public Renderer {
     return *worlds_;
   }
   Frame draw(const Scene& scene, const RenderRequest& request) override {
-    return render_cpu_raster(scene, worlds(scene), request, threads_, batches_);
+    Frame frame = render_cpu_raster(scene, worlds(scene), request, threads_, batches_);
+    if (!keep_primitives_) batches_ = {};
+    return frame;
   }
   std::optional<PixelTrace> on_trace(const Scene& scene, const RenderRequest& request, int x,
                                      int y) override {
@@ -601,6 +603,7 @@ class CpuRasterRenderer final : public Renderer {
   }
 
   int threads_;
+  bool keep_primitives_;
   std::optional<std::vector<WorldMesh>> worlds_;
   std::vector<PrimitiveBatch> batches_;  // the last frame's primitives: their storage is reused
 };
@@ -631,8 +634,8 @@ const PipelineCapabilities& cpu_raster_capabilities() {
   return capabilities;
 }
 
-std::unique_ptr<Renderer> make_cpu_raster_renderer(int threads) {
-  return std::make_unique<CpuRasterRenderer>(threads);
+std::unique_ptr<Renderer> make_cpu_raster_renderer(int threads, bool keep_primitives) {
+  return std::make_unique<CpuRasterRenderer>(threads, keep_primitives);
 }
 
 }  // namespace pipediff

@@ -17,6 +17,9 @@ const PipelineCapabilities& cpu_raster_capabilities();
 // Frame depth is 1/|z| under the notes' depth rule (0 where nothing was drawn), window z under
 // GL's.
 // Draws on `threads` threads (registry.h: renderer_threads).
-std::unique_ptr<Renderer> make_cpu_raster_renderer(int threads);
+// `keep_primitives`: the vertex stage's output stays allocated for the next frame to fill (a
+// warm frame of a million triangles faults no fresh pages in); false for a caller that draws
+// one frame.
+std::unique_ptr<Renderer> make_cpu_raster_renderer(int threads, bool keep_primitives = true);
 
 }  // namespace pipediff

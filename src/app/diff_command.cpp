@@ -77,8 +77,8 @@ Command add_diff_command(CLI::App& app) {
         progress.phase("loading " + o->render.scene);
         const Scene scene = load_render_scene(o->render);
         clock.lap("scene load");
-        const PreparedSide a = prepare_side(a_options, scene);
-        const PreparedSide b = prepare_side(b_options, scene);
+        PreparedSide a = prepare_side(a_options, scene), b = prepare_side(b_options, scene);
+        a.renderer.one_frame = b.renderer.one_frame = true;  // one frame each, then the pictures
         Frame frame_a, frame_b;
         {
           Renderers renderers;

@@ -29,7 +29,8 @@ Command add_render_command(CLI::App& app) {
             progress.phase("loading " + options->scene);
             const Scene scene = load_render_scene(*options);
             clock.lap("scene load");
-            const PreparedSide side = prepare_side(*options, scene);
+            PreparedSide side = prepare_side(*options, scene);
+            side.renderer.one_frame = true;
             progress.phase("drawing through " + options->pipeline);
             Renderers renderers;
             const Frame frame = render_side(renderers, side, scene, options->verbose, &clock);

@@ -29,7 +29,9 @@ void hand_threads_to_llvmpipe(const RendererOptions& options) {
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> table = {
       {cpu_raster_capabilities(),
-       [](const RendererOptions& o) { return make_cpu_raster_renderer(renderer_threads(o)); }},
+       [](const RendererOptions& o) {
+         return make_cpu_raster_renderer(renderer_threads(o), !o.one_frame);
+       }},
       {cpu_ray_capabilities(),
        [](const RendererOptions& o) { return make_cpu_ray_renderer(renderer_threads(o)); }},
       {gl_shader_capabilities(),

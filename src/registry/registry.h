@@ -21,6 +21,9 @@ struct RendererOptions {
   // process fixes (0 leaves LP_NUM_THREADS as the environment has it: llvmpipe's own default is
   // the machine's cores too).
   int threads = 0;
+  // The caller draws one frame and goes (render, diff): nothing is kept between frames for the
+  // next one's speed (cpu-raster's primitives: 300 MB for a million triangles).
+  bool one_frame = false;
 };
 
 // The threads `options` asks for: its count, or the machine's cores for 0.
