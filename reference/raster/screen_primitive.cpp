@@ -21,7 +21,7 @@ bool culled(Faces faces, const std::array<RasterVertex, 3>& corners) {
 void emit_triangle(Faces faces, const std::array<RasterVertex, 3>& corners, const Surface& surface,
                    std::uint32_t primitive, ScreenPrimitives& out) {
   if (!std::all_of(corners.begin(), corners.end(), finite_pixel) || culled(faces, corners)) return;
-  out.emplace_back(ScreenPrimitive::Kind::triangle, corners, surface, primitive);
+  out.push_back({ScreenPrimitive::Kind::triangle, corners, surface, primitive});
 }
 
 void emit_line(const RasterVertex& a, const RasterVertex& b, const Surface& surface,
