@@ -67,12 +67,6 @@ PIPEDIFF_ALWAYS_INLINE Lanes operator-(const Lanes& a) {
 PIPEDIFF_ALWAYS_INLINE LaneMask operator>(const Lanes& a, const Lanes& b) {
   return each_lane_test([&](int k) PIPEDIFF_ALWAYS_INLINE_LAMBDA { return a[k] > b[k]; });
 }
-PIPEDIFF_ALWAYS_INLINE LaneMask operator&&(const LaneMask& a, const LaneMask& b) {
-  LaneMask r;
-  for (int k = 0; k < Lanes::count; ++k) r.lane[k] = a.lane[k] & b.lane[k];
-  return r;
-}
-
 // ---- What the equation asks of its Real, for float and for Lanes alike.
 
 PIPEDIFF_ALWAYS_INLINE bool any(bool m) { return m; }
