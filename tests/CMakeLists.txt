@@ -81,6 +81,7 @@ pipediff_test_binary(pipediff_pipeline_tests
     unit/sweep/random_view_test.cpp
     unit/sweep/sweep_test.cpp
     unit/session/explain_test.cpp
+    unit/session/shapley_test.cpp
   LIBRARIES pipediff_registry pipediff_reference pipediff_gl pipediff_compare pipediff_sweep
     pipediff_session)
 
@@ -99,10 +100,13 @@ foreach(group help builtin ray models invalid hostile gl compare sweep export)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:pipediff> ${group})
 endforeach()
 
-# The layout's arrows (DESIGN.md): which folders may include which.
+# The layout's arrows (docs/architecture.md): which folders may include which. The README's and
+# docs/' links: each to a file in the repository.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layout.includes
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_includes.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layout.links
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_links.py ${PROJECT_SOURCE_DIR})
 
 # The window (pipediff-view): its model without a window, then the real window under Xvfb.
 pipediff_test_binary(pipediff_view_tests

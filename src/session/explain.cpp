@@ -6,11 +6,10 @@
 #include <bit>
 #include <cstdint>
 #include <map>
-#include <numeric>
-#include <random>
 #include <utility>
 
 #include "pipeline/capabilities.h"
+#include "session/shapley.h"
 
 namespace pipediff {
 namespace {
@@ -68,79 +67,6 @@ ExplainResult stopped(ExplainResult result) {
   return result;
 }
 
-// The orders the shares average over the players (bit indices): none listed when every order
-// counts (every subset is drawn instead), else `sampled` random orders, in pairs of an order and
-// its reverse (which cancels the error of rules that interact in pairs), seeded so that a run
-// repeats.
-std::vector<std::vector<int>> sampled_share_orders(const std::vector<int>& players, int sampled) {
-  std::vector<std::vector<int>> orders;
-  if (int(players.size()) <= ExplainShares::exact_limit) return orders;
-  std::mt19937 random(20261218);
-  std::vector<int> order = players;
-  for (int pair = 0; pair < std::max(1, (sampled + 1) / 2); ++pair) {
-    std::shuffle(order.begin(), order.end(), random);
-    orders.push_back(order);
-    orders.emplace_back(order.rbegin(), order.rend());
-  }
-  return orders;
-}
-
-// The sets of players whose worth the shares read: every subset of them, or each beginning of
-// each order.
-std::vector<std::uint32_t> share_sets(std::uint32_t players,
-                                      const std::vector<std::vector<int>>& orders) {
-  std::vector<std::uint32_t> sets;
-  if (orders.empty()) {
-    for (std::uint32_t set = players;; set = (set - 1) & players) {
-      sets.push_back(set);
-      if (set == 0) break;
-    }
-    return sets;
-  }
-  sets.push_back(0);
-  for (const std::vector<int>& order : orders) {
-    std::uint32_t before = 0;
-    for (const int k : order) sets.push_back(before |= 1u << k);
-  }
-  std::sort(sets.begin(), sets.end());
-  sets.erase(std::unique(sets.begin(), sets.end()), sets.end());
-  return sets;
-}
-
-// Each player's share from the worth of the sets share_sets listed, indexed by bit: over every
-// order, through the subsets (each S before k weighted |S|! (n - |S| - 1)! / n!, the fraction of
-// the orders in which exactly S comes before k), or over the sampled orders.
-std::vector<double> shapley_values(std::uint32_t players,
-                                   const std::vector<std::vector<int>>& orders,
-                                   const std::map<std::uint32_t, std::size_t>& worth) {
-  std::vector<double> share(32, 0.0);
-  auto worth_of = [&](std::uint32_t set) { return (long long)worth.at(set); };
-  if (orders.empty()) {
-    const int n = std::popcount(players);
-    std::vector<double> factorial(n + 1, 1.0);
-    for (int i = 1; i <= n; ++i) factorial[i] = factorial[i - 1] * i;
-    for (const std::uint32_t set : share_sets(players, orders)) {
-      for (int k = 0; k < 32; ++k) {
-        if (!(players >> k & 1u) || (set >> k & 1u)) continue;
-        const int size = std::popcount(set);
-        const double weight = factorial[size] * factorial[n - size - 1] / factorial[n];
-        share[k] += weight * double(worth_of(set | 1u << k) - worth_of(set));
-      }
-    }
-    return share;
-  }
-  std::vector<long long> total(32, 0);
-  for (const std::vector<int>& order : orders) {
-    std::uint32_t before = 0;
-    for (const int k : order) {
-      total[k] += worth_of(before | 1u << k) - worth_of(before);
-      before |= 1u << k;
-    }
-  }
-  for (int k = 0; k < 32; ++k) share[k] = double(total[k]) / double(orders.size());
-  return share;
-}
-
 }  // namespace
 
 const Frame& ExplainResult::a_final_frame() const {
@@ -152,7 +78,7 @@ const Frame& ExplainResult::a_final_frame() const {
 
 ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const PreparedSide& a,
                             const PreparedSide& b, const ExplainProgress& progress,
-                            const std::atomic<bool>* cancel, int sampled_orders) {
+                            const std::atomic<bool>* cancel, int sampled_orders, int exact_limit) {
   const ComparePolicy exact;  // every differing pixel counts
   const PipelineCapabilities& a_pipeline = *a.pipeline;
   const std::string a_name(a_pipeline.pipeline), b_name(b.pipeline->pipeline);
@@ -233,11 +159,11 @@ ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const Prep
     // Each step's rule whatever the order: its Shapley value, from the worth of sets of the rules
     // (a bit each, in table order). The start, the end, each step's rules so far and each rule
     // alone are drawn already.
-    std::map<std::uint32_t, std::size_t> worth;
-    const std::uint32_t everyone = followed == 0 ? 0u : (1u << followed) - 1u;
+    std::map<PlayerSet, std::size_t> worth;
+    const PlayerSet everyone = followed == 0 ? 0u : (1u << followed) - 1u;
     worth[0] = result.start.pixels_differing;
     worth[everyone] = result.final_result.pixels_differing;
-    std::uint32_t so_far = 0, changers = 0;
+    PlayerSet so_far = 0, changers = 0;
     int bit = 0;
     for (const ExplainStep& step : result.steps) {
       if (step.skipped) continue;
@@ -248,13 +174,13 @@ ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const Prep
     }
     for (int k = 0; k < followed; ++k) worth[1u << k] = result.solo[k].differing;
     // Draws the sets not drawn yet; false when cancelled.
-    auto draw_sets = [&](const std::vector<std::uint32_t>& sets) {
-      std::vector<std::uint32_t> missing;
-      for (const std::uint32_t set : sets) {
+    auto draw_sets = [&](const std::vector<PlayerSet>& sets) {
+      std::vector<PlayerSet> missing;
+      for (const PlayerSet set : sets) {
         if (!worth.contains(set)) missing.push_back(set);
       }
       renders.add(int(missing.size()));
-      for (const std::uint32_t set : missing) {
+      for (const PlayerSet set : missing) {
         if (!renders.next("share: " + std::to_string(std::popcount(set)) + " of " +
                           std::to_string(followed) + " rules at GL's value")) {
           return false;
@@ -270,28 +196,19 @@ ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const Prep
     };
     // The rules that changed A's picture play, the rest taken to change nothing: confirmed when the
     // players alone draw the final figure, else every rule plays.
-    std::uint32_t playing = changers;
-    std::vector<std::vector<int>> orders;
+    PlayerSet playing = changers;
+    ShapleyPlan plan;
     for (int attempt = 0; attempt < 2; ++attempt) {
-      std::vector<int> bits;
-      for (int k = 0; k < followed; ++k) {
-        if (playing >> k & 1u) bits.push_back(k);
-      }
-      orders = sampled_share_orders(bits, sampled_orders);
-      std::vector<std::uint32_t> sets = share_sets(playing, orders);
-      sets.push_back(playing);
-      if (!draw_sets(sets)) return stopped(std::move(result));
+      plan = plan_shapley(playing, exact_limit, sampled_orders);
+      if (!draw_sets(plan.sets())) return stopped(std::move(result));  // `playing` among them
       if (worth.at(playing) == worth.at(everyone)) break;
       playing = everyone;
     }
-    const std::vector<double> share = shapley_values(playing, orders, worth);
+    const std::vector<double> share =
+        shapley_values(plan, [&](PlayerSet set) { return (long long)worth.at(set); });
     ExplainShares& shares = result.shares;
-    shares.exact = orders.empty();
-    shares.orders = (long long)orders.size();
-    if (shares.exact) {
-      shares.orders = 1;
-      for (int i = 2; i <= std::popcount(playing); ++i) shares.orders *= i;
-    }
+    shares.exact = plan.exact();
+    shares.orders = plan.order_count();
     for (int k = 0; k < followed; ++k) {
       const std::string setting = players[k]->setting(players[k]->gl_value);
       shares.rules.push_back({players[k]->id, setting, share[k]});

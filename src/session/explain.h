@@ -104,8 +104,10 @@ using ExplainProgress = std::function<void(int done, int total, std::string_view
 // set. The scene's camera must not move while this runs. Throws what the renderers throw.
 // `sampled_orders`: how many orders estimate the shares when more than ExplainShares::exact_limit
 // rules play (in pairs, each order with its reverse; rounded up to even); 0: no shares at all.
+// `exact_limit`: the most players shared exactly, over every order.
 ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const PreparedSide& a,
                             const PreparedSide& b, const ExplainProgress& progress = {},
-                            const std::atomic<bool>* cancel = nullptr, int sampled_orders = 16);
+                            const std::atomic<bool>* cancel = nullptr, int sampled_orders = 16,
+                            int exact_limit = ExplainShares::exact_limit);
 
 }  // namespace pipediff

@@ -6,7 +6,6 @@
 #include <atomic>
 #include <cstdint>
 #include <map>
-#include <numeric>
 #include <string>
 #include <vector>
 
@@ -16,6 +15,7 @@
 #include "scene/scene_file.h"
 #include "session/explain.h"
 #include "session/render_options.h"
+#include "session/shapley.h"
 
 using namespace pipediff;
 
@@ -206,68 +206,125 @@ TEST_F(Explain, ProgressCountsEveryRenderUpToTheTotal) {
   for (const std::string& w : what) EXPECT_FALSE(w.empty());
 }
 
+namespace {
+
+// The steps' rules cpu-raster draws, in table order: a bit each in explain's sets.
+std::vector<const RuleDescriptor*> followed_rules() {
+  std::vector<const RuleDescriptor*> followed;
+  for (const RuleDescriptor& rule : rule_descriptors()) {
+    if (rule.notes_value != rule.gl_value && cpu_raster_follows_gl_value(rule))
+      followed.push_back(&rule);
+  }
+  return followed;
+}
+
+// The bits of the rules explain says play.
+std::uint32_t players_of(const ExplainShares& shares,
+                         const std::vector<const RuleDescriptor*>& followed) {
+  std::uint32_t players = 0;
+  for (int k = 0; k < int(followed.size()); ++k) {
+    const std::string setting = followed[k]->setting(followed[k]->gl_value);
+    if (std::find(shares.players.begin(), shares.players.end(), setting) != shares.players.end())
+      players |= 1u << k;
+  }
+  return players;
+}
+
+// A set's worth, drawn here apart from explain: the pixels differing from B with the set's rules
+// at GL's values and the rest at the notes'. Each set is drawn once for the whole suite.
+long long drawn_worth(std::uint32_t set, const Scene& scene, const Frame& b) {
+  static std::map<std::uint32_t, long long> worth;
+  if (const auto it = worth.find(set); it != worth.end()) return it->second;
+  const std::vector<const RuleDescriptor*> followed = followed_rules();
+  PipelineRules rules = notes_rules();
+  for (int k = 0; k < int(followed.size()); ++k) {
+    if (set >> k & 1u) followed[k]->set(rules, followed[k]->gl_value);
+  }
+  const Frame a = test::render_once(create_renderer("cpu-raster"), scene,
+                                    cornell_request(scene, rules, "cpu-raster"));
+  return worth[set] = (long long)compare(a, b, ComparePolicy{}).pixels_differing;
+}
+
+double sum_of_shares(const ExplainShares& shares) {
+  double sum = 0.0;
+  for (const ExplainShare& share : shares.rules) sum += share.change_in_differing;
+  return sum;
+}
+
+long long whole_change(const ExplainResult& r) {
+  return (long long)r.final_result.pixels_differing - (long long)r.start.pixels_differing;
+}
+
+}  // namespace
+
 // The order-free shares: each rule's Shapley value, worked out here from renders of every subset
 // of the rules explain says play (drawn here, apart from it) by averaging each rule's change over
 // every order, not through explain's subset weights; the shares add up to the whole change.
 TEST_F(Explain, SharesAreShapleyValuesAndAddUpToTheWholeChange) {
   const ExplainResult& r = *result_;
   const ExplainShares& shares = r.shares;
-  std::vector<const RuleDescriptor*> followed;
-  for (const RuleDescriptor& rule : rule_descriptors()) {
-    if (rule.notes_value != rule.gl_value && cpu_raster_follows_gl_value(rule))
-      followed.push_back(&rule);
-  }
+  const std::vector<const RuleDescriptor*> followed = followed_rules();
   ASSERT_EQ(shares.rules.size(), followed.size());
-  double sum = 0.0;
-  for (const ExplainShare& share : shares.rules) sum += share.change_in_differing;
-  EXPECT_NEAR(
-      sum, double((long long)r.final_result.pixels_differing - (long long)r.start.pixels_differing),
-      1e-6);
+  EXPECT_NEAR(sum_of_shares(shares), double(whole_change(r)), 1e-6);
 
   ASSERT_TRUE(shares.exact) << "the Cornell box has few rules that change cpu-raster's picture";
   std::vector<int> players;
+  const std::uint32_t playing = players_of(shares, followed);
   for (int k = 0; k < int(followed.size()); ++k) {
-    const std::string setting = followed[k]->setting(followed[k]->gl_value);
-    if (std::find(shares.players.begin(), shares.players.end(), setting) != shares.players.end())
-      players.push_back(k);
+    if (playing >> k & 1u) players.push_back(k);
   }
   ASSERT_GE(players.size(), 2u);
   ASSERT_LE(players.size(), 8u);
-  const ComparePolicy exact;
-  std::map<std::uint32_t, long long> worth;  // by bits of `players`
-  for (std::uint32_t set = 0; set < (1u << players.size()); ++set) {
-    PipelineRules rules = notes_rules();
-    for (std::size_t i = 0; i < players.size(); ++i) {
-      if (set >> i & 1u) followed[players[i]]->set(rules, followed[players[i]]->gl_value);
-    }
-    const Frame a = test::render_once(create_renderer("cpu-raster"), *scene_,
-                                      cornell_request(*scene_, rules, "cpu-raster"));
-    worth[set] = (long long)compare(a, r.b_frame, exact).pixels_differing;
-  }
+  auto worth = [&](std::uint32_t set) { return drawn_worth(set, *scene_, r.b_frame); };
   // The players together draw the final figure: the others changed nothing.
-  EXPECT_EQ(worth[(1u << players.size()) - 1], (long long)r.final_result.pixels_differing);
-  std::vector<int> order(players.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::vector<long long> total(players.size(), 0);
+  EXPECT_EQ(worth(playing), (long long)r.final_result.pixels_differing);
+  std::vector<long long> total(followed.size(), 0);
   long long orders = 0;
   do {
     std::uint32_t before = 0;
-    for (const int i : order) {
-      total[i] += worth[before | 1u << i] - worth[before];
-      before |= 1u << i;
+    for (const int k : players) {
+      total[k] += worth(before | 1u << k) - worth(before);
+      before |= 1u << k;
     }
     ++orders;
-  } while (std::next_permutation(order.begin(), order.end()));
+  } while (std::next_permutation(players.begin(), players.end()));
   EXPECT_EQ(shares.orders, orders);
-  for (std::size_t i = 0; i < players.size(); ++i) {
-    EXPECT_NEAR(shares.rules[players[i]].change_in_differing, double(total[i]) / double(orders),
-                1e-6)
-        << shares.rules[players[i]].setting;
+  for (int k = 0; k < int(followed.size()); ++k) {
+    const double expected = playing >> k & 1u ? double(total[k]) / double(orders) : 0.0;
+    EXPECT_NEAR(shares.rules[k].change_in_differing, expected, 1e-6) << shares.rules[k].setting;
+  }
+}
+
+// With fewer exact players allowed than play, the shares come from sampled orders, each with its
+// reverse: still the same players, still adding up to the whole change, and each share the mean
+// of the rule's change over those orders, from this test's own renders.
+TEST_F(Explain, SampledSharesAverageTheSampledOrdersAndAddUpToTheWholeChange) {
+  const ExplainResult r = explain_rules(*scene_, *renderers_, *a_, *b_, {}, nullptr, 6, 2);
+  const ExplainShares& shares = r.shares;
+  const std::vector<const RuleDescriptor*> followed = followed_rules();
+  ASSERT_EQ(shares.rules.size(), followed.size());
+  EXPECT_FALSE(shares.exact);
+  EXPECT_EQ(shares.orders, 6);
+  EXPECT_EQ(shares.players, result_->shares.players);
+  EXPECT_NEAR(sum_of_shares(shares), double(whole_change(r)), 1e-6);
+
+  const std::uint32_t playing = players_of(shares, followed);
+  const ShapleyPlan plan = plan_shapley(playing, 2, 6);  // the sample: seeded, so explain's
+  ASSERT_EQ(plan.orders.size(), 6u);
+  std::vector<long long> total(followed.size(), 0);
+  for (const std::vector<int>& order : plan.orders) {
+    std::uint32_t before = 0;
+    for (const int k : order) {
+      total[k] += drawn_worth(before | 1u << k, *scene_, r.b_frame) -
+                  drawn_worth(before, *scene_, r.b_frame);
+      before |= 1u << k;
+    }
   }
   for (int k = 0; k < int(followed.size()); ++k) {
-    if (std::find(players.begin(), players.end(), k) == players.end())
-      EXPECT_EQ(shares.rules[k].change_in_differing, 0.0) << shares.rules[k].setting;
+    EXPECT_NEAR(shares.rules[k].change_in_differing, double(total[k]) / 6.0, 1e-6)
+        << shares.rules[k].setting;
   }
+  EXPECT_LT(shares.renders, result_->shares.renders) << "a sample draws fewer subsets than all";
 }
 
 TEST_F(Explain, CancellingStopsBeforeTheNextRender) {
