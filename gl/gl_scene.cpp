@@ -1,6 +1,9 @@
 // Keeping a GL renderer's context, framebuffer, vertex buffer and textures across renders.
 #include "gl_scene.h"
 
+#include <string>
+
+#include "base/error.h"
 #include "pipeline/near_cull.h"
 
 namespace pipediff {
@@ -38,6 +41,7 @@ bool GlScene::prepare(const Scene& scene, const RenderRequest& request, GLenum c
     ++counts_.framebuffers;
   }
   target_->bind();
+  set_point_size(request);
   std::vector<bool> culled = triangles_culled_by_near_rule(scene, request.rules.near_plane);
   if (culled_ && *culled_ == culled) return false;
   geometry_ = build_scene_geometry(scene, culled);
@@ -48,6 +52,20 @@ bool GlScene::prepare(const Scene& scene, const RenderRequest& request, GLenum c
   check_gl(gl(), "glBufferData (vertices)");
   ++counts_.geometry_builds;
   return true;
+}
+
+void GlScene::set_point_size(const RenderRequest& request) const {
+  // GL draws a point as a square of this side about it (GL 4.6, 14.4), the fixed-function
+  // pipeline too with GL_POINT_SPRITE on (gl_fixed.cpp).
+  const int size = point_pixels(request);
+  GLfloat range[2] = {1.0f, 1.0f};
+  gl().GetFloatv(GL_POINT_SIZE_RANGE, range);
+  if (float(size) > range[1]) {
+    throw InputError("point size " + std::to_string(size) + " is beyond this GL's largest, " +
+                     std::to_string(int(range[1])) + ": give a smaller --point-size");
+  }
+  gl().PointSize(GLfloat(size));
+  check_gl(gl(), "glPointSize");
 }
 
 }  // namespace pipediff

@@ -49,6 +49,9 @@ class GlScene {
   std::shared_ptr<GlContext> context_;  // first: destroyed last, after every object in it
   SetupCounts& counts_;
   bool with_ids_;
+  // glPointSize for the request's OBJ points; InputError beyond the context's range.
+  void set_point_size(const RenderRequest& request) const;
+
   std::optional<Framebuffer> target_;
   SceneGeometry geometry_;
   std::optional<std::vector<bool>> culled_;  // what geometry_ leaves out; none before the first

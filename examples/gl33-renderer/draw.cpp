@@ -262,6 +262,7 @@ Drawn draw(const Export& scene, const Geometry& geometry) {
   Textures textures;
   glActiveTexture(GL_TEXTURE0);
   const Program* in_use = nullptr;
+  glPointSize(float(scene.point_size));  // GL's square of that side (GL 4.6, 14.4)
   for (const Run& run : geometry.runs) {
     const Program& program = run.kind == RunKind::triangles ? lit : unlit;
     if (in_use != &program) program.use(scene);

@@ -165,6 +165,8 @@ Export read_export(const std::string& path) {
               : shading == "phong"   ? Shading::phong
                                      : (read.fail("unknown shading '" + shading + "'"), Shading{});
   e.wireframe = read.flag(j, "wireframe");
+  e.point_size = int(read.count(j, "point_size"));
+  if (e.point_size < 1 || e.point_size > 64) read.fail("'point_size' is out of range");
   const json& rules = read.at(j, "rules");
   e.rules = read.text(rules, "spec");
   const json& values = read.at(rules, "values");

@@ -64,7 +64,8 @@ struct Export {
   std::uint8_t background[4] = {0, 0, 0, 255};
   Shading shading = Shading::phong;
   bool wireframe = false;
-  std::string rules;  // the spec, for messages
+  int point_size = 1;  // glPointSize for the OBJ points
+  std::string rules;   // the spec, for messages
   // The rules at a value GL does not draw (coverage=rakes, ...): GL draws them its own way.
   std::vector<std::string> drawn_as_gl;
   glm::vec3 eye{0.0f};

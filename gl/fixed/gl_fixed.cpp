@@ -87,8 +87,8 @@ void clear(const GlFunctions& gl, glm::vec3 colour) {
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
-// Points as squares one pixel across, as GL's core profile (and gl-shader) draws every point,
-// not GL 2.1's pixel that holds the point (llvmpipe/points.h).
+// Points as squares of glPointSize's side (GlScene::prepare), as GL's core profile (and gl-shader)
+// draws every point, not GL 2.1's pixel that holds the point (llvmpipe/points.h).
 void draw_lines_and_points(const GlFunctions& gl, const SceneGeometry& geometry) {
   gl.Enable(GL_POINT_SPRITE);
   for (const UnlitRun& run : geometry.unlit) {

@@ -19,7 +19,7 @@ namespace pipediff {
   X(GetError) X(GetString) X(GetIntegerv) X(Viewport) X(Enable) X(Disable) X(Clear)           \
   X(ClearColor) X(ClearDepth) X(ClearBufferuiv) X(ClearBufferfv) X(DepthFunc) X(DepthMask) X(CullFace)         \
   X(FrontFace) X(PolygonMode) X(PixelStorei) X(ReadPixels) X(ReadBuffer) X(DrawBuffers)       \
-  X(Finish) X(Hint)                                                                           \
+  X(Finish) X(Hint) X(PointSize) X(GetFloatv)                                                \
   /* framebuffer objects */                                                                   \
   X(GenFramebuffers) X(BindFramebuffer) X(FramebufferRenderbuffer) X(CheckFramebufferStatus)  \
   X(DeleteFramebuffers) X(GenRenderbuffers) X(BindRenderbuffer) X(RenderbufferStorage)        \

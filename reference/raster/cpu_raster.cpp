@@ -47,6 +47,7 @@ struct RasterContext {
   const PipelineRules& rules;
   const LightingModel& lighting;
   Frame& frame;
+  int point_size;                 // pixels across an OBJ point (point_pixels)
   PixelTracer* tracer = nullptr;  // a pixel's trace only: the pixel the fragment stage watches
 };
 
@@ -79,22 +80,38 @@ auto plot_into(const RasterContext& context, const ScreenPrimitive& p) {
 // The centre of pixel (x, y) in pixel space: where GL's rules sample.
 glm::vec2 pixel_centre(int x, int y) { return {float(x), float(y)}; }
 
-// A point: the pixel nearest it, as the notes round.
+// The point's square: `size` pixels each way from column x0 and row y0, those inside the clip.
+template <class Plot>
+void plot_square(long long x0, long long y0, int size, PixelRect clip, const RasterVertex& c,
+                 Plot&& plot) {
+  for (long long y = std::max<long long>(y0, clip.y0); y < std::min<long long>(y0 + size, clip.y1);
+       ++y) {
+    for (long long x = std::max<long long>(x0, clip.x0);
+         x < std::min<long long>(x0 + size, clip.x1); ++x) {
+      plot(int(x), int(y), c);
+    }
+  }
+}
+
+// A point: the size x size pixels nearest it, as the notes round (at size 1, the pixel nearest
+// it), cut at the image's edges.
 template <class Fragments>
 void draw_point(const RasterContext& context, const ScreenPrimitive& p, PixelRect clip) {
   const RasterVertex& c = p.corners[0];
-  const long long x = round_to_pixel(c.pixel.x), y = round_to_pixel(c.pixel.y);
-  if (clip.contains(x, y)) plot_into<Fragments>(context, p)(int(x), int(y), c);
+  const float half = float(context.point_size - 1) * 0.5f;
+  plot_square(round_to_pixel(c.pixel.x - half), round_to_pixel(c.pixel.y - half),
+              context.point_size, clip, c, plot_into<Fragments>(context, p));
 }
 
-// GL's point, a square one pixel across, as llvmpipe draws it (llvmpipe/points.h); its
-// attributes are the vertex's, as llvmpipe's constant planes give them.
+// GL's point, a square of side point_size, as llvmpipe draws it (llvmpipe/points.h: the vertex
+// stage has dropped those whose centre is outside the view); its attributes are the vertex's, as
+// llvmpipe's constant planes give them.
 template <class Fragments>
 void draw_point_gl(const RasterContext& context, const ScreenPrimitive& p, PixelRect clip) {
   const RasterVertex& c = p.corners[0];
-  const glm::ivec2 pixel = gl_point_pixel(c.window);
-  const long long y = context.frame.height - 1ll - pixel.y;
-  if (clip.contains(pixel.x, y)) plot_into<Fragments>(context, p)(pixel.x, int(y), c);
+  const glm::ivec2 lower_left = gl_point_pixel(c.window, context.point_size);
+  const long long top = context.frame.height - 1ll - (lower_left.y + context.point_size - 1ll);
+  plot_square(lower_left.x, top, context.point_size, clip, c, plot_into<Fragments>(context, p));
 }
 
 // How a line from a to b is drawn: `lines=dda` or `lines=gl`.
@@ -411,13 +428,13 @@ Frame render_cpu_raster(const Scene& scene, const std::vector<WorldMesh>& worlds
                         std::vector<PrimitiveBatch>& batches) {
   Frame frame(request.width, request.height, to_rgba8_truncate(scene.settings.background), 0.0f);
   const LightingModel lighting = lighting_model(scene, request.rules);
-  const RasterContext context{scene, request.rules, lighting, frame};
+  const RasterContext context{scene, request.rules, lighting, frame, point_pixels(request)};
   // The strategies, once: the raster stage's drawers with their depth store and colour out here,
   // the vertex stage by `transform` in run_vertex_stage.
   const RasterStage raster_stage = pick_raster_stage(request);
 
   // The vertex stage, once for every primitive, in batches binned by tile.
-  const TileGrid grid(request.width, request.height);
+  const TileGrid grid(request.width, request.height, point_pixels(request));
   run_vertex_stage(scene, worlds, request, lighting, threads, &grid, batches);
 
   // The raster stage a tile at a time, the fragment stage as each pixel is drawn. A tile sees its
@@ -560,7 +577,8 @@ PixelTrace trace_cpu_raster(const Scene& scene, const std::vector<WorldMesh>& wo
   size_only.width = request.width;
   size_only.height = request.height;
   const LightingModel lighting = lighting_model(scene, request.rules);
-  const RasterContext context{scene, request.rules, lighting, size_only, &tracer};
+  const RasterContext context{scene,     request.rules,         lighting,
+                              size_only, point_pixels(request), &tracer};
   const RasterStage raster_stage = raster_stage_into<TracingFragmentStage>(request);
   std::vector<PrimitiveBatch> batches;
   run_vertex_stage(scene, worlds, request, lighting, threads, nullptr, batches);

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "base/parallel_for.h"
+#include "raster/llvmpipe/clipper.h"
 #include "raster/llvmpipe/vertex_transform.h"
 #include "raster/vertex_stage.h"
 #include "shading/surface_shading.h"
@@ -13,14 +14,26 @@
 namespace pipediff {
 namespace {
 
+// Whether GL keeps a point: its centre inside the view volume's sides (llvmpipe/points.h), as
+// draw_llvm.c's clip mask has it, or under transform=notes as its window position has it.
+bool centre_in_view(const ClipVertex& corner, const RasterVertex&, const RenderRequest&) {
+  return (llvmpipe_clipmask(corner.clip) & 0xfu) == 0;  // the x and y planes' bits
+}
+bool centre_in_view(const CameraVertex&, const RasterVertex& r, const RenderRequest& request) {
+  return r.window.x >= 0.0f && r.window.x <= float(request.width) && r.window.y >= 0.0f &&
+         r.window.y <= float(request.height);
+}
+
 // OBJ `l` and `p` elements: drawn in the material's colour, unlit (they have no normal). Their
 // ends go through the vertex stage as triangle corners do, so depth follows the same rule; one
-// behind the camera drops its element (notes 3.5).
+// behind the camera drops its element (notes 3.5). Under lines=gl, GL's clipper drops a point
+// whose centre is outside the view; the notes' square is cut at the image's edges instead.
 template <class VertexStage>
-void add_lines_and_points(const VertexStage& stage, const Mesh& mesh, const WorldMesh& world,
-                          std::uint32_t primitive, ScreenPrimitives& out) {
+void add_lines_and_points(const VertexStage& stage, const RenderRequest& request, const Mesh& mesh,
+                          const WorldMesh& world, std::uint32_t primitive, ScreenPrimitives& out) {
   const Material& material = default_material();
-  auto end_point = [&](int position) -> std::optional<RasterVertex> {
+  const bool gl_drops_points_outside = request.rules.lines == Lines::gl;
+  auto end_point = [&](int position, bool is_point) -> std::optional<RasterVertex> {
     Varyings v;
     v.world = world.positions[position];
     v.base = material.diffuse * vertex_colour(mesh, position);
@@ -29,18 +42,20 @@ void add_lines_and_points(const VertexStage& stage, const Mesh& mesh, const Worl
     if (behind_camera(corner.camera)) return std::nullopt;
     const RasterVertex vertex = stage.to_raster(corner);
     if (!finite_pixel(vertex)) return std::nullopt;
+    if (is_point && gl_drops_points_outside && !centre_in_view(corner, vertex, request))
+      return std::nullopt;
     return vertex;
   };
   const Surface unlit{&material, false};
   for (const auto& segment : mesh.lines) {
     const std::uint32_t id = primitive++;
-    if (const auto a = end_point(segment[0])) {
-      if (const auto b = end_point(segment[1])) emit_line(*a, *b, unlit, id, out);
+    if (const auto a = end_point(segment[0], false)) {
+      if (const auto b = end_point(segment[1], false)) emit_line(*a, *b, unlit, id, out);
     }
   }
   for (int position : mesh.points) {
     const std::uint32_t id = primitive++;
-    if (const auto p = end_point(position)) {
+    if (const auto p = end_point(position, true)) {
       out.push_back(
           {ScreenPrimitive::Kind::point, {*p, RasterVertex{}, RasterVertex{}}, unlit, id});
     }
@@ -125,7 +140,7 @@ void run_stage(const VertexStage& stage, const Scene& scene, const std::vector<W
     ScreenPrimitives& out = batches[r].primitives;
     out.clear();  // its capacity kept
     if (run.lines_and_points) {
-      add_lines_and_points(stage, mesh, world, run.first_id, out);
+      add_lines_and_points(stage, request, mesh, world, run.first_id, out);
     } else {
       out.reserve(run.last - run.first);
       std::uint32_t id = run.first_id;

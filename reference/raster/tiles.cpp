@@ -6,11 +6,12 @@
 
 namespace pipediff {
 
-TileGrid::TileGrid(int width, int height)
+TileGrid::TileGrid(int width, int height, int point_size)
     : width_(width),
       height_(height),
       columns_((width + tile_size - 1) / tile_size),
-      rows_((height + tile_size - 1) / tile_size) {}
+      rows_((height + tile_size - 1) / tile_size),
+      point_reach_(float(point_size) * 0.5f) {}
 
 PixelRect TileGrid::rect(int tile) const {
   const int x0 = (tile % columns_) * tile_size, y0 = (tile / columns_) * tile_size;
@@ -36,9 +37,10 @@ TileGrid::Span TileGrid::tiles_reached(const ScreenPrimitive& p) const {
     }
   }
   // Two pixels of margin: rounding to pixels, the rakes' rounded rows, GL's lines half a pixel
-  // wide with ends moved by up to a pixel. std::min and std::max pass over a corner that is not a
-  // number (whose drawers draw nothing); with no corner a number, the box is every tile.
-  constexpr float margin = 2.0f;
+  // wide with ends moved by up to a pixel; and a point's half side. std::min and std::max pass over
+  // a corner that is not a number (whose drawers draw nothing); with no corner a number, the box is
+  // every tile.
+  const float margin = 2.0f + (corners == 1 ? point_reach_ : 0.0f);
   auto column = [&](float x) { return int(std::clamp(x, 0.0f, float(width_ - 1))) / tile_size; };
   auto row = [&](float y) { return int(std::clamp(y, 0.0f, float(height_ - 1))) / tile_size; };
   if (std::isnan(min_x + max_x + min_y + max_y)) return {0, 0, columns_ - 1, rows_ - 1};

@@ -16,7 +16,8 @@ namespace pipediff {
 class TileGrid {
  public:
   static constexpr int tile_size = 64;
-  TileGrid(int width, int height);
+  // `point_size`: the side of an OBJ point's square, which reaches past its corner.
+  TileGrid(int width, int height, int point_size);
 
   int count() const { return columns_ * rows_; }
   int columns() const { return columns_; }
@@ -30,6 +31,7 @@ class TileGrid {
 
  private:
   int width_, height_, columns_, rows_;
+  float point_reach_;  // how far a point's square reaches from its centre, in pixels
 };
 
 // One batch of primitives (a run of them in scene order) binned by tile, in compressed rows: the

@@ -355,6 +355,9 @@ const PipelineCapabilities& cpu_ray_capabilities() {
       .wireframe = false,
       .wireframe_limit = "cpu-ray casts rays at triangles and draws no wireframe; use cpu-raster",
       .shadows = true,
+      .lines_and_points = false,
+      .lines_and_points_limit =
+          "cpu-ray casts rays at triangles only; cpu-raster, gl-shader and gl-fixed draw them",
       .rules = RuleSupport()
                    .only(Coverage::pixel_centre)
                    .any(RuleId::interpolation)  // hit weights, or the screen's (affine)

@@ -56,6 +56,8 @@ struct PipelineCapabilities {
   std::string_view wireframe_limit = {};
   bool shadows = false;
   std::string_view shadows_limit = {};
+  bool lines_and_points = true;  // draws OBJ `l` and `p` elements
+  std::string_view lines_and_points_limit = {};
   RuleSupport rules;
   bool gl_context = false;  // renders through a GL context (--context egl|osmesa)
   // The largest specular exponent (MTL Ns) drawn as given; larger ones are drawn with this one.

@@ -23,9 +23,20 @@ struct RenderRequest {
   int width = 512;
   int height = 512;
   bool wireframe = false;
+  int point_size = 0;  // pixels across an OBJ point, 1 to max_point_size; 0: point_pixels decides
   PipelineRules rules;
   Shadows shadows;
 };
+
+// How many pixels across an OBJ point (`p`) is drawn: the request's size, or one that shows the
+// point at any image size, the image's shorter side over 128 (4 at 512x512, 8 at 1080p), at
+// least 2. GL draws a point as a square of that side (gl-fixed and gl-shader set glPointSize).
+inline int point_pixels(const RenderRequest& request) {
+  if (request.point_size > 0) return request.point_size;
+  const int shorter = request.width < request.height ? request.width : request.height;
+  const int fitted = (shorter + 64) / 128;
+  return fitted < 2 ? 2 : fitted > max_point_size ? max_point_size : fitted;
+}
 
 inline RenderRequest request_from_scene(const Scene& scene) {
   RenderRequest request;
@@ -33,6 +44,7 @@ inline RenderRequest request_from_scene(const Scene& scene) {
   request.width = scene.settings.width;
   request.height = scene.settings.height;
   request.wireframe = scene.settings.wireframe;
+  request.point_size = scene.settings.point_size;
   return request;
 }
 

@@ -71,7 +71,8 @@ constexpr std::array<RuleDescriptor, rule_count> descriptors = {
         "texture lookup: nearest by floor(uv * size), or GL texel centres (nearest, bilinear)"),
     rule<RuleId::lines, &R::lines>("lines", {"dda", "gl"},
         Lines::dda, Lines::gl, S::raster, "3.2",
-        "wireframe lines: the DDA of 3.2 with max(2, |dx|, |dy|) steps, or GL's rasterisation"),
+        "lines and points: the DDA of 3.2 with max(2, |dx|, |dy|) steps and the pixels nearest a "
+        "point, or GL's rasterisation (points with their centre outside the view dropped)"),
     rule<RuleId::flat, &R::flat>("flat", {"centroid", "provoking-vertex"},
         FlatPoint::centroid, FlatPoint::provoking_vertex, S::shading, "5.5",
         "flat shading lights a face once: at its centroid, or at its last vertex as GL_FLAT"),

@@ -87,6 +87,8 @@ struct Camera {
 
 enum class Shading { flat, gouraud, phong };
 
+inline constexpr int max_point_size = 64;  // pixels: within every GL's point size range
+
 struct RenderSettings {
   Shading shading = Shading::phong;
   int width = 512;
@@ -94,6 +96,7 @@ struct RenderSettings {
   bool wireframe = false;  // stroke triangle edges (notes 3.2) instead of filling them
   float ambient = 0.1f;    // notes 5.4: the ambient level, applied as the ambient rule says
   glm::vec3 background{0.0f};
+  int point_size = 0;  // pixels across an OBJ point; 0: fitted to the image (render_request.h)
 };
 
 struct Scene {

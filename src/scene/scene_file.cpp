@@ -221,6 +221,12 @@ Scene load_scene_text(std::string_view text, const std::string& path) {
     settings.shading = parse_shading(read.string(j["shading"], "shading"), read);
   if (j.contains("ambient")) settings.ambient = read.number(j["ambient"], "ambient");
   if (j.contains("background")) settings.background = read.vec3(j["background"], "background");
+  if (j.contains("point_size")) {
+    const long long size = read.integer(j["point_size"], "point_size");
+    if (size < 1 || size > max_point_size)
+      read.fail("'point_size' must be 1 to " + std::to_string(max_point_size) + " pixels");
+    settings.point_size = int(size);
+  }
   const long long width = j.contains("width") ? read.integer(j["width"], "width") : settings.width;
   const long long height =
       j.contains("height") ? read.integer(j["height"], "height") : settings.height;
@@ -377,7 +383,7 @@ const std::vector<SceneFileKeys>& scene_file_keys() {
   static const std::vector<SceneFileKeys> keys = {
       {"the scene",
        {"description", "models", "camera", "lights", "shading", "ambient", "background", "width",
-        "height"}},
+        "height", "point_size"}},
       {"models[]", {"file", "scale", "rotate", "translate"}},
       {"camera", {"position", "look_at", "orientation", "focal_length", "plane_height"}},
       {"lights[]", {"position", "colour", "strength", "attenuation"}},

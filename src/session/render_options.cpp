@@ -75,6 +75,11 @@ void add_render_options(CLI::App& command, RenderOptions& options, bool with_pip
                   "machine's cores); the picture is the same on any count")
       ->check(CLI::Range(1, 256));
   command.add_flag("--wireframe", options.wireframe, "stroke triangle edges instead of filling");
+  command
+      .add_option("--point-size", options.point_size,
+                  "pixels across an OBJ point (default: the scene's point_size, else the image's "
+                  "shorter side / 128, at least 2)")
+      ->check(CLI::Range(1, max_point_size));
   command.add_flag("-v,--verbose", options.verbose, "print the scene, the rules and what was kept");
   command.add_flag("--shadows", options.shadows, "cpu-ray: hard shadows from the point lights");
   command
@@ -140,10 +145,23 @@ PreparedSide prepare_side(const RenderOptions& options, const Scene& scene) {
   if (!options.shading.empty()) request.shading = parse_shading(options.shading);
   if (!options.size.empty()) parse_size(options.size, request.width, request.height);
   request.wireframe = request.wireframe || options.wireframe;
+  if (options.point_size > 0) request.point_size = options.point_size;
   request.shadows = {options.shadows || options.soft_shadows > 0, options.soft_shadows,
                      options.light_radius};
   check_request(*side.pipeline, request);
   const std::string name(side.pipeline->pipeline);
+  if (!side.pipeline->lines_and_points) {
+    std::size_t lines = 0, points = 0;
+    for (const Instance& instance : scene.instances) {
+      lines += scene.meshes[instance.mesh].lines.size();
+      points += scene.meshes[instance.mesh].points.size();
+    }
+    if (lines + points > 0) {
+      note(name + " leaves out this scene's " + std::to_string(lines) + " OBJ lines and " +
+           std::to_string(points) +
+           " points: " + std::string(side.pipeline->lines_and_points_limit));
+    }
+  }
   if (options.verbose) {
     for (const std::string& kept : rules.kept) note(name + ": rule " + kept);
   } else if (!rules.kept.empty()) {

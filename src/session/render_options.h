@@ -23,6 +23,7 @@ struct RenderOptions {
   std::string shading;  // empty: the scene's own
   std::string size;     // WxH; empty: the scene's own
   bool wireframe = false;
+  int point_size = 0;  // 0: the scene's, else fitted to the image (point_pixels)
   bool verbose = false;
   bool shadows = false;
   int soft_shadows = 0;

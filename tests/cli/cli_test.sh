@@ -143,6 +143,16 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
       fi
       expect_picture "render $name.obj" "$work/$name.png" 256x256
     done
+    # A point cloud shows: testpoints.obj's 8 points (a cube's corners, apart from the fitted
+    # view) are squares 4 pixels across at 512x512 (512 / 128), 1 pixel at --point-size 1, and
+    # 6 across at --point-size 6; the lit pixels counted by ImageMagick.
+    for case in "fitted 128" "1 8" "6 288"; do
+      set -- $case
+      if [ "$1" = fitted ]; then run render --scene "$assimp/OBJ/testpoints.obj" -o "$work/points.png"
+      else run render --scene "$assimp/OBJ/testpoints.obj" --point-size "$1" -o "$work/points.png"; fi
+      lit=$(convert "$work/points.png" -fill white +opaque black -format '%[fx:round(mean*w*h)]' info: 2>&1)
+      [ "$rc" -eq 0 ] && [ "$lit" = "$2" ] && pass "testpoints.obj at point size $1: $lit lit pixels" || fail "testpoints.obj at point size $1: exit $rc, $lit lit pixels, expected $2: $(head -c 300 "$work/err")"
+    done
     ;;
   invalid)
     for obj in "$assimp"/invalid/*.obj; do
@@ -150,6 +160,9 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
     done
     ;;
   hostile)
+    printf '{"models": [{"file": "%s"}], "point_size": 0}\n' "$assimp/OBJ/testpoints.obj" >"$work/point0.json"
+    expect_error "point_size 0 in a scene file" "point0.json: 'point_size' must be 1 to 64" render --scene "$work/point0.json" -o "$work/x.png"
+    expect_error "--point-size past 64" "--point-size" render --scene cornell --point-size 65 -o "$work/x.png"
     expect_error "index out of range" "out_of_range.obj:4" render --scene "$data/out_of_range.obj" -o "$work/x.png"
     expect_error "negative index out of range" "negative_out_of_range.obj:4" render --scene "$data/negative_out_of_range.obj" -o "$work/x.png"
     expect_error "index zero" "index_zero.obj:4" render --scene "$data/index_zero.obj" -o "$work/x.png"
@@ -315,6 +328,10 @@ print("%d pixels differ (coverage %d, visibility %d, shading %d)" % (d["pixels_d
     # cpu-ray: the notes' ray caster, shadows, and its comparison with the rasterisers.
     run render --scene cornell --pipeline cpu-ray -o "$work/plain.png"
     expect_picture "render cornell cpu-ray" "$work/plain.png"
+    ! grep -q "OBJ lines" "$work/err" && pass "cpu-ray says nothing of lines and points the scene has none of" || fail "cpu-ray on cornell: $(cat "$work/err")"
+    # A ray caster draws no OBJ lines or points, and says so: testmixed.obj has 18 and 24.
+    run render --scene "$assimp/OBJ/testmixed.obj" --pipeline cpu-ray -o "$work/mixed.png"
+    [ "$rc" -eq 0 ] && grep -q "note: cpu-ray leaves out this scene's 18 OBJ lines and 24 points" "$work/err" && pass "cpu-ray names the lines and points it leaves out" || fail "cpu-ray on testmixed.obj: exit $rc: $(cat "$work/err")"
     run render --scene cornell --pipeline cpu-ray --shadows --verbose -o "$work/shadows.png"
     expect_picture "render cornell cpu-ray --shadows" "$work/shadows.png"
     grep -q "cpu-ray: 38 triangles; BVH .* MiB, built in" "$work/err" && pass "render --verbose reports the BVH: $(grep '^cpu-ray:' "$work/err")" || fail "cpu-ray --verbose: $(cat "$work/err")"
@@ -639,12 +656,13 @@ assert d["shares"]["rules"] == [] and d["shares"]["renders"] == 0 and d["solo"],
 import json, os, sys
 d = json.load(open(sys.argv[1]))
 keys = ["format", "scene", "width", "height", "viewport", "background", "background_rgba8",
-        "shading", "wireframe", "rules", "camera", "depth", "ambient", "lights", "lighting",
+        "shading", "wireframe", "point_size", "rules", "camera", "depth", "ambient", "lights", "lighting",
         "materials", "default_material", "models", "primitive_ids"]
 assert list(d) == keys, list(d)
 assert d["format"] == "pipediff-export 1" and d["scene"] == "cornell"
 assert (d["width"], d["height"], d["viewport"]) == (320, 240, [0, 0, 320, 240])
 assert d["shading"] == "gouraud" and d["wireframe"] is False and d["rules"]["spec"] == "gl"
+assert d["point_size"] == 2, "240 / 128 rounds to 2"
 assert len(d["rules"]["values"]) == 14 and d["rules"]["values"]["specular"] == "half-vector"
 assert d["lighting"]["specular"] == "half-vector" and d["lighting"]["ambient"] == "add"
 assert set(d["camera"]) == {"position", "orientation", "focal_length", "plane_height",

@@ -472,13 +472,92 @@ TEST(GlPipelines, ObjLinesAndPointsAreDrawnUnlitOnEverySide) {
   std::map<std::uint32_t, std::size_t> drawn;  // pixels of each primitive
   for (std::uint32_t id : cpu.primitive) ++drawn[id];
   EXPECT_GT(drawn[1], 60u);  // the line, across the picture, in front of the triangle
-  EXPECT_EQ(drawn[2], 1u);   // each point is one pixel
-  EXPECT_EQ(drawn[3], 1u);
+  // Each point is a square of the fitted size: at 96x96, 96 / 128 rounds to 1, and it is at
+  // least 2 pixels across.
+  EXPECT_EQ(drawn[2], 4u);
+  EXPECT_EQ(drawn[3], 4u);
   for (const char* pipeline : {"gl-shader", "gl-fixed"}) {
     const CompareResult r = compare(cpu, render_with(pipeline, scene, request), ComparePolicy{});
     EXPECT_EQ(r.causes->coverage, 0u) << pipeline;
     EXPECT_EQ(r.causes->visibility, 0u) << pipeline;
     EXPECT_LE(r.max_abs_overall, 1) << pipeline;
+  }
+}
+
+// `count` points (seeded) spread over the image and past its edges, at depths apart.
+Scene scene_of_points(int count) {
+  Scene scene = one_triangle({glm::vec3(-1, -1, -3), glm::vec3(1, -1, -3), glm::vec3(0, 1, -3)});
+  Mesh& mesh = scene.meshes[0];
+  mesh.positions.clear();
+  mesh.triangles.clear();
+  std::mt19937 random(31);
+  std::uniform_real_distribution<float> x(-3.0f, 3.0f), y(-2.0f, 2.0f), z(-3.5f, -2.5f);
+  for (int i = 0; i < count; ++i) {
+    mesh.positions.push_back({x(random), y(random), z(random)});
+    mesh.colours.push_back(glm::vec3(float(i % 7) / 6.0f, float(i % 5) / 4.0f, 1.0f));
+    mesh.points.push_back(i);
+  }
+  return scene;
+}
+
+// How many pixels each primitive won.
+std::map<std::uint32_t, std::size_t> pixels_of_each(const Frame& frame) {
+  std::map<std::uint32_t, std::size_t> drawn;
+  for (std::uint32_t id : frame.primitive) {
+    if (id != Frame::no_primitive) ++drawn[id];
+  }
+  return drawn;
+}
+
+TEST(GlPipelines, PointsOfEverySizeAreGlsSquaresOnEverySide) {
+  // 400 points over a 97x61 image and past its edges, as glPointSize squares: GL keeps a point
+  // whose centre is inside the view, cut at the image's edges, and drops the others, however far
+  // their squares would reach in; cpu-raster under lines=gl must draw the same pixels.
+  const Scene scene = scene_of_points(400);
+  RenderRequest request;
+  request.width = 97;
+  request.height = 61;
+  request.shading = Shading::gouraud;
+  request.rules = gl_rules();
+  for (const int size : {1, 2, 3, 4, 7, 9}) {
+    request.point_size = size;
+    const Frame cpu = render_with("cpu-raster", scene, request);
+    for (const char* pipeline : {"gl-shader", "gl-fixed"}) {
+      const CompareResult r = compare(cpu, render_with(pipeline, scene, request), ComparePolicy{});
+      EXPECT_EQ(r.causes->coverage, 0u) << pipeline << " size " << size;
+      EXPECT_EQ(r.causes->visibility, 0u) << pipeline << " size " << size;
+      EXPECT_LE(r.max_abs_overall, 1) << pipeline << " size " << size;
+    }
+    // The notes' squares are cut at the image's edges, not dropped: where GL drops a point whose
+    // centre is just outside, they draw its part inside.
+    RenderRequest notes = request;
+    notes.rules.lines = Lines::dda;
+    const std::size_t gl_drawn = pixels_of_each(cpu).size();
+    const std::size_t notes_drawn = pixels_of_each(render_with("cpu-raster", scene, notes)).size();
+    if (size >= 3) EXPECT_GT(notes_drawn, gl_drawn) << "size " << size;
+  }
+}
+
+TEST(GlPipelines, APointInsideIsASquareOfItsSizeUnderBothRules) {
+  // One point at the middle of a 64x64 image, by hand: size x size pixels whichever rule draws
+  // it, and at the fitted size (64 / 128 rounds to 1; at least 2) a 2 x 2 square.
+  Scene scene = scene_of_points(0);
+  scene.meshes[0].positions = {{0.013f, -0.021f, -3.0f}};
+  scene.meshes[0].points = {0};
+  RenderRequest request;
+  request.width = request.height = 64;
+  request.rules = gl_rules();
+  for (const Lines lines : {Lines::gl, Lines::dda}) {
+    request.rules.lines = lines;
+    for (const int size : {0, 1, 2, 5, 8, 40}) {
+      request.point_size = size;
+      const int side = size == 0 ? 2 : size;
+      const std::map<std::uint32_t, std::size_t> drawn =
+          pixels_of_each(render_with("cpu-raster", scene, request));
+      ASSERT_EQ(drawn.size(), 1u) << "size " << size;
+      EXPECT_EQ(drawn.begin()->second, std::size_t(side * side))
+          << "size " << size << ", lines " << int(lines);
+    }
   }
 }
 
