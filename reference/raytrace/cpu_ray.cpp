@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -136,8 +137,9 @@ struct TriangleAtPixels {
 };
 
 // One picture of the scene through the rays and the BVH of `trace`.
+// `traced` hears the fraction of the image's tiles done, from the threads that trace them.
 Frame trace_image(const Scene& scene, const TraceScene& trace, const RenderRequest& request,
-                  int threads, std::string& report) {
+                  int threads, const std::function<void(double)>& traced, std::string& report) {
   using clock = std::chrono::steady_clock;
   const auto built = clock::now();
 
@@ -272,7 +274,7 @@ Frame trace_image(const Scene& scene, const TraceScene& trace, const RenderReque
   constexpr int tile = 16;
   const int tiles_x = (request.width + tile - 1) / tile,
             tiles_y = (request.height + tile - 1) / tile;
-  std::atomic<int> next_tile{0};
+  std::atomic<int> next_tile{0}, tiles_done{0};
   auto work = [&] {
     Worker worker;
     worker.corner_lighting = worker.pixel_lighting = lighting;
@@ -290,6 +292,7 @@ Frame trace_image(const Scene& scene, const TraceScene& trace, const RenderReque
         for (int bx = x0; bx < std::min(x0 + tile, request.width); bx += 4)
           trace_block(worker, bx, by, std::min(bx + 4, request.width),
                       std::min(by + 4, request.height));
+      traced(double(++tiles_done) / double(tiles_x * tiles_y));
     }
   };
   std::vector<std::thread> pool;
@@ -326,6 +329,7 @@ class CpuRayRenderer final : public Renderer {
     std::vector<bool> culled = triangles_culled_by_near_rule(scene, request.rules.near_plane);
     if (!trace_ || culled != culled_) {
       const auto start = std::chrono::steady_clock::now();
+      report_progress("building the BVH", -1.0);
       trace_ = std::make_unique<TraceScene>(build_trace_scene(scene, culled, threads_));
       trace_->build_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -335,7 +339,9 @@ class CpuRayRenderer final : public Renderer {
     } else {
       trace_->reused = true;
     }
-    return trace_image(scene, *trace_, request, threads_, report_);
+    return trace_image(
+        scene, *trace_, request, threads_,
+        [this](double fraction) { report_progress("tracing", fraction); }, report_);
   }
 
   std::unique_ptr<TraceScene> trace_;

@@ -83,9 +83,9 @@ Command add_diff_command(CLI::App& app) {
         {
           Renderers renderers;
           progress.phase("drawing A through " + o->a);
-          frame_a = render_side(renderers, a, scene, o->render.verbose, &clock);
+          frame_a = render_side(renderers, a, scene, o->render.verbose, &clock, &progress);
           progress.phase("drawing B through " + o->b);
-          frame_b = render_side(renderers, b, scene, o->render.verbose, &clock);
+          frame_b = render_side(renderers, b, scene, o->render.verbose, &clock, &progress);
         }  // their framebuffers and buffers (at 4K, 100 MB for GL) go before the pictures come
         progress.phase("comparing and writing " + o->out);
         clock.lap("renderers released");

@@ -33,7 +33,8 @@ Command add_render_command(CLI::App& app) {
             side.renderer.one_frame = true;
             progress.phase("drawing through " + options->pipeline);
             Renderers renderers;
-            const Frame frame = render_side(renderers, side, scene, options->verbose, &clock);
+            const Frame frame =
+                render_side(renderers, side, scene, options->verbose, &clock, &progress);
             progress.phase("writing " + *output);
             const double ms = clock.total("drawn");
             const ImageView image(frame.width, frame.height, frame.colour);

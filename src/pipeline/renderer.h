@@ -5,8 +5,10 @@
 // benchmarks all draw through this interface (registry/registry.h makes the renderers).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "pipeline/capabilities.h"
 #include "pipeline/frame.h"
@@ -28,6 +30,10 @@ struct SetupCounts {
 
   friend bool operator==(const SetupCounts&, const SetupCounts&) = default;
 };
+
+// What a long render is doing, for a progress line: a step ("tracing") and how far it has got,
+// 0 to 1, or negative when it cannot tell. Called from any of the renderer's threads.
+using RenderProgress = std::function<void(std::string_view step, double fraction)>;
 
 class Renderer {
  public:
@@ -53,6 +59,10 @@ class Renderer {
   // cpu-raster can); throws std::out_of_range for a pixel outside the request's image.
   std::optional<PixelTrace> trace_pixel(const RenderRequest& request, int x, int y);
 
+  // From now until it is set again (to {} for none), `progress` hears what each render is doing,
+  // where a pipeline can tell (cpu-ray: building its BVH, tracing its rays).
+  void set_progress(RenderProgress progress) { progress_ = std::move(progress); }
+
   const SetupCounts& setup_counts() const { return counts_; }
 
   // What the last render built and how long it took, one line or empty, for `render --verbose`.
@@ -68,12 +78,18 @@ class Renderer {
   virtual std::optional<PixelTrace> on_trace(const Scene& scene, const RenderRequest& request,
                                              int x, int y);
 
+  // Tells the progress listener, if there is one.
+  void report_progress(std::string_view step, double fraction) const {
+    if (progress_) progress_(step, fraction);
+  }
+
   SetupCounts counts_;
   std::string report_;
 
  private:
   const PipelineCapabilities& capabilities_;
   const Scene* scene_ = nullptr;
+  RenderProgress progress_;
 };
 
 }  // namespace pipediff

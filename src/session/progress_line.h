@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <thread>
 
 namespace pipediff {
@@ -20,19 +21,27 @@ class ProgressLine {
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
 
-  // What is being done now ("drawing A through cpu-ray").
+  // What is being done now ("drawing A through cpu-ray"); clears the step.
   void phase(std::string what);
+  // How far within the phase, from any thread: a step ("tracing") and its fraction done, 0 to 1,
+  // or negative when not known. A renderer's RenderProgress (pipeline/renderer.h) calls it.
+  void step(std::string_view step, double fraction);
   // The work is done: the line is cleared (before the command prints its results).
   void finish();
 
  private:
   void run();
+  // With mutex_ held: whether the line is drawn by now, and drawing it.
+  bool due() const;
+  void draw();
 
-  std::string command_, what_;
+  std::string command_, what_, step_;
+  double fraction_ = -1.0;
   std::chrono::steady_clock::time_point started_;
   std::chrono::milliseconds after_{2000};
   std::mutex mutex_;
   std::condition_variable wake_;
+  bool active_ = false;  // set once, before the thread starts: a line may be drawn
   bool done_ = false, shown_ = false;
   std::thread thread_;
 };

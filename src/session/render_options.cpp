@@ -11,6 +11,7 @@
 #include "pipeline/rules.h"
 #include "scene/scene_file.h"
 #include "scene/scene_info.h"
+#include "session/progress_line.h"
 
 namespace pipediff {
 namespace {
@@ -208,8 +209,18 @@ Renderer& Renderers::for_side(const PreparedSide& side, const Scene& scene, Phas
 }
 
 Frame render_side(Renderers& renderers, const PreparedSide& side, const Scene& scene, bool verbose,
-                  PhaseClock* clock) {
+                  PhaseClock* clock, ProgressLine* progress) {
   Renderer& renderer = renderers.for_side(side, scene, clock);
+  // The renderer tells `progress` its steps while it draws this frame, thrown or not, and no
+  // one after.
+  struct Listening {
+    Renderer& renderer;
+    ~Listening() { renderer.set_progress({}); }
+  } listening{renderer};
+  if (progress) {
+    renderer.set_progress(
+        [progress](std::string_view step, double fraction) { progress->step(step, fraction); });
+  }
   Frame frame = renderer.render(side.request);
   if (clock) clock->lap(std::string(side.pipeline->pipeline) + ": frame");
   if (verbose && !renderer.report().empty()) {

@@ -15,6 +15,8 @@
 
 namespace pipediff {
 
+class ProgressLine;
+
 struct RenderOptions {
   std::string scene;
   std::string pipeline = "cpu-raster";
@@ -66,8 +68,9 @@ class Renderers {
 };
 
 // Draws the side and, verbose, says what drew it on stderr; the renderer's set-up and the frame
-// are laps of `clock`, when there is one.
+// are laps of `clock`, when there is one, and its steps (cpu-ray's BVH and rays) go to
+// `progress`'s line.
 Frame render_side(Renderers& renderers, const PreparedSide& side, const Scene& scene, bool verbose,
-                  PhaseClock* clock = nullptr);
+                  PhaseClock* clock = nullptr, ProgressLine* progress = nullptr);
 
 }  // namespace pipediff

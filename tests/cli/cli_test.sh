@@ -329,6 +329,11 @@ print("%d pixels differ (coverage %d, visibility %d, shading %d)" % (d["pixels_d
     run render --scene cornell --pipeline cpu-ray -o "$work/plain.png"
     expect_picture "render cornell cpu-ray" "$work/plain.png"
     ! grep -q "OBJ lines" "$work/err" && pass "cpu-ray says nothing of lines and points the scene has none of" || fail "cpu-ray on cornell: $(cat "$work/err")"
+    # On a terminal the progress line names cpu-ray's steps as they begin, the BVH and then the
+    # rays with the share of the image traced (the hook draws the line at once).
+    PIPEDIFF_PROGRESS_AFTER_MS=0 script -qec "'$pipediff' render --scene cornell --pipeline cpu-ray --size 64x64 -o '$work/tty-ray.png'" /dev/null >"$work/tty.txt" 2>&1
+    tr '\r' '\n' <"$work/tty.txt" | sed 's/\x1b\[K//g' >"$work/tty-lines.txt"
+    if grep -q "render: drawing through cpu-ray: building the BVH" "$work/tty-lines.txt" && grep -q "render: drawing through cpu-ray: tracing [0-9]*%" "$work/tty-lines.txt" && grep -q "^wrote " "$work/tty-lines.txt"; then pass "the progress line follows cpu-ray's BVH and its rays"; else fail "cpu-ray's progress line: $(cat -v "$work/tty.txt" | tail -c 600)"; fi
     # A ray caster draws no OBJ lines or points, and says so: testmixed.obj has 18 and 24.
     run render --scene "$assimp/OBJ/testmixed.obj" --pipeline cpu-ray -o "$work/mixed.png"
     [ "$rc" -eq 0 ] && grep -q "note: cpu-ray leaves out this scene's 18 OBJ lines and 24 points" "$work/err" && pass "cpu-ray names the lines and points it leaves out" || fail "cpu-ray on testmixed.obj: exit $rc: $(cat "$work/err")"
