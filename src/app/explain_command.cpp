@@ -3,7 +3,6 @@
 // changes. The steps telescope: the first comparison's figures plus every step's change are
 // the last comparison's. Also each rule's effect alone, and a second view with both sides on
 // the notes' values wherever the GL side can follow them.
-#include <unistd.h>
 
 #include <cstdio>
 #include <memory>
@@ -21,6 +20,7 @@
 #include "compare/report.h"
 #include "session/explain.h"
 #include "session/policy_options.h"
+#include "session/progress_line.h"
 #include "session/render_options.h"
 
 namespace pipediff {
@@ -72,21 +72,22 @@ Command add_explain_command(CLI::App& app) {
             b_options.rules = "gl";
             check_render_options(a_options);
             check_render_options(b_options);
+            // On a terminal, once the work passes two seconds, a line of the renders done of
+            // all (progress_line.h); nothing in a log.
+            ProgressLine progress("explain");
+            progress.phase("loading " + o->render.scene);
             const Scene scene = load_render_scene(o->render);
             const PreparedSide b = prepare_side(b_options, scene);
             const PreparedSide a = prepare_side(a_options, scene);
             Renderers renderers;
-            // On a terminal, one live line of progress (renders done of all); nothing in a log.
-            const bool terminal = isatty(fileno(stderr)) && !quiet();
             const ExplainResult explained = explain_rules(
                 scene, renderers, a, b,
-                [terminal](int done, int total, std::string_view what) {
-                  if (!terminal) return;
-                  std::fprintf(stderr, "\rexplain: %d of %d renders: %-40.*s", done, total,
-                               int(what.size()), what.data());
-                  if (done == total) std::fprintf(stderr, "\r%*s\r", 80, "");
+                [&progress](int done, int total, std::string_view what) {
+                  progress.phase(std::to_string(done) + " of " + std::to_string(total) +
+                                 " renders: " + std::string(what));
                 },
                 nullptr, o->share_orders);
+            progress.finish();
             // The second view's B, prepared as the other sides are only so that prepare_side says
             // on stderr which rules it keeps: explain_rules drew it with the same rules.
             RenderOptions b_notes = b_options;

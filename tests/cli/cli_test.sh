@@ -643,6 +643,11 @@ import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["shares"]["rules"] == [] and d["shares"]["renders"] == 0 and d["solo"], d["shares"]
 ' "$work/explain-no-shares/report.json"; then pass "explain --share-orders 0 draws no shares"; else fail "explain --share-orders 0: exit $rc $(tail -3 "$work/out")"; fi
+    # On a terminal, explain's progress line counts its renders (the hook draws it at once); none
+    # in a log (the runs above).
+    PIPEDIFF_PROGRESS_AFTER_MS=0 script -qec "'$pipediff' explain --scene cornell --size 48x48 --out '$work/explain-tty'" /dev/null >"$work/tty.txt" 2>&1
+    tr '\r' '\n' <"$work/tty.txt" | sed 's/\x1b\[K//g' >"$work/tty-lines.txt"
+    if grep -q "^explain: [0-9]* of [0-9]* renders: step: coverage=pixel-centre" "$work/tty-lines.txt" && grep -q "^explain: [0-9]* of [0-9]* renders: share: " "$work/tty-lines.txt" && ! grep -q $'\r' "$work/err"; then pass "explain's progress line counts its renders on a terminal, and none in a log"; else fail "explain's progress line: $(cat -v "$work/tty.txt" | tail -c 600)"; fi
     run explain --scene cornell --size 48x48 --b cpu-ray --out "$work/explain-ray"
     if [ "$rc" -eq 0 ] && grep -q "against cpu-ray with GL's rules\." "$work/explain-ray/report.html" && ! grep -q "()" "$work/explain-ray/report.html"; then
       pass "explain --b cpu-ray: the report names no empty GL renderer"
