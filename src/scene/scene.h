@@ -87,7 +87,7 @@ struct Camera {
 
 enum class Shading { flat, gouraud, phong };
 
-inline constexpr int max_point_size = 64;  // pixels: within every GL's point size range
+inline constexpr int max_point_size = 64;  // pixels; GlScene also checks the context's range
 
 struct RenderSettings {
   Shading shading = Shading::phong;
