@@ -60,12 +60,15 @@ pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 #   base: errors, warnings, writing files whole
 add_library(pipediff_base STATIC
   src/base/error.cpp
+  src/base/input_file.cpp
+  src/base/json_input.cpp
   src/base/output_file.cpp
   src/base/frame_memory.cpp
   src/base/output_folder.cpp
   src/base/warnings.cpp
 )
 target_include_directories(pipediff_base PUBLIC src)
+target_link_libraries(pipediff_base PUBLIC nlohmann_json::nlohmann_json)
 target_compile_definitions(pipediff_base PUBLIC GLM_FORCE_CTOR_INIT)
 #   image: RGBA8 images, PNG, JPEG and PPM, colours, colour maps, text
 add_library(pipediff_image STATIC
@@ -215,10 +218,14 @@ target_link_libraries(pipediff_session PUBLIC pipediff_registry pipediff_compare
 add_library(pipediff_suite STATIC
   src/suite/baseline.cpp
   src/suite/case_runner.cpp
+  src/suite/child_processes.cpp
+  src/suite/ending_signals.cpp
   src/suite/html_report.cpp
   src/suite/junit_report.cpp
   src/suite/manifest.cpp
   src/suite/outcome.cpp
+  src/suite/outside_command.cpp
+  src/suite/suite_folder.cpp
   src/suite/suite_json.cpp
   src/suite/worker_pool.cpp
 )

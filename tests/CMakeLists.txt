@@ -26,6 +26,9 @@ endfunction()
 pipediff_test_binary(pipediff_core_tests
   SOURCES
     unit/base/error_test.cpp
+    unit/base/input_file_test.cpp
+    unit/base/json_input_test.cpp
+    unit/base/output_file_test.cpp
     unit/base/output_folder_test.cpp
     unit/image/colour_test.cpp
     unit/image/image_test.cpp
@@ -154,3 +157,13 @@ foreach(group scenes wireframe sweep)
 endforeach()
 # The longest test: started first, so that the others run beside it rather than after it.
 set_tests_properties(conformance.sweep PROPERTIES COST 10000)
+
+# Faults rather than malformed bytes (tests/faults/faults_test.sh): devices, FIFOs and links as
+# outputs and inputs, deep JSON, two suites into one folder, signals and kill -9 checked with the
+# process table, shards that do not belong together, a command that prints a megabyte, read-only
+# and full file systems (tmpfs mounts: these run as root, as CI does).
+foreach(group outputs inputs json crowd signals merge caps paths)
+  add_test(NAME faults.${group}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/faults_test.sh $<TARGET_FILE:pipediff> ${group})
+  set_tests_properties(faults.${group} PROPERTIES LABELS faults)
+endforeach()

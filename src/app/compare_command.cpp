@@ -20,11 +20,11 @@ struct Options {
 
 int run_compare(const Options& options) {
   const ComparePolicy policy = make_policy(options.policy);
-  if (options.heatmap == "-") {
-    throw InputError("--heatmap -: standard output carries the figures; name a .png file");
+  if (is_standard_output(options.heatmap) && is_standard_output(options.json)) {
+    throw InputError("--heatmap and --json both name standard output; give one of them a file");
   }
   if (!options.heatmap.empty()) check_png_output_path(options.heatmap, "--heatmap");
-  if (!options.json.empty() && options.json != "-") check_output_path(options.json, "--json");
+  if (!options.json.empty()) check_output_path(options.json, "--json");
   // Sizes from the headers first: a mismatch is refused before either is decoded.
   const ImageSize a = read_image_size(options.a), b = read_image_size(options.b);
   if (a.width != b.width || a.height != b.height) {
@@ -36,17 +36,17 @@ int run_compare(const Options& options) {
   const CompareResult result = compare(load_image(options.a), load_image(options.b), policy);
   if (!options.heatmap.empty()) save_png(options.heatmap, error_map(result));  // over A and B
   const std::string report = compare_report_json(result, policy, {options.a, options.b, ""});
-  if (options.json == "-") {
-    std::printf("%s\n", report.c_str());
-  } else {
-    if (!options.json.empty()) write_file_atomically(options.json, report + "\n");
+  if (!options.json.empty()) write_output_file(options.json, report + "\n");
+  if (!is_standard_output(options.json)) {
+    // The figures' line goes to standard error when the heatmap's PNG goes to standard output.
+    FILE* figures = is_standard_output(options.heatmap) ? stderr : stdout;
     const std::string verdict = result.pass ? "pass" : "FAIL (" + fail_reason(result, policy) + ")";
-    std::printf(
-        "%s: max_abs %d, mean_abs %.4f, rmse %.4f, %zu pixels differ, %zu over tolerance "
-        "(%.4f%%)\n",
-        verdict.c_str(), result.max_abs_overall, result.mean_abs, result.rmse,
-        result.pixels_differing, result.pixels_over_tolerance,
-        100.0 * result.fraction_over_tolerance);
+    std::fprintf(figures,
+                 "%s: max_abs %d, mean_abs %.4f, rmse %.4f, %zu pixels differ, %zu over tolerance "
+                 "(%.4f%%)\n",
+                 verdict.c_str(), result.max_abs_overall, result.mean_abs, result.rmse,
+                 result.pixels_differing, result.pixels_over_tolerance,
+                 100.0 * result.fraction_over_tolerance);
   }
   return result.pass ? 0 : 1;
 }
@@ -56,12 +56,8 @@ int run_compare(const Options& options) {
 // the first error is the one to tell.
 void report_error_as_json(const Options& options, const std::exception& e) {
   const std::string report = error_report_json(error_line(e), 2);
-  if (options.json == "-") {
-    std::printf("%s\n", report.c_str());
-    return;
-  }
   try {
-    write_file_atomically(options.json, report + "\n");
+    write_output_file(options.json, report + "\n");
   } catch (const InputError&) {
   }
 }

@@ -125,7 +125,7 @@ Command add_explain_command(CLI::App& app) {
               const Image heat = error_heatmap(after);
               // Before and after can look alike: the pixels the step changed, by how much.
               const Image changed = error_map(change);
-              save_png(out.file(name),
+              save_png(out, name,
                        composite({{&before_image, "before\n" + setting},
                                   {&after_image, "after"},
                                   {&changed, "the " + std::to_string(change.pixels_differing) +
@@ -217,7 +217,7 @@ Command add_explain_command(CLI::App& app) {
                  {{"b_rules", explained.notes_view.b_rules},
                   {"rules_only_the_cpu_side_follows", explained.notes_view.kept_rules},
                   {"figures", figures(notes_view)}}}};
-            write_file_atomically(out.file("report.json"), report.dump(2) + "\n");
+            out.write("report.json", report.dump(2) + "\n");
 
             std::string html =
                 "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
@@ -273,7 +273,7 @@ Command add_explain_command(CLI::App& app) {
                       step["picture"].get<std::string>() + "\">\n";
             }
             html += "<h2>report.json</h2><pre>" + report.dump(2) + "</pre></body></html>\n";
-            write_file_atomically(out.file("report.html"), html);
+            out.write("report.html", html);
             out.commit();
 
             std::printf("%-28s %10s %10zu   (start %zu %+lld over the steps; %s)\n", "final: gl",

@@ -23,18 +23,13 @@ Command add_export_command(CLI::App& app) {
   command->add_option("-o,--output", *output, "JSON file to write, or - for stdout")->required();
 
   return {command, [options, output]() {
-            const bool to_stdout = *output == "-";
             check_render_options(*options);
-            if (!to_stdout) check_output_path(*output, "-o");
+            check_output_path(*output, "-o");
             const Scene scene = load_render_scene(*options);
             const PreparedSide side = prepare_side(*options, scene);
             const std::string text = export_scene_json(scene, side.request, options->scene);
-            if (to_stdout) {
-              std::fwrite(text.data(), 1, text.size(), stdout);
-              return std::fflush(stdout) == 0 ? 0 : 2;
-            }
-            write_file_atomically(*output, text);
-            if (!quiet()) {
+            write_output_file(*output, text);
+            if (!quiet() && !is_standard_output(*output)) {
               std::printf("wrote %s: %s, %s, %dx%d\n", output->c_str(), options->scene.c_str(),
                           shading_name(side.request.shading), side.request.width,
                           side.request.height);

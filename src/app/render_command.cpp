@@ -38,19 +38,10 @@ Command add_render_command(CLI::App& app) {
             progress.phase("writing " + *output);
             const double ms = clock.total("drawn");
             const ImageView image(frame.width, frame.height, frame.colour);
-            if (*output == "-") {
-              progress.finish();
-              const std::string png = encode_png(image, "standard output");
-              if (std::fwrite(png.data(), 1, png.size(), stdout) != png.size() ||
-                  std::fflush(stdout) != 0) {
-                throw InputError("-o -: standard output could not be written");
-              }
-              return 0;
-            }
             save_png(*output, image);
             progress.finish();
             clock.lap("write " + *output);
-            if (!quiet()) {
+            if (!quiet() && !is_standard_output(*output)) {
               std::printf("wrote %s: %s, %s, %s, %dx%d in %.0f ms\n", output->c_str(),
                           options->scene.c_str(), options->pipeline.c_str(),
                           shading_name(side.request.shading), frame.width, frame.height, ms);

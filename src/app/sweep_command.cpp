@@ -79,61 +79,60 @@ Command add_sweep_command(CLI::App& app) {
                    "case, failures/case-N/scene.json and command.txt")
       ->required();
 
-  return {
-      command, [o]() {
-        check_renderer_options({o->context});
-        OutputFolder out(o->out);  // before drawing, so a bad --out fails at once
-        std::vector<std::string> left_out;
-        const std::string models_folder = out.file("models");
-        std::filesystem::create_directory(models_folder);
-        SweepOptions options;
-        options.models = resolve_sweep_models(o->models, models_folder, left_out);
-        options.cases = o->cases;
-        options.seed = o->seed;
-        options.context = o->context;
-        options.threads = o->threads;
-        options.progress = progress_line();
-        SweepResult result = run_sweep(options);
-        result.left_out = left_out;
+  return {command, [o]() {
+            check_renderer_options({o->context});
+            OutputFolder out(o->out);  // before drawing, so a bad --out fails at once
+            std::vector<std::string> left_out;
+            const std::string models_folder = out.file("models");
+            std::filesystem::create_directory(models_folder);
+            SweepOptions options;
+            options.models = resolve_sweep_models(o->models, models_folder, left_out);
+            options.cases = o->cases;
+            options.seed = o->seed;
+            options.context = o->context;
+            options.threads = o->threads;
+            options.progress = progress_line();
+            SweepResult result = run_sweep(options);
+            result.left_out = left_out;
 
-        for (const CaseOutcome& c : result.cases) {
-          if (c.failure == Failure::none) continue;
-          const std::string folder = case_folder(c.view.index);
-          std::filesystem::create_directories(out.file(folder));
-          const SweepModel& model = result.models[std::size_t(c.model)];
-          write_file_atomically(
-              out.file(folder + "/scene.json"),
-              case_scene_json(model.spec, c.view, out.file(folder + "/scene.json"), out.staging(),
-                              "pipediff sweep --seed " + std::to_string(result.seed) + ": case " +
-                                  std::to_string(c.view.index) + " of " + model.name));
-          const std::string final_folder = o->out + "/" + folder;
-          write_file_atomically(
-              out.file(folder + "/command.txt"),
-              case_diff_command(c.view, final_folder + "/scene.json", final_folder + "/diff") +
-                  "\n");
-        }
-        // The generated models' specs name the folder they will be in, not the staging one.
-        for (SweepModel& model : result.models) {
-          if (model.spec.starts_with(out.staging() + "/")) {
-            model.spec = o->out + model.spec.substr(out.staging().size());
-          }
-        }
-        const std::string summary = sweep_summary(result);
-        write_file_atomically(out.file("summary.txt"), summary);
-        write_file_atomically(out.file("sweep.json"), sweep_json(result));
-        out.commit();
+            for (const CaseOutcome& c : result.cases) {
+              if (c.failure == Failure::none) continue;
+              const std::string folder = case_folder(c.view.index);
+              std::filesystem::create_directories(out.file(folder));
+              const SweepModel& model = result.models[std::size_t(c.model)];
+              out.write(folder + "/scene.json",
+                        case_scene_json(
+                            model.spec, c.view, out.file(folder + "/scene.json"), out.staging(),
+                            "pipediff sweep --seed " + std::to_string(result.seed) + ": case " +
+                                std::to_string(c.view.index) + " of " + model.name));
+              const std::string final_folder = o->out + "/" + folder;
+              out.write(
+                  folder + "/command.txt",
+                  case_diff_command(c.view, final_folder + "/scene.json", final_folder + "/diff") +
+                      "\n");
+            }
+            // The generated models' specs name the folder they will be in, not the staging one.
+            for (SweepModel& model : result.models) {
+              if (model.spec.starts_with(out.staging() + "/")) {
+                model.spec = o->out + model.spec.substr(out.staging().size());
+              }
+            }
+            const std::string summary = sweep_summary(result);
+            out.write("summary.txt", summary);
+            out.write("sweep.json", sweep_json(result));
+            out.commit();
 
-        std::printf("%s", summary.c_str());
-        const std::size_t failing = result.failing();
-        if (failing) {
-          std::printf(
-              "\n%zu failing cases: each has %s/failures/case-N/scene.json and "
-              "command.txt (the diff that shows it)\n",
-              failing, o->out.c_str());
-        }
-        if (!quiet()) std::printf("wrote %s/summary.txt, sweep.json\n", o->out.c_str());
-        return failing ? 1 : 0;
-      }};
+            std::printf("%s", summary.c_str());
+            const std::size_t failing = result.failing();
+            if (failing) {
+              std::printf(
+                  "\n%zu failing cases: each has %s/failures/case-N/scene.json and "
+                  "command.txt (the diff that shows it)\n",
+                  failing, o->out.c_str());
+            }
+            if (!quiet()) std::printf("wrote %s/summary.txt, sweep.json\n", o->out.c_str());
+            return failing ? 1 : 0;
+          }};
 }
 
 }  // namespace pipediff

@@ -53,6 +53,21 @@ std::string error_line(const std::exception& e) {
   return "internal error: " + printable(e.what());
 }
 
+std::string_view cut_at_character(std::string_view text, std::size_t limit) {
+  if (text.size() <= limit) return text;
+  std::size_t cut = limit;
+  // Back to the first byte of a UTF-8 sequence (never a continuation byte 10xxxxxx).
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return text.substr(0, cut);
+}
+
+std::string clipped(std::string_view text, std::size_t limit) {
+  if (text.size() <= limit) return std::string(text);
+  const std::string note = "... (" + std::to_string(text.size()) + " bytes in all)";
+  const std::size_t kept = limit > note.size() ? limit - note.size() : 0;
+  return std::string(cut_at_character(text, kept)) + note;
+}
+
 std::string printable(std::string_view text) {
   std::string out;
   out.reserve(text.size());

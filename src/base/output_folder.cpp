@@ -14,7 +14,8 @@ namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& what,
                        const std::error_code& ec) {
-  throw InputError(path, 0, what + (ec ? " (" + ec.message() + ")" : std::string()));
+  if (!ec) throw InputError(path, 0, what);
+  throw OutputError(path, what + ": " + output_error_reason(ec.value()), ec.value());
 }
 
 // Refuses a target that is not a folder of pipediff's own outputs.
@@ -23,8 +24,7 @@ void check_replaceable(const std::string& path) {
   const fs::file_status status = fs::symlink_status(path, ec);
   if (!fs::exists(status)) return;
   if (!fs::is_directory(status)) {
-    fail(path, "is not a folder; --out names a folder for the outputs",
-         std::make_error_code(std::errc::not_a_directory));
+    fail(path, "is not a folder; --out names a folder for the outputs", {});
   }
   // A sweep's folders (models/, failures/) are replaceable only beside the sweep.json it wrote:
   // a user's own models/ folder is never taken for pipediff's.
@@ -48,8 +48,9 @@ void check_replaceable(const std::string& path) {
 }  // namespace
 
 bool replaceable_output_name(std::string_view name) {
-  for (std::string_view known : {"a.png", "b.png", "heatmap.png", "mask.png", "composite.png",
-                                 "report.json", "report.html", "sweep.json", "summary.txt"}) {
+  for (std::string_view known :
+       {"a.png", "b.png", "heatmap.png", "mask.png", "composite.png", "report.json", "report.html",
+        "sweep.json", "summary.txt", "command-a.log", "command-b.log"}) {
     if (name == known) return true;
   }
   // step-NN-RULE.png
@@ -60,13 +61,10 @@ bool replaceable_output_name(std::string_view name) {
 OutputFolder::OutputFolder(std::string path) : path_(std::move(path)) {
   if (path_.empty()) throw InputError("--out: an empty name; give a folder for the outputs");
   while (path_.size() > 1 && path_.back() == '/') path_.pop_back();
+  path_ = without_symbolic_links(path_);
   check_replaceable(path_);
   std::error_code ec;
-  const fs::path parent = fs::path(path_).parent_path();
-  if (!parent.empty()) {
-    fs::create_directories(parent, ec);
-    if (ec) fail(path_, "cannot make the folder it goes in", ec);
-  }
+  make_folder(fs::path(path_).parent_path(), path_);
   for (int attempt = 0; attempt < 100; ++attempt) {
     staging_ = unique_sibling_name(path_, "tmp");
     if (fs::create_directory(staging_, ec)) return;
@@ -79,6 +77,10 @@ OutputFolder::~OutputFolder() {
   if (committed_) return;
   std::error_code ec;
   fs::remove_all(staging_, ec);
+}
+
+void OutputFolder::write(std::string_view name, std::string_view bytes) const {
+  write_output_file(file(name), bytes, path_ + "/" + std::string(name));
 }
 
 std::string OutputFolder::file(std::string_view name) const {

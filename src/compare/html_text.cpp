@@ -1,7 +1,7 @@
 // Escaping and data: URIs for the HTML pages.
 #include "compare/html_text.h"
 
-#include "base/output_file.h"
+#include "base/input_file.h"
 
 namespace pipediff {
 
@@ -37,7 +37,7 @@ std::string escape_html(std::string_view text) {
 }
 
 std::string png_data_uri(const std::string& path) {
-  return "data:image/png;base64," + base64(read_file(path));
+  return "data:image/png;base64," + base64(read_input_file(path, "an image"));
 }
 
 }  // namespace pipediff

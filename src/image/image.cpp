@@ -7,7 +7,9 @@
 #include <string_view>
 
 #include "base/error.h"
+#include "base/input_file.h"
 #include "base/output_file.h"
+#include "base/output_folder.h"
 #include "image/decoders.h"
 #include "image/png_encoder.h"
 #include "image/ppm.h"
@@ -18,11 +20,14 @@ static_assert(sizeof(Rgba8) == 4,
               "Rgba8 must be 4 packed bytes: libpng reads and writes it as RGBA");
 
 void check_decoded_size(const std::string& path, long long width, long long height) {
-  if (width <= 0 || height <= 0 || width > max_image_side || height > max_image_side) {
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (width <= 0 || height <= 0) {
+    throw InputError(path, 0, "says it is " + size + " pixels, which no image is; it is corrupt");
+  }
+  if (width > max_image_side || height > max_image_side) {
     throw InputError(path, 0,
-                     "the image size " + std::to_string(width) + "x" + std::to_string(height) +
-                         " is absurd (at most " + std::to_string(max_image_side) +
-                         " pixels on a side); the file is probably corrupt");
+                     "is " + size + " pixels; pipediff reads images of at most " +
+                         std::to_string(max_image_side) + " pixels a side: scale it down");
   }
 }
 
@@ -61,11 +66,11 @@ Image load_image_from_memory(const std::string& bytes, const std::string& name) 
 }
 
 Image load_image(const std::string& path) {
-  return load_image_from_memory(read_file_bytes(path, "an image"), path);
+  return load_image_from_memory(read_input_file(path, "an image"), path);
 }
 
 ImageSize read_image_size(const std::string& path) {
-  const std::string bytes = read_file_bytes(path, "an image");
+  const std::string bytes = read_input_file(path, "an image");
   const Format format = format_of(bytes, path);
   if (format == Format::png) return png_size(bytes, path);
   if (format == Format::jpeg) return jpeg_size(bytes, path);
@@ -74,7 +79,11 @@ ImageSize read_image_size(const std::string& path) {
 }
 
 void save_png(const std::string& path, ImageView image) {
-  write_file_atomically(path, encode_png(image, path));
+  write_output_file(path, encode_png(image, path));
+}
+
+void save_png(const OutputFolder& folder, std::string_view name, ImageView image) {
+  folder.write(name, encode_png(image, folder.path() + "/" + std::string(name)));
 }
 
 }  // namespace pipediff

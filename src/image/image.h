@@ -11,6 +11,8 @@
 
 namespace pipediff {
 
+class OutputFolder;
+
 struct Image {
   int width = 0;
   int height = 0;
@@ -51,7 +53,10 @@ struct ImageSize {
 };
 ImageSize read_image_size(const std::string& path);
 
-// Throws InputError naming the file when it cannot be written.
+// Throws InputError naming the file when it cannot be written (output_file.h: a device or a
+// symbolic link is written through, "-" is standard output).
 void save_png(const std::string& path, ImageView image);
+// Into an output folder, before its commit (output_folder.h).
+void save_png(const OutputFolder& folder, std::string_view name, ImageView image);
 
 }  // namespace pipediff

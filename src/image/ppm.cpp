@@ -1,5 +1,5 @@
-// PPM reader (netpbm P3 and P6) and the shared whole-file reader. Rows are stored top first in
-// both the file and Image, so no flip is needed.
+// PPM reader (netpbm P3 and P6). Rows are stored top first in both the file and Image, so no
+// flip is needed.
 #include "image/ppm.h"
 
 #include <algorithm>
@@ -8,57 +8,12 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <system_error>
 
 #include "base/error.h"
+#include "base/input_file.h"
 
 namespace pipediff {
-
-std::string read_file_bytes(const std::string& path, std::string_view kind) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) {
-    throw InputError(path, 0, "no such file; check the path and its spelling");
-  }
-  if (std::filesystem::is_directory(status)) {
-    throw InputError(path, 0,
-                     "is a directory, not " + std::string(kind) + "; give the path of a file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(
-        path, 0,
-        "cannot be opened (" + std::string(std::strerror(errno)) + "); check its permissions");
-  }
-  std::string bytes;
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  in.seekg(0, std::ios::beg);
-  if (size > max_input_file_bytes) {
-    throw InputError(path, 0,
-                     "is " + std::to_string(size) + " bytes; pipediff reads " + std::string(kind) +
-                         " whole, and files of at most 2 GiB");
-  }
-  if (size > 0) {
-    bytes.resize(std::size_t(size));
-    in.read(bytes.data(), size);
-  }
-  // A size of -1 (a pipe, say) or a short read: fall back to reading what is there.
-  if (size < 0 || !in) {
-    in.clear();
-    in.seekg(0, std::ios::beg);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    if (std::streamoff(bytes.size()) > max_input_file_bytes) {
-      throw InputError(path, 0, "holds more than 2 GiB; pipediff reads files of at most 2 GiB");
-    }
-    if (in.bad()) {
-      throw InputError(path, 0, "cannot be read (I/O error); check the file and its disk");
-    }
-  }
-  return bytes;
-}
 
 namespace {
 
@@ -157,9 +112,9 @@ PpmHeader read_header(std::string_view bytes, PpmScanner& scan, const std::strin
               "; both must be at least 1");
   }
   if (width > max_image_side || height > max_image_side) {
-    scan.fail("the image size " + std::to_string(width) + "x" + std::to_string(height) +
-              " is absurd (at most " + std::to_string(max_image_side) +
-              " pixels on a side); the header is probably corrupt");
+    scan.fail("the image is " + std::to_string(width) + "x" + std::to_string(height) +
+              " pixels; pipediff reads images of at most " + std::to_string(max_image_side) +
+              " pixels a side: scale it down");
   }
   const std::uint64_t maxval = scan.read_number("maxval");
   if (maxval == 0 || maxval > 65535) {
@@ -248,7 +203,7 @@ Image read_ppm_from_memory(std::string_view bytes, const std::string& name) {
 }
 
 Image read_ppm(const std::string& path) {
-  return read_ppm_from_memory(read_file_bytes(path, "a PPM image"), path);
+  return read_ppm_from_memory(read_input_file(path, "a PPM image"), path);
 }
 
 }  // namespace pipediff

@@ -1,5 +1,4 @@
-// PPM reading (P3 ASCII and P6 binary, any maxval 1..65535, `#` comments), plus the whole-file
-// reader every loader shares so a missing file, a directory or an unreadable file reads the same.
+// PPM reading (P3 ASCII and P6 binary, any maxval 1..65535, `#` comments).
 #pragma once
 
 #include <string>
@@ -10,16 +9,8 @@
 
 namespace pipediff {
 
-// Larger images on a side are refused as absurd (a corrupt header, not a real picture).
+// Larger images on a side are refused from the header, before anything is allocated.
 constexpr int max_image_side = 16384;
-
-// The largest file any loader reads (models, materials, images, scenes): read whole, and an
-// index or a size past it would not fit the int that holds it.
-constexpr long long max_input_file_bytes = 2ll << 30;
-
-// The whole file as bytes. Throws InputError(path, 0, ...) when it is missing, a directory or
-// unreadable; `kind` names what was expected ("an image", "an OBJ file") in the message.
-std::string read_file_bytes(const std::string& path, std::string_view kind);
 
 // Samples are scaled to 8 bits as round(v * 255 / maxval); alpha is 255. Throws InputError
 // naming the file (and the header or P3 line) when the file is malformed.

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "base/error.h"
+#include "base/input_file.h"
 #include "image/ppm.h"
 
 namespace pipediff {
@@ -386,7 +387,7 @@ void load_mtl_from_string(std::string_view text, const std::string& name,
 
 void load_mtl(const std::string& path, Scene& scene,
               std::unordered_map<std::string, int>& materials_by_name) {
-  const std::string text = read_file_bytes(path, "an MTL file");
+  const std::string text = read_input_file(path, "an MTL file");
   load_mtl_from_string(text, path, std::filesystem::path(path).parent_path().string(), scene,
                        materials_by_name);
 }

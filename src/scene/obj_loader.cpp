@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "base/error.h"
+#include "base/input_file.h"
 #include "image/ppm.h"
 #include "scene/mtl_loader.h"
 #include "scene/triangulate.h"
@@ -312,7 +313,7 @@ class ObjParser {
     if (!loaded_libraries_.insert(path).second) return;
     std::string text;
     try {
-      text = read_file_bytes(path, "an MTL file");
+      text = read_input_file(path, "an MTL file");
     } catch (const InputError& error) {
       warn(where() + ": material library not loaded (" + error.what() +
            "); faces using its materials get the default material");
@@ -385,7 +386,7 @@ int load_obj_from_string(std::string_view text, const std::string& name,
 }
 
 int load_obj(const std::string& path, Scene& scene) {
-  const std::string text = read_file_bytes(path, "an OBJ file");
+  const std::string text = read_input_file(path, "an OBJ file");
   return load_obj_from_string(text, path, std::filesystem::path(path).parent_path().string(),
                               scene);
 }

@@ -15,6 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
+#include "base/input_file.h"
+#include "base/json_input.h"
 #include "image/ppm.h"
 #include "scene/camera.h"
 #include "scene/obj_loader.h"
@@ -171,34 +173,11 @@ Shading parse_shading(const std::string& name, const Reader& read) {
   read.fail("unknown shading '" + name + "'; use flat, gouraud or phong");
 }
 
-// nlohmann's description without its "[json.exception.x.n] " tag and "parse error at ...: ".
-std::string json_reason(const json::exception& e) {
-  std::string what = e.what();
-  if (const auto tag = what.find("] "); what.starts_with("[json.exception") && tag != what.npos) {
-    what.erase(0, tag + 2);
-  }
-  if (what.starts_with("parse error")) {
-    if (const auto reason = what.find(": "); reason != what.npos) what.erase(0, reason + 2);
-  }
-  return what;
-}
-
 }  // namespace
 
 Scene load_scene_text(std::string_view text, const std::string& path) {
   const Reader read(path);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // Point at the line; keep nlohmann's description of what it expected.
-    const std::size_t end = std::min<std::size_t>(e.byte, text.size());
-    const int line = 1 + int(std::count(text.begin(), text.begin() + end, '\n'));
-    throw InputError(path, line, "not valid JSON: " + json_reason(e));
-  } catch (const json::exception& e) {
-    // A number out of range (1e400) and the like: no position, but the file and the reason.
-    throw InputError(path, 0, "not valid JSON: " + json_reason(e));
-  }
+  const json j = parse_json(text, path);
   read.expect_keys(j, "the scene");
 
   Scene scene;
@@ -250,7 +229,7 @@ Scene load_scene_text(std::string_view text, const std::string& path) {
 namespace {
 
 Scene load_scene_file(const std::string& path) {
-  return load_scene_text(read_file_bytes(path, "a scene file"), path);
+  return load_scene_text(read_input_file(path, "a scene file"), path);
 }
 
 Scene load_bare_model(const std::string& path) {

@@ -68,7 +68,7 @@ void save_pictures(const OutputFolder& out, std::vector<Picture>& pictures) {
       const auto started = std::chrono::steady_clock::now();
       try {
         Image made;
-        save_png(out.file(picture.name), picture.pixels(made));
+        save_png(out, picture.name, picture.pixels(made));
       } catch (...) {
         picture.error = std::current_exception();
       }
@@ -148,11 +148,10 @@ void write_diff_folder(OutputFolder& out, const FolderSide& a, const FolderSide&
     }
     clock->lap("pictures made and written");
   }
-  write_file_atomically(out.file("report.json"),
-                        diff_report_json(result, policy, a.info, b.info, scene_name) + "\n");
+  out.write("report.json", diff_report_json(result, policy, a.info, b.info, scene_name) + "\n");
   if (clock) clock->lap("report.json");
-  write_file_atomically(out.file("report.html"), diff_report_html(result, policy, a.info, b.info,
-                                                                  scene_name, out.staging()));
+  out.write("report.html",
+            diff_report_html(result, policy, a.info, b.info, scene_name, out.staging()));
   if (clock) clock->lap("report.html");
 }
 

@@ -31,7 +31,9 @@ void parse_size(const std::string& text, int& width, int& height) {
   const auto [h_end, h_error] = x == std::string::npos
                                     ? std::from_chars_result{}
                                     : std::from_chars(text.data() + x + 1, end, h);
-  if (x == std::string::npos || w_end != text.data() + x || h_end != end) {
+  // "64x" and "x64": a side missing is no number, not a number out of range.
+  if (x == std::string::npos || w_end != text.data() + x || h_end != end ||
+      w_error == std::errc::invalid_argument || h_error == std::errc::invalid_argument) {
     throw InputError("--size: '" + text + "' is not WIDTHxHEIGHT, for example 640x480");
   }
   if (w_error != std::errc() || h_error != std::errc()) {

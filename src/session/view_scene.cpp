@@ -2,12 +2,12 @@
 #include "session/view_scene.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
+#include "base/input_file.h"
+#include "base/json_input.h"
 #include "pipeline/capabilities.h"
 #include "scene/scene_file.h"
 
@@ -25,10 +25,8 @@ json models_of(const std::string& scene_spec) {
   if (fs::path(file).extension() == ".obj") {
     return json::array({{{"file", fs::absolute(file).lexically_normal().string()}}});
   }
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  json models = json::parse(text.str()).at("models");  // loaded once already: it parses
+  // Loaded once already: it reads and parses.
+  json models = parse_json(read_input_file(file, "a scene file"), file).at("models");
   const fs::path base = fs::absolute(file).parent_path();
   for (json& model : models) {
     model["file"] = (base / model["file"].get<std::string>()).lexically_normal().string();

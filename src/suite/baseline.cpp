@@ -4,13 +4,14 @@
 #include <sstream>
 
 #include "base/error.h"
+#include "base/input_file.h"
 #include "base/output_file.h"
 
 namespace pipediff {
 
 std::map<std::string, Outcome> load_baseline(const std::string& path) {
   std::map<std::string, Outcome> expected;
-  std::istringstream text(read_file(path));
+  std::istringstream text(read_input_file(path, "a baseline"));
   std::string line;
   for (int number = 1; std::getline(text, line); ++number) {
     if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);

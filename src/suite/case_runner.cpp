@@ -1,17 +1,18 @@
 // One suite case: its scene, each side's frame, the comparison and the outcome (case_runner.h).
 #include "suite/case_runner.h"
 
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
 
 #include "base/error.h"
+#include "base/input_file.h"
 #include "base/output_file.h"
 #include "base/output_folder.h"
 #include "compare/fail_reason.h"
@@ -21,9 +22,16 @@
 #include "session/diff_folder.h"
 #include "session/export_scene.h"
 #include "session/render_options.h"
+#include "suite/outside_command.h"
 #include "sweep/random_view.h"
 
 namespace pipediff {
+
+// A command's output, as the case folder keeps it when the case does not pass.
+struct CommandLog {
+  std::string name;  // command-a.log, command-b.log; empty for a side that ran no command
+  std::string text;
+};
 
 // A side as drawn: its frame (ids where it has them) and what reports say of it.
 struct CaseRunner::Side {
@@ -31,14 +39,18 @@ struct CaseRunner::Side {
   std::string label;  // the composite's panel label
   SideInfo info;
   bool missing = false;  // a golden that does not exist yet
+  CommandLog log;
 };
 
 namespace {
 
 // Thrown while drawing a side: the outcome it gives the case, and why.
 struct CaseStop {
+  CaseStop(Outcome outcome, std::string message, CommandLog log = {})
+      : outcome(outcome), message(std::move(message)), log(std::move(log)) {}
   Outcome outcome;
   std::string message;
+  CommandLog log;  // a failed command's output, for the case folder
 };
 
 std::string quoted(const std::string& text) {
@@ -51,26 +63,6 @@ void replace_all(std::string& text, const std::string& from, const std::string& 
   for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
     text.replace(at, from.size(), to);
   }
-}
-
-// Runs `command` through /bin/sh in `folder`, its output into `log`. Returns the wait status.
-int run_command(const std::string& command, const std::string& folder, const std::string& log) {
-  const pid_t pid = fork();
-  if (pid < 0) throw CaseStop{Outcome::internal_error, "could not start the command (fork)"};
-  if (pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      dup2(fd, 1);
-      dup2(fd, 2);
-    }
-    if (chdir(folder.c_str()) != 0) _exit(127);
-    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return status;
 }
 
 std::string describe_side(const SuiteSide& side, const std::string& pipeline,
@@ -129,6 +121,26 @@ std::string figures_line(const CompareResult& r) {
 }
 
 std::string folder_name(const std::string& case_name) { return "cases/" + case_name; }
+
+// An image a command wrote to {out} or {ids}: PNG, as the manifest's docs say, not whatever
+// load_image would also read (a JPEG's loss would pass for a renderer's difference).
+Image load_command_png(const std::string& path, const char* placeholder) {
+  const std::string bytes = read_input_file(path, "a PNG image");
+  if (!bytes.starts_with("\x89PNG")) {
+    const bool jpeg = bytes.starts_with("\xFF\xD8");
+    throw InputError(path, 0,
+                     std::string(jpeg ? "is a JPEG image" : "is not a PNG image") + " (" +
+                         placeholder + "); the command must write PNG there");
+  }
+  return load_image_from_memory(bytes, path);
+}
+
+// Adds what a command printed to a case folder before its commit.
+void keep_logs(const OutputFolder& folder, std::initializer_list<const CommandLog*> logs) {
+  for (const CommandLog* log : logs) {
+    if (!log->name.empty()) folder.write(log->name, log->text);
+  }
+}
 
 }  // namespace
 
@@ -235,35 +247,41 @@ CaseRunner::Side CaseRunner::draw_side(const SuiteCase& c, const SuiteSide& side
     const std::string scene_file = work_ + "/scene.json", image = work_ + "/out.png",
                       ids = work_ + "/ids.png", log = work_ + "/command.log";
     for (const std::string& stale : {image, ids}) std::filesystem::remove(stale);
-    write_file_atomically(scene_file, export_scene_json(scene_, prepared.request, c.scene));
+    write_output_file(scene_file, export_scene_json(scene_, prepared.request, c.scene));
     std::string command = side.command;
     replace_all(command, "{scene}", quoted(std::filesystem::absolute(scene_file).string()));
     replace_all(command, "{out}", quoted(std::filesystem::absolute(image).string()));
     replace_all(command, "{ids}", quoted(std::filesystem::absolute(ids).string()));
     replace_all(command, "{width}", std::to_string(prepared.request.width));
     replace_all(command, "{height}", std::to_string(prepared.request.height));
-    const int status = run_command(command, manifest_folder_, log);
+    const CommandRun run = run_outside_command(command, manifest_folder_, log);
+    // The whole output (up to its cap) goes in the case folder when the case does not pass.
+    out.log = {"command-" + std::string(1, char(std::tolower(letter[0]))) + ".log",
+               read_input_file(log, "the command's output")};
+    const std::string kept = folder_name(c.name) + "/" + out.log.name;
     const std::string said = last_line_of(log);
-    const std::string tail = said.empty() ? "" : ": " + said;
+    const std::string tail = (said.empty() ? "" : ": " + said) + " (its output: " + kept + ")";
+    auto stop = [&](const std::string& what) {
+      throw CaseStop{Outcome::internal_error, side.name + " " + what + tail, out.log};
+    };
+    const int status = run.status;
     if (WIFSIGNALED(status)) {
-      throw CaseStop{Outcome::internal_error, side.name + " died of signal " +
-                                                  std::to_string(WTERMSIG(status)) + " (" +
-                                                  strsignal(WTERMSIG(status)) + ")" + tail};
+      stop("died of signal " + std::to_string(WTERMSIG(status)) + " (" +
+           strsignal(WTERMSIG(status)) + ")");
     }
-    if (WEXITSTATUS(status) != 0) {
-      throw CaseStop{Outcome::internal_error, side.name + " exited with status " +
-                                                  std::to_string(WEXITSTATUS(status)) + tail};
-    }
+    if (WEXITSTATUS(status) != 0) stop("exited with status " + std::to_string(WEXITSTATUS(status)));
+    if (!std::filesystem::exists(image)) stop("exited with status 0 but wrote no image to {out}");
     try {
-      const Image colour = load_image(image);
+      const Image colour = load_command_png(image, "{out}");
       out.frame.width = colour.width;
       out.frame.height = colour.height;
       out.frame.colour = colour.pixels;
       if (std::filesystem::exists(ids)) {
-        out.frame.primitive = decode_id_image(load_image(ids), colour.width, colour.height, ids);
+        out.frame.primitive =
+            decode_id_image(load_command_png(ids, "{ids}"), colour.width, colour.height, ids);
       }
     } catch (const InputError& e) {
-      throw CaseStop{Outcome::internal_error, side.name + " wrote no usable image: " + e.what()};
+      stop(std::string("wrote no usable image: ") + e.what());
     }
     out.label = letter + ": " + side.name;
     out.info.pipeline = side.name;
@@ -325,8 +343,9 @@ CaseResult CaseRunner::run(const SuiteCase& c) {
     // takes a new golden from.
     auto keep_drawn = [&] {
       OutputFolder folder(out_ + "/" + folder_name(c.name));
-      if (!a.missing) save_png(folder.file("a.png"), a.frame.image());
-      if (!b.missing) save_png(folder.file("b.png"), b.frame.image());
+      if (!a.missing) save_png(folder, "a.png", a.frame.image());
+      if (!b.missing) save_png(folder, "b.png", b.frame.image());
+      keep_logs(folder, {&a.log, &b.log});
       folder.commit();
       result.folder = folder_name(c.name);
     };
@@ -370,12 +389,21 @@ CaseResult CaseRunner::run(const SuiteCase& c) {
       OutputFolder folder(out_ + "/" + folder_name(c.name));
       write_diff_folder(folder, {a.frame, a.label, a.info}, {b.frame, b.label, b.info}, r,
                         c.policy.compare, c.scene);
+      keep_logs(folder, {&a.log, &b.log});
       folder.commit();
       result.folder = folder_name(c.name);
     }
   } catch (const CaseStop& stop) {
     result.outcome = stop.outcome;
     result.message = stop.message;
+    if (!stop.log.name.empty()) {
+      OutputFolder folder(out_ + "/" + folder_name(c.name));
+      keep_logs(folder, {&stop.log});
+      folder.commit();
+      result.folder = folder_name(c.name);
+    }
+  } catch (const OutputError&) {
+    throw;  // the run's outputs cannot be written: not this case's outcome (worker_main)
   } catch (const InputError& e) {
     result.outcome = Outcome::internal_error;
     result.message = e.what();
@@ -383,6 +411,7 @@ CaseResult CaseRunner::run(const SuiteCase& c) {
     result.outcome = Outcome::internal_error;
     result.message = std::string("internal error: ") + e.what();
   }
+  result.message = clipped(result.message, max_case_message_bytes);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

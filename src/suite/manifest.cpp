@@ -5,12 +5,15 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
+#include "base/input_file.h"
+#include "base/json_input.h"
 #include "base/output_file.h"
 #include "base/warnings.h"
 #include "registry/registry.h"
@@ -436,13 +439,7 @@ Manifest load_manifest(const std::string& path, const std::string& generated_fol
   manifest.folder = std::filesystem::path(path).parent_path().string();
   if (manifest.folder.empty()) manifest.folder = ".";
   const Reader r(path);
-  json root;
-  try {
-    root = json::parse(read_file(path));
-  } catch (const json::parse_error& e) {
-    // nlohmann's message carries the byte offset and what it expected.
-    throw InputError(path, 0, std::string("not valid JSON: ") + e.what());
-  }
+  const json root = parse_json(read_input_file(path, "a manifest"), path);
   r.only_keys(root, "manifest",
               {"description", "policy", "warn_policy", "timeout", "gl_version", "groups"});
   if (root.contains("description")) {
@@ -549,40 +546,82 @@ SuiteSide side_from(const json& j) {
   return s;
 }
 
+json case_definition(const SuiteCase& c) {
+  json j = {{"name", c.name},
+            {"group", c.group},
+            {"scene", c.scene},
+            {"a", side_json(c.a)},
+            {"b", side_json(c.b)},
+            {"rules", c.rules},
+            {"shading", c.shading},
+            {"size", c.size},
+            {"context", c.context},
+            {"wireframe", c.wireframe},
+            {"gl_version", c.gl_version}};
+  if (c.random) {
+    j["random"] = {{"model", c.random->model},
+                   {"seed", c.random->seed},
+                   {"index", c.random->index},
+                   {"max_lights", c.random->max_lights}};
+    if (c.random->frame) j["random"]["frame"] = *c.random->frame;
+  }
+  return j;
+}
+
+json case_policies(const SuiteCase& c) {
+  json j = {{"policy", policy_json(c.policy)}};
+  if (c.warn) j["warn"] = policy_json(*c.warn);
+  return j;
+}
+
+std::string fnv1a_hex(const std::string& text) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (unsigned char byte : text) hash = (hash ^ byte) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
+}
+
 }  // namespace
+
+CaseDigests digest_cases(const std::vector<SuiteCase>& cases,
+                         const std::vector<std::size_t>& chosen,
+                         const std::vector<std::string>& local_folders) {
+  json definitions = json::array(), policies = json::array();
+  for (std::size_t i : chosen) {
+    definitions.push_back(case_definition(cases[i]));
+    policies.push_back(case_policies(cases[i]));
+  }
+  std::string text = definitions.dump(-1, ' ', false, json::error_handler_t::replace);
+  for (std::size_t f = 0; f < local_folders.size(); ++f) {
+    // As from_folder writes the paths in it; "." puts no prefix on them.
+    std::string folder = std::filesystem::path(local_folders[f]).lexically_normal().string();
+    while (folder.size() > 1 && folder.back() == '/') folder.pop_back();
+    if (folder.empty() || folder == ".") continue;
+    folder += "/";
+    const std::string stand_in = "<folder " + std::to_string(f) + ">/";
+    for (auto at = text.find(folder); at != text.npos;
+         at = text.find(folder, at + stand_in.size())) {
+      text.replace(at, folder.size(), stand_in);
+    }
+  }
+  return {fnv1a_hex(text), fnv1a_hex(policies.dump())};
+}
 
 std::string cases_json(const std::vector<SuiteCase>& cases) {
   json list = json::array();
   for (const SuiteCase& c : cases) {
-    json j = {{"name", c.name},
-              {"group", c.group},
-              {"scene", c.scene},
-              {"a", side_json(c.a)},
-              {"b", side_json(c.b)},
-              {"rules", c.rules},
-              {"shading", c.shading},
-              {"size", c.size},
-              {"context", c.context},
-              {"wireframe", c.wireframe},
-              {"policy", policy_json(c.policy)},
-              {"timeout", c.timeout},
-              {"gl_version", c.gl_version}};
-    if (c.warn) j["warn"] = policy_json(*c.warn);
-    if (c.random) {
-      j["random"] = {{"model", c.random->model},
-                     {"seed", c.random->seed},
-                     {"index", c.random->index},
-                     {"max_lights", c.random->max_lights}};
-      if (c.random->frame) j["random"]["frame"] = *c.random->frame;
-    }
+    json j = case_definition(c);
+    j.update(case_policies(c));
+    j["timeout"] = c.timeout;
     list.push_back(std::move(j));
   }
-  return list.dump();
+  return list.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 std::vector<SuiteCase> parse_cases_json(const std::string& text) {
   std::vector<SuiteCase> cases;
-  for (const json& j : json::parse(text)) {
+  for (const json& j : parse_json(text, "the cases file")) {
     SuiteCase c;
     c.name = j.at("name");
     c.group = j.at("group");

@@ -79,6 +79,17 @@ bool matches_filter(const std::string& name, const std::string& glob);
 // long as the manifest does. Throws InputError for a malformed K/N.
 std::vector<std::size_t> shard_cases(std::size_t count, const std::string& shard);
 
+// Digests of the cases chosen[i] (FNV-1a, 64 bits, hex): of their definitions without their
+// policies, and of their policies (RunIdentity). Paths inside `local_folders` (the manifest's
+// folder, the folder of generated models) count from there, so that shards drawn on machines
+// with other checkouts, or into other --out folders, have the same digests.
+struct CaseDigests {
+  std::string cases, policies;
+};
+CaseDigests digest_cases(const std::vector<SuiteCase>& cases,
+                         const std::vector<std::size_t>& chosen,
+                         const std::vector<std::string>& local_folders);
+
 // The cases as JSON and back, for worker processes: the runner expands the manifest once.
 std::string cases_json(const std::vector<SuiteCase>& cases);
 std::vector<SuiteCase> parse_cases_json(const std::string& text);

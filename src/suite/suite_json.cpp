@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
+#include "base/json_input.h"
 
 namespace pipediff {
 namespace {
@@ -64,25 +65,26 @@ class Reader {
 
   std::string text(const json& object, const std::string& where, const char* key) const {
     const json& v = member(object, where, key);
-    if (!v.is_string()) fail(path(where, key), "expected a string, got " + v.dump());
+    if (!v.is_string()) fail(path(where, key), "expected a string, got " + json_excerpt(v));
     return v.get<std::string>();
   }
 
   double number(const json& object, const std::string& where, const char* key) const {
     const json& v = member(object, where, key);
-    if (!v.is_number()) fail(path(where, key), "expected a number, got " + v.dump());
+    if (!v.is_number()) fail(path(where, key), "expected a number, got " + json_excerpt(v));
     return v.get<double>();
   }
 
   int integer(const json& object, const std::string& where, const char* key) const {
     const json& v = member(object, where, key);
     if (!v.is_number_integer() || v.get<std::int64_t>() < 0 || v.get<std::int64_t>() > 1 << 30)
-      fail(path(where, key), "expected a whole number from 0 to 2^30, got " + v.dump());
+      fail(path(where, key), "expected a whole number from 0 to 2^30, got " + json_excerpt(v));
     return v.get<int>();
   }
 
   std::size_t count(const json& v, const std::string& where) const {
-    if (!v.is_number_unsigned()) fail(where, "expected a count (0 or more), got " + v.dump());
+    if (!v.is_number_unsigned())
+      fail(where, "expected a count (0 or more), got " + json_excerpt(v));
     return v.get<std::size_t>();
   }
 
@@ -102,7 +104,7 @@ class Reader {
 };
 
 CaseFigures read_figures(const Reader& r, const json& j, const std::string& where) {
-  if (!j.is_object()) r.fail(where, "expected an object or null, got " + j.dump());
+  if (!j.is_object()) r.fail(where, "expected an object or null, got " + json_excerpt(j));
   CaseFigures f;
   f.width = r.integer(j, where, "width");
   f.height = r.integer(j, where, "height");
@@ -120,7 +122,7 @@ CaseFigures read_figures(const Reader& r, const json& j, const std::string& wher
 }
 
 CaseResult read_case(const Reader& r, const json& j, const std::string& where) {
-  if (!j.is_object()) r.fail(where, "expected an object, got " + j.dump());
+  if (!j.is_object()) r.fail(where, "expected an object, got " + json_excerpt(j));
   CaseResult c;
   c.name = r.text(j, where, "name");
   c.group = r.text(j, where, "group");
@@ -153,7 +155,7 @@ BaselineStatus read_status(const Reader& r, const json& j, const std::string& wh
 void check_counts(const Reader& r, const json& root, const SuiteResult& result) {
   if (!root.contains("counts")) return;
   const json& counts = root["counts"];
-  if (!counts.is_object()) r.fail("counts", "expected an object, got " + counts.dump());
+  if (!counts.is_object()) r.fail("counts", "expected an object, got " + json_excerpt(counts));
   std::array<std::size_t, outcome_count> have{};
   for (const CaseResult& c : result.cases) ++have[std::size_t(c.outcome)];
   for (int i = 0; i < outcome_count; ++i) {
@@ -167,9 +169,85 @@ void check_counts(const Reader& r, const json& root, const SuiteResult& result) 
   }
 }
 
-void add_distinct(std::string& joined, std::set<std::string>& seen, const std::string& value) {
-  if (!seen.insert(value).second) return;
-  joined += (joined.empty() ? "" : ", ") + value;
+json run_json(const RunIdentity& run) {
+  return {{"shard", std::to_string(run.shard) + "/" + std::to_string(run.shards)},
+          {"cases_in_all", run.cases_in_all},
+          {"cases_digest", run.cases_digest},
+          {"policy_digest", run.policy_digest}};
+}
+
+RunIdentity read_run(const Reader& r, const json& j) {
+  if (!j.is_object()) r.fail("run", "expected an object, got " + json_excerpt(j));
+  RunIdentity run;
+  const std::string shard = r.text(j, "run", "shard");
+  const auto slash = shard.find('/');
+  try {
+    std::size_t used = 0;
+    run.shard = std::stoi(shard, &used);
+    run.shards = slash == std::string::npos ? 0 : std::stoi(shard.substr(slash + 1));
+    if (used != slash) run.shards = 0;
+  } catch (const std::exception&) {
+    run.shards = 0;
+  }
+  if (run.shards < 1 || run.shard < 1 || run.shard > run.shards) {
+    r.fail("run.shard", "expected K/N with 1 <= K <= N, got " + json_excerpt(j["shard"]));
+  }
+  run.cases_in_all = r.count(r.member(j, "run", "cases_in_all"), "run.cases_in_all");
+  run.cases_digest = r.text(j, "run", "cases_digest");
+  run.policy_digest = r.text(j, "run", "policy_digest");
+  return run;
+}
+
+// A shard as a merge names it: its file and its K/N.
+std::string shard_name(const std::string& file, const RunIdentity& run) {
+  return file + " (shard " + std::to_string(run.shard) + "/" + std::to_string(run.shards) + ")";
+}
+
+// The shards must be the N parts of one run: one manifest's cases, one policy, one pipediff,
+// every part there once.
+void check_shards(const std::vector<SuiteResult>& parts, const std::vector<std::string>& files) {
+  auto file = [&](std::size_t p) {
+    return p < files.size() ? files[p] : "shard " + std::to_string(p + 1);
+  };
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    if (!parts[p].run) {
+      throw InputError(file(p), 0,
+                       "says nothing of the run it is part of (no \"run\": written by an older "
+                       "pipediff?); run that shard again");
+    }
+  }
+  const RunIdentity& first = *parts[0].run;
+  std::vector<std::string> holder(std::size_t(first.shards));
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    const RunIdentity& run = *parts[p].run;
+    const std::string name = shard_name(file(p), run), first_name = shard_name(file(0), first);
+    if (parts[p].version != parts[0].version) {
+      throw InputError(name + " was written by " + parts[p].version + ", " + first_name + " by " +
+                       parts[0].version + ": run every shard with one pipediff");
+    }
+    if (run.cases_digest != first.cases_digest || run.cases_in_all != first.cases_in_all) {
+      throw InputError(name + " drew other cases than " + first_name +
+                       " (another manifest, or another --filter): merge the shards of one run");
+    }
+    if (run.policy_digest != first.policy_digest) {
+      throw InputError(name + " judged its cases by other policies than " + first_name +
+                       " (the manifest's policies changed between them): run them again");
+    }
+    if (run.shards != first.shards) {
+      throw InputError(name + " is one of " + std::to_string(run.shards) + " shards, " +
+                       first_name + " one of " + std::to_string(first.shards));
+    }
+    std::string& seen = holder[std::size_t(run.shard - 1)];
+    if (!seen.empty()) throw InputError(seen + " and " + name + " are the same shard");
+    seen = name;
+  }
+  for (std::size_t k = 0; k < holder.size(); ++k) {
+    if (holder[k].empty()) {
+      throw InputError("shard " + std::to_string(k + 1) + "/" + std::to_string(holder.size()) +
+                       " is missing: give the JSON results of all " +
+                       std::to_string(holder.size()) + " shards");
+    }
+  }
 }
 
 }  // namespace
@@ -191,6 +269,7 @@ std::string suite_json(const SuiteResult& result) {
                {"seconds", result.seconds},
                {"counts", counts},
                {"cases", cases}};
+  if (result.run) root["run"] = run_json(*result.run);
   if (!result.baseline.empty()) {
     json by_status = {{"as_expected", 0}, {"new_failure", 0}, {"fixed", 0}};
     for (BaselineStatus s : result.baseline) {
@@ -204,12 +283,7 @@ std::string suite_json(const SuiteResult& result) {
 
 SuiteResult parse_suite_json(const std::string& text, const std::string& file) {
   const Reader r(file);
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(file, 0, std::string("not valid JSON: ") + e.what());
-  }
+  const json root = parse_json(text, file);
   if (!root.is_object() || !root.contains("cases")) {
     throw InputError(file, 0, "not a suite's JSON results (suite --json): no \"cases\"");
   }
@@ -217,8 +291,9 @@ SuiteResult parse_suite_json(const std::string& text, const std::string& file) {
   result.version = r.text(root, "", "version");
   result.manifest = r.text(root, "", "manifest");
   result.seconds = r.number(root, "", "seconds");
+  if (root.contains("run")) result.run = read_run(r, root["run"]);
   const json& cases = root["cases"];
-  if (!cases.is_array()) r.fail("cases", "expected an array, got " + cases.dump());
+  if (!cases.is_array()) r.fail("cases", "expected an array, got " + json_excerpt(cases));
   std::size_t with_status = 0;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string where = "cases[" + std::to_string(i) + "]";
@@ -242,24 +317,23 @@ std::string case_json_line(const CaseResult& result) {
 }
 
 CaseResult parse_case_json(const std::string& text, const std::string& file) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(file, 0, std::string("not valid JSON: ") + e.what());
-  }
+  const json j = parse_json(text, file);
   return read_case(Reader(file), j, "case");
 }
 
-SuiteResult merge_suite_results(const std::vector<SuiteResult>& parts) {
+SuiteResult merge_suite_results(const std::vector<SuiteResult>& parts,
+                                const std::vector<std::string>& files) {
+  if (parts.empty()) throw InputError("--merge: name the JSON results of each shard");
+  check_shards(parts, files);
   SuiteResult merged;
-  std::set<std::string> manifests, versions;
+  merged.manifest = parts[0].manifest;
+  merged.version = parts[0].version;
+  merged.run = RunIdentity{1, 1, parts[0].run->cases_in_all, parts[0].run->cases_digest,
+                           parts[0].run->policy_digest};
   std::map<std::string, std::size_t> shard_of;  // case name -> the shard (from 1) holding it
   bool statuses = true;
   for (std::size_t p = 0; p < parts.size(); ++p) {
     const SuiteResult& part = parts[p];
-    add_distinct(merged.manifest, manifests, part.manifest);
-    add_distinct(merged.version, versions, part.version);
     merged.seconds = std::max(merged.seconds, part.seconds);
     for (const CaseResult& c : part.cases) {
       const auto [at, fresh] = shard_of.emplace(c.name, p + 1);
@@ -271,6 +345,11 @@ SuiteResult merge_suite_results(const std::vector<SuiteResult>& parts) {
       merged.cases.push_back(c);
     }
     if (!part.cases.empty() && part.baseline.size() != part.cases.size()) statuses = false;
+  }
+  if (merged.cases.size() != merged.run->cases_in_all) {
+    throw InputError("the shards hold " + std::to_string(merged.cases.size()) +
+                     " cases, their run " + std::to_string(merged.run->cases_in_all) +
+                     ": a shard was cut short or edited; run it again");
   }
   if (statuses) {
     for (const SuiteResult& part : parts) {

@@ -1,6 +1,7 @@
 // The suite's results as JSON (suite --json), read back (suite --merge joins the JSON of several
 // shards), and merged. The keys are a contract other tools script against, as report.json's:
 //   version, manifest, seconds (the run's wall time),
+//   run {shard "K/N", cases_in_all, cases_digest, policy_digest} (RunIdentity),
 //   counts {Pass, Fail, NotSupported, QualityWarning, Flake, InternalError, Timeout} (every
 //     outcome, 0 included), baseline_counts {as_expected, new_failure, fixed} (with a baseline),
 //   cases [{name, group, a, b, outcome, seconds, message, folder, gl_version,
@@ -30,11 +31,14 @@ SuiteResult parse_suite_json(const std::string& text, const std::string& file);
 std::string case_json_line(const CaseResult& result);
 CaseResult parse_case_json(const std::string& text, const std::string& file);
 
-// The shards' cases one after another, in the order given; seconds: the longest shard's. The
-// manifest and version: the first shard's, or every distinct one joined by ", " when the shards
-// differ. Baseline statuses are kept when every shard with cases has them, else dropped (the
-// caller can hold the merged cases against a baseline again). Throws InputError naming a case
-// that two shards both hold.
-SuiteResult merge_suite_results(const std::vector<SuiteResult>& parts);
+// The shards' cases one after another, in the order given; seconds: the longest shard's.
+// Baseline statuses are kept when every shard with cases has them, else dropped (the caller can
+// hold the merged cases against a baseline again). The shards must be the N parts of one run
+// (RunIdentity): throws InputError naming the file (from `files`, parallel to `parts`) that
+// misses its run's identity, was written by another pipediff, drew another manifest's cases or
+// judged them by other policies, is one of another number of shards or repeats one; a shard that
+// is missing; a case that two shards both hold; a case count short of the run's.
+SuiteResult merge_suite_results(const std::vector<SuiteResult>& parts,
+                                const std::vector<std::string>& files = {});
 
 }  // namespace pipediff

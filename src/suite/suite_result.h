@@ -38,6 +38,9 @@ struct CaseFigures {
   std::optional<std::size_t> coverage, visibility, shading;  // when both sides had ids
 };
 
+// The longest case message kept; a command's last line in one is cut at 200 bytes.
+constexpr std::size_t max_case_message_bytes = 1000;
+
 struct CaseResult {
   std::string name;   // group.case, unique in the manifest: what --filter and baselines match
   std::string group;  // the manifest's group name (JUnit's classname)
@@ -45,7 +48,8 @@ struct CaseResult {
   Outcome outcome = Outcome::pass;
   double seconds = 0.0;  // wall time of the case, reruns included
   // One line: why it did not pass (the limit it passed, the refusal, the signal), or the
-  // figures of a pass.
+  // figures of a pass. At most max_case_message_bytes (and a note of its whole length): a
+  // command that prints a megabyte on one line does not make every report a megabyte longer.
   std::string message;
   std::optional<CaseFigures> figures;
   // The case's diff folder (a.png, b.png, composite.png, report.html, ...) relative to the
@@ -61,11 +65,23 @@ enum class BaselineStatus {
   fixed,        // the baseline lists a failure, the case no longer fails
 };
 
+// Which cases a run drew, of which manifest and under which policies: what `suite --merge`
+// holds its shards to, so that a missing shard, a shard of another manifest or one run under
+// other policies is refused instead of passing for a whole run.
+struct RunIdentity {
+  int shard = 1, shards = 1;     // --shard K/N; 1/1 for a run of every chosen case
+  std::size_t cases_in_all = 0;  // the cases --filter chose, before --shard split them
+  std::string
+      cases_digest;  // of those cases' definitions (sides, scenes, sizes...), policies left out
+  std::string policy_digest;  // of their policies and warn policies
+};
+
 struct SuiteResult {
-  std::string manifest;                  // the manifest's path as given
-  std::string version;                   // pipediff's version
-  double seconds = 0.0;                  // the run's wall time
-  std::vector<CaseResult> cases;         // in the manifest's order
+  std::string manifest;            // the manifest's path as given
+  std::string version;             // pipediff's version
+  std::optional<RunIdentity> run;  // what the run drew; absent in results of an older pipediff
+  double seconds = 0.0;            // the run's wall time
+  std::vector<CaseResult> cases;   // in the manifest's order
   std::vector<BaselineStatus> baseline;  // per case, parallel to cases; empty without a baseline
 };
 

@@ -4,6 +4,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <pthread.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,19 +15,24 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <thread>
+
+#include <nlohmann/json.hpp>
 
 #include "base/error.h"
+#include "base/input_file.h"
+#include "base/json_input.h"
 #include "base/output_file.h"
 #include "suite/case_runner.h"
+#include "suite/child_processes.h"
+#include "suite/ending_signals.h"
+#include "suite/outside_command.h"
 #include "suite/suite_json.h"
 
 namespace pipediff {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-volatile std::sig_atomic_t interrupted = 0;
-extern "C" void on_interrupt(int) { interrupted = 1; }
 
 struct Worker {
   pid_t pid = -1;
@@ -43,8 +49,8 @@ struct Job {
 };
 
 std::string ends_of(const std::string& log) {
-  const std::string line = last_line_of(log);
-  return line.empty() ? "" : " (its last words: " + line.substr(0, 300) + ")";
+  const std::string line = last_line_of(log, 300);
+  return line.empty() ? "" : " (its last words: " + line + ")";
 }
 
 class Pool {
@@ -54,7 +60,7 @@ class Pool {
       : cases_(cases), chosen_(chosen), options_(options) {
     std::filesystem::create_directories(options.out + "/.work");
     cases_file_ = options.out + "/.work/cases.json";
-    write_file_atomically(cases_file_, options.manifest_folder + "\n" + cases_json(cases) + "\n");
+    write_output_file(cases_file_, options.manifest_folder + "\n" + cases_json(cases) + "\n");
     for (std::size_t i = 0; i < chosen.size(); ++i) queue_.push_back({i, 0});
     results_.resize(chosen.size());
     first_.resize(chosen.size());
@@ -63,17 +69,18 @@ class Pool {
     workers_.resize(std::size_t(jobs));
   }
 
+  // An idle worker is told to finish (end of its input); one with a case in hand, which an
+  // error or a signal left, is killed. Then whatever they left behind.
   ~Pool() {
-    for (Worker& w : workers_) stop(w, false);
+    for (Worker& w : workers_) stop(w, w.job.has_value());
+    end_children_except({});
   }
 
   std::vector<CaseResult> run() {
     while (finished_ < chosen_.size()) {
-      if (interrupted) {
-        // The workers run in their own process groups, out of the terminal's reach: end them.
-        for (Worker& w : workers_) stop(w, true);
-        throw InputError("suite: interrupted; no reports written");
-      }
+      // The workers run in their own process groups, out of the terminal's reach: the pool's
+      // destructor ends them.
+      stop_if_ending();
       for (std::size_t i = 0; i < workers_.size(); ++i) hand_out(workers_[i], i);
       wait_for_results();
       if (options_.waiting) options_.waiting();
@@ -90,11 +97,15 @@ class Pool {
     int to[2], from[2];
     if (pipe(to) != 0 || pipe(from) != 0) throw InputError("suite: could not make a pipe");
     w.log = options_.out + "/.work/worker-" + std::to_string(slot) + ".log";
+    const pid_t runner = getpid();
     const pid_t pid = fork();
     if (pid < 0) throw InputError("suite: could not start a worker process (fork)");
     if (pid == 0) {
-      // Its own process group, so that a timeout kills what it started too (a command).
+      // Its own process group, out of the terminal's reach; SIGTERM when the runner ends, even
+      // by kill -9, so that the worker ends its command and what that left (worker_main).
       setpgid(0, 0);
+      if (!die_with_parent(runner, SIGTERM)) _exit(127);
+      reset_signals_for_exec();
       dup2(to[0], 0);
       dup2(from[1], 3);
       const int log = open(w.log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
@@ -118,7 +129,9 @@ class Pool {
     w.received.clear();
   }
 
-  // Ends the worker: killed (its whole group) when `kill_it`, else told to finish by EOF.
+  // Ends the worker: killed (its whole group) when `kill_it`, else told to finish by EOF. A
+  // killed worker's command dies with it (outside_command.h) and what the command left comes to
+  // this process, which adopted it: ended here, the other workers kept.
   int stop(Worker& w, bool kill_it) {
     if (w.pid < 0) return 0;
     if (kill_it) kill(-w.pid, SIGKILL);
@@ -128,7 +141,16 @@ class Pool {
     while (waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
     }
     w = Worker{};
+    if (kill_it) end_children_except(worker_pids());
     return status;
+  }
+
+  std::vector<pid_t> worker_pids() const {
+    std::vector<pid_t> pids;
+    for (const Worker& w : workers_) {
+      if (w.pid > 0) pids.push_back(w.pid);
+    }
+    return pids;
   }
 
   void hand_out(Worker& w, std::size_t slot) {
@@ -191,6 +213,7 @@ class Pool {
       w.received.erase(0, end + 1);
       const Job job = jobs_[*w.job];
       w.job.reset();
+      run_error(line);
       CaseResult r;
       try {
         r = parse_case_json(line, "the worker's answer");
@@ -213,6 +236,18 @@ class Pool {
                            "the worker " + how + " while drawing this case" + ends_of(log)));
   }
 
+  // A worker that could not write a case's outputs (a full disk) stops the run: exit 2 with its
+  // reason, which names the path.
+  static void run_error(const std::string& line) {
+    if (!line.starts_with("{\"run_error\"")) return;
+    std::string message = "a worker could not go on";
+    try {
+      message = parse_json(line, "the worker's answer").at("run_error").get<std::string>();
+    } catch (const std::exception&) {
+    }
+    throw InputError(message);
+  }
+
   static std::string seconds(double s) {
     char text[32];
     std::snprintf(text, sizeof text, "%g s", s);
@@ -226,7 +261,7 @@ class Pool {
     r.a = c.a.name;
     r.b = c.b.name;
     r.outcome = outcome;
-    r.message = std::move(message);
+    r.message = clipped(message, max_case_message_bytes);
     return r;
   }
 
@@ -272,31 +307,61 @@ std::vector<CaseResult> run_in_workers(const std::vector<SuiteCase>& cases,
                                        const PoolOptions& options) {
   // A worker that dies makes writes to its pipe fail with EPIPE instead of killing the runner.
   std::signal(SIGPIPE, SIG_IGN);
-  interrupted = 0;
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  // What a worker's command leaves behind when the worker is killed comes here, to be ended.
+  adopt_orphans();
   Pool pool(cases, chosen, options);
-  std::vector<CaseResult> results = pool.run();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  return results;
+  return pool.run();
 }
 
+namespace {
+
+// A worker's ending signals (SIGTERM when its runner ends, SIGINT, SIGHUP) go to one thread,
+// blocked everywhere else from the start (threads made later inherit the mask): it kills the
+// running command's group and everything the worker adopted, then ends the worker.
+void end_with_the_runner() {
+  static sigset_t ending;
+  sigemptyset(&ending);
+  for (int s : {SIGTERM, SIGINT, SIGHUP}) sigaddset(&ending, s);
+  pthread_sigmask(SIG_BLOCK, &ending, nullptr);
+  std::thread([] {
+    int signal = 0;
+    while (sigwait(&ending, &signal) != 0) {
+    }
+    if (const pid_t group = running_command_group()) kill(-group, SIGKILL);
+    end_children_except({});
+    _exit(128 + signal);
+  }).detach();
+}
+
+}  // namespace
+
 int worker_main(const std::string& cases_file, const std::string& out, int threads) {
-  const std::string text = read_file(cases_file);
+  end_with_the_runner();
+  adopt_orphans();
+  const std::string text = read_input_file(cases_file, "the cases file");
   const auto newline = text.find('\n');
   const std::string folder = text.substr(0, newline);
   const std::vector<SuiteCase> cases = parse_cases_json(text.substr(newline + 1));
   CaseRunner runner(folder, out, threads);
   // A test hook: the cases matching this glob crash the worker, as a driver bug would.
   const char* crash = std::getenv("PIPEDIFF_SUITE_CRASH");
+  auto answer = [](const std::string& line) {
+    return write(3, line.data(), line.size()) == ssize_t(line.size());
+  };
   std::string line;
   while (std::getline(std::cin, line)) {
     const std::size_t index = std::stoul(line);
     if (index >= cases.size()) return 2;
     if (crash && matches_filter(cases[index].name, crash)) std::raise(SIGSEGV);
-    const std::string answer = case_json_line(runner.run(cases[index])) + "\n";
-    if (write(3, answer.data(), answer.size()) != ssize_t(answer.size())) return 2;
+    try {
+      if (!answer(case_json_line(runner.run(cases[index])) + "\n")) return 2;
+    } catch (const OutputError& e) {
+      // Not the case's fault: the run's outputs cannot be written. The runner stops the run.
+      answer(nlohmann::json{{"run_error", e.what()}}.dump(
+                 -1, ' ', false, nlohmann::json::error_handler_t::replace) +
+             "\n");
+      return 2;
+    }
   }
   return 0;
 }

@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
+#include "base/input_file.h"
+#include "base/json_input.h"
 #include "base/output_file.h"
 #include "scene/scene_file.h"
 
@@ -41,8 +43,9 @@ std::string case_scene_json(const std::string& model_spec, const SweepCase& c,
   scene["models"] = json::array();
   if (source.extension() == ".json") {
     // The models of the model's own scene file, their paths made to work from the case's.
-    const json original = json::parse(read_file(source.string()), nullptr, false);
-    if (original.is_discarded() || !original.contains("models")) {
+    const json original =
+        parse_json(read_input_file(source.string(), "a scene file"), source.string());
+    if (!original.contains("models")) {
       throw InputError(source.string(), 0, "cannot read its models again");
     }
     for (json model : original["models"]) {

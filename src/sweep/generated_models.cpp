@@ -162,7 +162,7 @@ std::vector<GeneratedModel> write_generated_models(const std::string& folder) {
   std::vector<GeneratedModel> models;
   auto write = [&](const std::string& name, const ObjText& obj) {
     const std::string file = folder + "/" + name + ".obj";
-    write_file_atomically(file, "# made by pipediff sweep: " + name + "\n" + obj.text);
+    write_output_file(file, "# made by pipediff sweep: " + name + "\n" + obj.text);
     models.emplace_back();
     models.back().name = name;
     models.back().file = file;
@@ -180,12 +180,11 @@ std::vector<GeneratedModel> write_generated_models(const std::string& folder) {
   {  // Textures of odd sizes, repeated (coordinates from -1.5 to 2.5) and clamped (-0.6 to
      // 1.6, MTL's -clamp on), and a grid whose every corner lies on a texel edge of a 13 x 11
      // texture.
-    write_file_atomically(folder + "/texels-7x5.ppm", texel_ppm(7, 5));
-    write_file_atomically(folder + "/texels-13x11.ppm", texel_ppm(13, 11));
-    write_file_atomically(folder + "/textures.mtl",
-                          material("repeat", "texels-7x5.ppm") +
-                              material("edges", "texels-13x11.ppm") +
-                              material("clamped", "-clamp on texels-7x5.ppm"));
+    write_output_file(folder + "/texels-7x5.ppm", texel_ppm(7, 5));
+    write_output_file(folder + "/texels-13x11.ppm", texel_ppm(13, 11));
+    write_output_file(folder + "/textures.mtl",
+                      material("repeat", "texels-7x5.ppm") + material("edges", "texels-13x11.ppm") +
+                          material("clamped", "-clamp on texels-7x5.ppm"));
     ObjText obj;
     obj.line("mtllib textures.mtl");
     obj.line("usemtl repeat");

@@ -3,10 +3,10 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "base/error.h"
+#include "base/input_file.h"
 
 namespace pipediff {
 namespace {
@@ -34,8 +34,7 @@ std::string command_list() {
 }  // namespace
 
 std::vector<ScriptCommand> load_script(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot read the script: check that the file exists");
+  std::istringstream in(read_input_file(path, "a window script"));
   std::vector<ScriptCommand> script;
   std::string text;
   for (int line = 1; std::getline(in, text); ++line) {

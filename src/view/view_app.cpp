@@ -603,7 +603,7 @@ std::string ViewApp::save_scene(const std::string& path) {
   view.lights = scene_.lights;
   view.settings = scene_.settings;
   view.camera = camera_.camera();
-  write_file_atomically(path, scene_json_for_view(options_.render.scene, view, prepare(0).request));
+  write_output_file(path, scene_json_for_view(options_.render.scene, view, prepare(0).request));
   return "wrote " + path;
 }
 
@@ -651,7 +651,7 @@ std::string ViewApp::save_screenshot(const std::string& path) {
                                  {"zoom", viewport_.zoom},
                                  {"image", {width_, height_}},
                                  {"panels", places}};
-  write_file_atomically(path + ".json", layout.dump(2) + "\n");
+  write_output_file(path + ".json", layout.dump(2) + "\n");
   return "wrote " + path;
 }
 
@@ -818,9 +818,9 @@ void ViewApp::run_script_command(const ScriptCommand& c) {
   } else if (c.name == "screenshot") {
     screenshot_path_ = c.args[0];
   } else if (c.name == "inspect") {
-    write_file_atomically(c.args[0], inspector_json());
+    write_output_file(c.args[0], inspector_json());
   } else if (c.name == "figures") {
-    write_file_atomically(c.args[0], figures_json());
+    write_output_file(c.args[0], figures_json());
   } else if (c.name == "save-scene") {
     std::printf("%s\n", save_scene(c.args[0]).c_str());
   } else if (c.name == "save-diff") {
@@ -846,7 +846,7 @@ void ViewApp::run_script_command(const ScriptCommand& c) {
                                   {"size", {width_, height_}},
                                   {"a", sides_[0].pipeline},
                                   {"b", sides_[1].pipeline}};
-    write_file_atomically(c.args[0], stats.dump(2) + "\n");
+    write_output_file(c.args[0], stats.dump(2) + "\n");
     std::printf(
         "frames %zu: median %.1f ms, 95th percentile %.1f ms, %.1f updated frames a second\n",
         times.size(), median, p95, median > 0 ? 1000.0 / median : 0.0);

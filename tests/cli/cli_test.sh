@@ -184,7 +184,11 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
     [ ! -e "$work/x.jpg" ] && pass "no x.jpg left behind" || fail "render -o x.jpg wrote a file"
     (cd "$work" && timeout 60 "$pipediff" render --scene "$data/ok_triangle.obj" --size 40x30 -o - >"$work/stdout.png" 2>"$work/err"); rc=$?
     if [ "$rc" -eq 0 ] && [ ! -e "$work/-" ] && identify -format '%m %wx%h' "$work/stdout.png" 2>/dev/null | grep -q "^PNG 40x30$"; then pass "render -o - writes the PNG to standard output"; else fail "render -o -: exit $rc $(cat "$work/err")"; fi
-    expect_error "compare --heatmap -" "--heatmap -" compare "$work/no/such/dir/x.png" "$work/no/such/dir/x.png" --heatmap -
+    # - is standard output everywhere: compare's heatmap there, its figures then on stderr.
+    run render --scene "$data/ok_triangle.obj" --size 40x30 -o "$work/tri.png"
+    timeout 60 "$pipediff" compare "$work/tri.png" "$work/stdout.png" --heatmap - >"$work/heat.png" 2>"$work/err"; rc=$?
+    if [ "$rc" -eq 0 ] && identify -format '%m %wx%h' "$work/heat.png" 2>/dev/null | grep -q "^PNG 40x30$" && grep -q "^pass: max_abs 0" "$work/err"; then pass "compare --heatmap - writes the PNG to standard output, the figures to stderr"; else fail "compare --heatmap -: exit $rc $(head -c 300 "$work/err")"; fi
+    expect_error "compare --heatmap - --json -" "both name standard output" compare "$work/tri.png" "$work/tri.png" --heatmap - --json -
     expect_error "huge --size" "--size" render --scene "$data/ok_triangle.obj" --size 100000x100000 -o "$work/x.png"
     expect_error "malformed --size" "--size" render --scene "$data/ok_triangle.obj" --size 12by4 -o "$work/x.png"
     expect_error "huge size in a scene file" "huge_size.json" render --scene "$data/huge_size.json" -o "$work/x.png"
@@ -202,8 +206,9 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
     chmod 000 "$work/locked.obj"
     as_user=()
     [ "$(id -u)" -eq 0 ] && as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups)
-    rm -f "$work/x.png"
-    "${as_user[@]}" "$pipediff" render --scene "$work/locked.obj" -o "$work/x.png" >"$work/out" 2>"$work/err"
+    # Its output in a folder everyone may write: the output is checked first, and must pass.
+    mkdir -p "$work/anyone" && chmod 777 "$work/anyone"
+    "${as_user[@]}" "$pipediff" render --scene "$work/locked.obj" -o "$work/anyone/x.png" >"$work/out" 2>"$work/err"
     rc=$?
     if [ "$rc" -eq 2 ] && grep -q "locked.obj" "$work/err" && [ "$(wc -l <"$work/err")" -eq 1 ]; then
       pass "unreadable model: $(cat "$work/err")"
@@ -244,7 +249,7 @@ assert d["bounds"]["min"] == [0, 0, 0] and abs(d["bounds"]["max"][1] - 548.8) < 
     mkdir -p "$work/user" && echo mine > "$work/user/notes.txt"
     expect_error "diff refuses a folder of other files" "holds 'notes.txt'" diff --scene cornell --size 32x32 --out "$work/user"
     [ "$(ls "$work/user")" = notes.txt ] && pass "the user's folder is left as it was" || fail "diff touched $work/user: $(ls "$work/user")"
-    expect_error "diff --out names a file" "(Not a directory)" diff --scene cornell --size 32x32 --out "$work/user/notes.txt"
+    expect_error "diff --out names a file" "is not a folder" diff --scene cornell --size 32x32 --out "$work/user/notes.txt"
     run diff --scene cornell --size 32x32 --out "$work/twice"
     run diff --scene cornell --size 48x48 --out "$work/twice"
     sizes=$(identify -format '%w ' "$work/twice"/a.png "$work/twice"/b.png "$work/twice"/heatmap.png "$work/twice"/mask.png)

@@ -229,7 +229,7 @@ manifest)
       pass "$1: $(cat "$work/err")"
     else fail "$1: exit $rc: $(cat "$work/err")"; fi
   }
-  bad "not JSON" "bad.json: not valid JSON" '{"groups": ['
+  bad "not JSON" "bad.json:1: not valid JSON" '{"groups": ['
   bad "no groups" "groups: a manifest needs" '{}'
   bad "an unknown key" "groups[0]: unknown key 'scene'" '{"groups": [{"name": "g", "scene": "cornell", "a": "cpu-raster", "b": "gl-shader"}]}'
   bad "an unknown pipeline" "groups[0].b: " '{"groups": [{"name": "g", "scenes": "cornell", "a": "cpu-raster", "b": "vulkan"}]}'

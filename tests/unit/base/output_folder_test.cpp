@@ -35,15 +35,15 @@ TEST(OutputFolder, NothingAppearsUntilCommitAndNothingIsLeftWithout) {
   const std::string target = dir.file("out");
   {
     OutputFolder out(target);
-    write_file_atomically(out.file("a.png"), "first");
+    write_output_file(out.file("a.png"), "first");
     EXPECT_FALSE(fs::exists(target));
     EXPECT_EQ(entries(dir.file("")).size(), 1u);  // the staging folder beside it
   }  // a failure before commit: the staging folder goes
   EXPECT_TRUE(entries(dir.file("")).empty());
   {
     OutputFolder out(target);
-    write_file_atomically(out.file("a.png"), "first");
-    write_file_atomically(out.file("report.json"), "{}");
+    write_output_file(out.file("a.png"), "first");
+    write_output_file(out.file("report.json"), "{}");
     out.commit();
   }
   EXPECT_EQ(entries(target), (std::set<std::string>{"a.png", "report.json"}));
@@ -55,13 +55,13 @@ TEST(OutputFolder, ARunReplacesAnEarlierRunWhole) {
   const std::string target = dir.file("out");
   {
     OutputFolder out(target);
-    write_file_atomically(out.file("a.png"), "old");
-    write_file_atomically(out.file("step-01-coverage.png"), "old");
+    write_output_file(out.file("a.png"), "old");
+    write_output_file(out.file("step-01-coverage.png"), "old");
     out.commit();
   }
   {
     OutputFolder out(target);
-    write_file_atomically(out.file("a.png"), "new");
+    write_output_file(out.file("a.png"), "new");
     out.commit();
   }
   EXPECT_EQ(entries(target), (std::set<std::string>{"a.png"}));  // no step left from the old
@@ -71,11 +71,11 @@ TEST(OutputFolder, ARunReplacesAnEarlierRunWhole) {
 
 TEST(OutputFolder, RefusesFilesAndFoldersOfOtherFiles) {
   TempDir dir;
-  write_file_atomically(dir.file("notes.txt"), "mine");
+  write_output_file(dir.file("notes.txt"), "mine");
   EXPECT_THROW(OutputFolder(dir.file("notes.txt")), InputError);
   fs::create_directory(dir.file("photos"));
-  write_file_atomically(dir.file("photos/a.png"), "a picture of pipediff's name");
-  write_file_atomically(dir.file("photos/holiday.png"), "mine");
+  write_output_file(dir.file("photos/a.png"), "a picture of pipediff's name");
+  write_output_file(dir.file("photos/holiday.png"), "mine");
   try {
     OutputFolder out(dir.file("photos"));
     FAIL() << "a folder of other files was taken";

@@ -320,7 +320,8 @@ TEST(LoadImageTest, DirectoryThrows) {
   TempDir dir;
   const InputError error =
       expect_input_error([&] { load_image(dir.path().string()); }, dir.path().string());
-  EXPECT_NE(std::string(error.what()).find("directory"), std::string::npos) << error.what();
+  EXPECT_NE(std::string(error.what()).find("is a folder, not an image"), std::string::npos)
+      << error.what();
 }
 
 TEST(LoadImageTest, EmptyFileThrows) {

@@ -360,7 +360,7 @@ TEST(ObjLoaderErrorTest, MissingFileAndDirectory) {
     ADD_FAILURE() << "no error for a directory";
   } catch (const InputError& error) {
     EXPECT_EQ(error.file(), dir.str());
-    EXPECT_NE(std::string(error.what()).find("directory"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("is a folder, not an OBJ file"), std::string::npos);
   }
   EXPECT_TRUE(scene.meshes.empty());
 }

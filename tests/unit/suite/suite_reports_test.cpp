@@ -88,7 +88,24 @@ SuiteResult hand_made() {
                 BaselineStatus::as_expected, BaselineStatus::as_expected,
                 BaselineStatus::fixed,       BaselineStatus::as_expected,
                 BaselineStatus::new_failure};
+  r.run = RunIdentity{1, 1, 7, "0123456789abcdef", "fedcba9876543210"};
   return r;
+}
+
+// Shard k of n of hand_made(): its cases k-1, k-1+n, ... as --shard k/n takes them.
+SuiteResult shard_of(int k, int n) {
+  const SuiteResult whole = hand_made();
+  SuiteResult part = whole;
+  part.cases.clear();
+  part.baseline.clear();
+  for (std::size_t i = std::size_t(k - 1); i < whole.cases.size(); i += std::size_t(n)) {
+    part.cases.push_back(whole.cases[i]);
+    part.baseline.push_back(whole.baseline[i]);
+  }
+  part.run->shard = k;
+  part.run->shards = n;
+  part.seconds = 1.0 + k;
+  return part;
 }
 
 void expect_same(const SuiteResult& got, const SuiteResult& want) {
@@ -123,6 +140,13 @@ void expect_same(const SuiteResult& got, const SuiteResult& want) {
     EXPECT_EQ(gf.shading, wf.shading);
   }
   EXPECT_EQ(got.baseline, want.baseline);
+  ASSERT_EQ(got.run.has_value(), want.run.has_value());
+  if (!want.run) return;
+  EXPECT_EQ(got.run->shard, want.run->shard);
+  EXPECT_EQ(got.run->shards, want.run->shards);
+  EXPECT_EQ(got.run->cases_in_all, want.run->cases_in_all);
+  EXPECT_EQ(got.run->cases_digest, want.run->cases_digest);
+  EXPECT_EQ(got.run->policy_digest, want.run->policy_digest);
 }
 
 // The InputError's message that `read` throws, or "" when it throws none.
@@ -171,7 +195,7 @@ void write_case_folder(const std::string& folder) {
   const Image heatmap = error_heatmap(result);
   save_png(folder + "/composite.png",
            composite({{&a, "A"}, {&b, "B"}, {&heatmap, "difference"}}, "max_abs 128"));
-  write_file_atomically(folder + "/report.html", "<!doctype html><title>case</title>\n");
+  write_output_file(folder + "/report.html", "<!doctype html><title>case</title>\n");
 }
 
 TEST(SuiteJson, RoundTripsExactly) {
@@ -228,7 +252,7 @@ TEST(SuiteJson, RefusesMalformedInputNamingTheKey) {
     change(copy);
     return parse_error(copy.dump());
   };
-  EXPECT_NE(parse_error("{\"cases\": [").find("shard.json: not valid JSON"), std::string::npos);
+  EXPECT_NE(parse_error("{\"cases\": [").find("shard.json:1: not valid JSON"), std::string::npos);
   EXPECT_NE(parse_error("[1, 2]").find("shard.json: not a suite's JSON results"),
             std::string::npos);
   EXPECT_EQ(with([](auto& c) { c["cases"][0].erase("group"); }),
@@ -249,43 +273,91 @@ TEST(SuiteJson, RefusesMalformedInputNamingTheKey) {
   EXPECT_EQ(with([](auto& c) { c["counts"]["Fail"] = 2; }),
             "shard.json: counts.Fail: says 2, the cases hold 1");
   EXPECT_EQ(with([](auto& c) { c.erase("version"); }), "shard.json: no \"version\"");
+  EXPECT_EQ(with([](auto& c) { c["run"]["shard"] = "3/2"; }),
+            "shard.json: run.shard: expected K/N with 1 <= K <= N, got \"3/2\"");
+  // A value quoted in an error is cut short: the message does not grow with it.
+  EXPECT_EQ(with([](auto& c) { c["cases"][0]["name"] = std::vector<int>(100000, 7); }),
+            "shard.json: cases[0].name: expected a string, got "
+            "[7,7,7,7,7,7,7,7,7,7,7,7,7,7,7,7,7,... (200001 bytes in all)");
+  // Nested past the limit: one line naming where, not a crash of a recursive walk.
+  EXPECT_EQ(parse_error("{\"cases\": [], \"run\": {\"shard\": " + std::string(100000, '[') +
+                        std::string(100000, ']') + "}}"),
+            "shard.json:1: nested deeper than 64 levels at run.shard[0][0][0][0][0][0]...; no "
+            "pipediff file nests that deep");
   // A key it does not know is passed over.
   EXPECT_EQ(with([](auto& c) { c["cases"][0]["later"] = true; }), "");
 }
 
-TEST(SuiteMerge, JoinsShardsInOrder) {
+TEST(SuiteMerge, JoinsTheShardsOfOneRun) {
   const SuiteResult whole = hand_made();
-  SuiteResult first = whole, second = whole;
-  first.cases.resize(3);
-  first.baseline.resize(3);
-  first.seconds = 4.0;
-  second.cases.erase(second.cases.begin(), second.cases.begin() + 3);
-  second.baseline.erase(second.baseline.begin(), second.baseline.begin() + 3);
-  SuiteResult expected = whole;
-  expected.seconds = second.seconds;  // the longest shard's
+  SuiteResult first = shard_of(1, 2), second = shard_of(2, 2);
   const SuiteResult merged = merge_suite_results({parse_suite_json(suite_json(first), "1.json"),
-                                                  parse_suite_json(suite_json(second), "2.json")});
-  expect_same(merged, expected);
+                                                  parse_suite_json(suite_json(second), "2.json")},
+                                                 {"1.json", "2.json"});
+  // The shards' cases one after another, each shard in its own order.
+  ASSERT_EQ(merged.cases.size(), whole.cases.size());
+  for (std::size_t i = 0; i < first.cases.size(); ++i)
+    EXPECT_EQ(merged.cases[i].name, first.cases[i].name);
+  for (std::size_t i = 0; i < second.cases.size(); ++i)
+    EXPECT_EQ(merged.cases[first.cases.size() + i].name, second.cases[i].name);
+  EXPECT_EQ(merged.seconds, 3.0);  // the longest shard's
+  EXPECT_EQ(merged.manifest, whole.manifest);
+  ASSERT_TRUE(merged.run);
+  EXPECT_EQ(merged.run->shards, 1);  // a whole run again
+  EXPECT_EQ(merged.run->cases_in_all, 7u);
+  EXPECT_EQ(merged.baseline.size(), 7u);
   // A shard without baseline statuses: the merged cases have none.
   second.baseline.clear();
   EXPECT_TRUE(merge_suite_results({first, second}).baseline.empty());
-  // Shards of other manifests say so in the manifest.
-  second.manifest = "other.json";
-  EXPECT_EQ(merge_suite_results({first, second}).manifest, "suites/conformance.json, other.json");
+  // An empty shard (more shards than cases) merges too.
+  SuiteResult none = shard_of(8, 8);
+  EXPECT_TRUE(none.cases.empty());
+  std::vector<SuiteResult> eight;
+  for (int k = 1; k <= 8; ++k) eight.push_back(shard_of(k, 8));
+  EXPECT_EQ(merge_suite_results(eight).cases.size(), 7u);
 }
 
-TEST(SuiteMerge, RefusesACaseInTwoShards) {
-  const SuiteResult r = hand_made();
-  SuiteResult other;
-  other.cases = {r.cases[4]};
-  try {
-    merge_suite_results({r, other});
-    FAIL() << "merged a case twice";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "case 'ray.flake' is in shard 1 and shard 2: merge the results of distinct "
-                 "shards");
-  }
+TEST(SuiteMerge, RefusesWhatIsNotTheShardsOfOneRun) {
+  const SuiteResult first = shard_of(1, 3), second = shard_of(2, 3), third = shard_of(3, 3);
+  auto error = [](std::vector<SuiteResult> parts) {
+    return parse_error_of([&] { merge_suite_results(parts, {"1.json", "2.json", "3.json"}); });
+  };
+  EXPECT_EQ(error({first, third}), "shard 2/3 is missing: give the JSON results of all 3 shards");
+  EXPECT_EQ(error({first, first, third}),
+            "1.json (shard 1/3) and 2.json (shard 1/3) are the same shard");
+  SuiteResult other = second;
+  other.run->cases_digest = "another manifest";
+  EXPECT_EQ(error({first, other, third}),
+            "2.json (shard 2/3) drew other cases than 1.json (shard 1/3) (another manifest, or "
+            "another --filter): merge the shards of one run");
+  other = second;
+  other.run->policy_digest = "another policy";
+  EXPECT_EQ(error({first, other, third}),
+            "2.json (shard 2/3) judged its cases by other policies than 1.json (shard 1/3) (the "
+            "manifest's policies changed between them): run them again");
+  other = second;
+  other.version = "pipediff 0.2";
+  EXPECT_EQ(error({first, other, third}),
+            "2.json (shard 2/3) was written by pipediff 0.2, 1.json (shard 1/3) by pipediff 0.1: "
+            "run every shard with one pipediff");
+  other = shard_of(2, 4);
+  EXPECT_EQ(error({first, other, third}),
+            "2.json (shard 2/4) is one of 4 shards, 1.json (shard 1/3) one of 3");
+  other = second;
+  other.run.reset();
+  EXPECT_EQ(error({first, other, third}),
+            "2.json: says nothing of the run it is part of (no \"run\": written by an older "
+            "pipediff?); run that shard again");
+  other = second;
+  other.cases.pop_back();
+  other.baseline.pop_back();
+  EXPECT_EQ(error({first, other, third}),
+            "the shards hold 6 cases, their run 7: a shard was cut short or edited; run it again");
+  other = second;
+  other.cases.push_back(first.cases[0]);
+  other.baseline.push_back(first.baseline[0]);
+  EXPECT_EQ(error({first, other, third}),
+            "case 'raster.pass' is in shard 1 and shard 2: merge the results of distinct shards");
 }
 
 TEST(SuiteJunit, CountsAndElements) {
@@ -326,7 +398,7 @@ TEST(SuiteJunit, AnIndependentParserAgrees) {
   write_case_folder(dir.file("out/cases/ray.warn"));
   write_case_folder(dir.file("out/cases/ray.crash"));
   const std::string file = dir.file("junit.xml");
-  write_file_atomically(file, suite_junit_xml(hand_made(), dir.file("out")));
+  write_output_file(file, suite_junit_xml(hand_made(), dir.file("out")));
   const std::string check = "python3 " + scripts + "/check_junit.py " + file;
   EXPECT_EQ(run(check + " --tests 7 --failures 1 --errors 1 --skipped 2 --attachment-exists"), 0);
   // And it notices a wrong count, and an attachment that is not there.
@@ -375,10 +447,10 @@ TEST(SuiteHtml, ChromiumShowsThePageAndItsPictures) {
   std::filesystem::create_directories(dir.file("html"));
   SuiteResult without = hand_made();
   for (CaseResult& c : without.cases) c.folder.clear();
-  write_file_atomically(dir.file("html/text.html"),
-                        suite_html(without, dir.file("out"), dir.file("html")));
-  write_file_atomically(dir.file("html/index.html"),
-                        suite_html(hand_made(), dir.file("out"), dir.file("html")));
+  write_output_file(dir.file("html/text.html"),
+                    suite_html(without, dir.file("out"), dir.file("html")));
+  write_output_file(dir.file("html/index.html"),
+                    suite_html(hand_made(), dir.file("out"), dir.file("html")));
   const std::string shoot = "bash " + scripts + "/screenshot_html.sh ";
   // The page of text and badges alone (some thousand colours, from the fonts' smoothing), then
   // with the thumbnails, whose gradients must bring a thousand more.
@@ -415,7 +487,7 @@ std::vector<std::string> shown_rows(const TempDir& dir, const std::string& addre
 
 TEST(SuiteHtml, TheFiltersHideRowsInChromium) {
   TempDir dir;
-  write_file_atomically(dir.file("index.html"), suite_html(hand_made(), "", dir.str()));
+  write_output_file(dir.file("index.html"), suite_html(hand_made(), "", dir.str()));
   const std::string page = "file://" + dir.file("index.html");
   EXPECT_EQ(shown_rows(dir, page).size(), 7u);
   // Group ray: its three cases.

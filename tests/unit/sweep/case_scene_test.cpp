@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "base/input_file.h"
 #include "base/output_file.h"
 #include "base/warnings.h"
 #include "scene/scene_file.h"
@@ -48,7 +49,7 @@ void check_round_trip(const std::string& spec, const std::string& scene_path,
   for (int index = 0; index < 20; ++index) {
     const SweepCase c = random_case(8, index, limits);
     apply_case(c, expected);
-    write_file_atomically(scene_path, case_scene_json(spec, c, scene_path, root, "test"));
+    write_output_file(scene_path, case_scene_json(spec, c, scene_path, root, "test"));
     SCOPED_TRACE(spec + " case " + std::to_string(index));
     expect_same_view(expected, load_scene(scene_path));
   }
@@ -67,7 +68,7 @@ TEST(CaseScene, ABareObjIsNamedByItsAbsolutePath) {
   const std::string obj = PIPEDIFF_TEST_DATA "/loader_textured.obj";
   ASSERT_TRUE(std::filesystem::exists(obj));
   check_round_trip(obj, dir.file("scene.json"), dir.file(""));
-  const std::string text = read_file(dir.file("scene.json"));
+  const std::string text = read_input_file(dir.file("scene.json"), "a scene");
   EXPECT_NE(text.find(std::filesystem::absolute(obj).lexically_normal().string()),
             std::string::npos);
 }
@@ -79,8 +80,9 @@ TEST(CaseScene, AModelOfTheSweepsFolderIsNamedRelativeSoTheFolderCanMove) {
   const std::vector<GeneratedModel> models = write_generated_models(dir.file("sweep/models"));
   const std::string scene = dir.file("sweep/failures/case-0001/scene.json");
   check_round_trip(models.front().file, scene, dir.file("sweep"));
-  EXPECT_NE(read_file(scene).find("\"../../models/" + models.front().name + ".obj\""),
-            std::string::npos);
+  EXPECT_NE(
+      read_input_file(scene, "a scene").find("\"../../models/" + models.front().name + ".obj\""),
+      std::string::npos);
   std::filesystem::rename(dir.file("sweep"), dir.file("moved"));
   EXPECT_NO_THROW(load_scene(dir.file("moved/failures/case-0001/scene.json")));
 }

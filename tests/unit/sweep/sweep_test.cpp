@@ -36,7 +36,7 @@ TEST(Sweep, EveryCaseIsDrawnAndItsSceneFileDrawsItAgain) {
     EXPECT_NE(c.failure, Failure::error) << c.error;
     // Drawn again from its scene file alone, with the rules the command names.
     const std::string file = dir.file("case.json");
-    write_file_atomically(
+    write_output_file(
         file, case_scene_json(result.models[c.model].spec, c.view, file, dir.file(""), "test"));
     const Scene scene = load_scene(file);
     RenderRequest request = request_from_scene(scene);
