@@ -1,6 +1,6 @@
 # libFuzzer targets (clang, with ASan and UBSan; the whole build is instrumented when
 # PIPEDIFF_FUZZ is on: see the top CMakeLists.txt). scripts/fuzz.sh builds and runs them.
-set(PIPEDIFF_FUZZ_TARGETS obj mtl ppm image scene bvh)
+set(PIPEDIFF_FUZZ_TARGETS obj mtl ppm image scene bvh manifest shard compare)
 add_custom_target(pipediff_fuzzers)
 foreach(name ${PIPEDIFF_FUZZ_TARGETS})
   add_executable(pipediff_fuzz_${name} ${name}_fuzz.cpp)
@@ -15,3 +15,6 @@ target_link_libraries(pipediff_fuzz_scene PRIVATE pipediff_scene)
 target_compile_definitions(pipediff_fuzz_scene PRIVATE
   PIPEDIFF_FUZZ_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 target_link_libraries(pipediff_fuzz_bvh PRIVATE pipediff_reference)
+target_link_libraries(pipediff_fuzz_manifest PRIVATE pipediff_suite)
+target_link_libraries(pipediff_fuzz_shard PRIVATE pipediff_suite)
+target_link_libraries(pipediff_fuzz_compare PRIVATE pipediff_compare)

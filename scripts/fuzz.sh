@@ -4,7 +4,7 @@
 # reproducers of what was found before, which must all pass), then for SECONDS on its corpus,
 # seeded from scenes/, tests/data, fuzz/models and Debian's assimp-testmodels.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   (default 60 s each; targets: obj mtl ppm image
-# scene bvh). PIPEDIFF_FUZZ_RUNS=N runs each target N executions instead of SECONDS, and
+# scene bvh manifest shard compare). PIPEDIFF_FUZZ_RUNS=N runs each target N executions instead of SECONDS, and
 # PIPEDIFF_FUZZ_MAX_LEN sets the largest input (default 16384 bytes). A finding is saved as
 # build-fuzz/findings/TARGET-crash-... and fails the run.
 set -euo pipefail
@@ -12,13 +12,14 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 [ $# -gt 0 ] && shift
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(obj mtl ppm image scene bvh)
+[ ${#targets[@]} -gt 0 ] || targets=(obj mtl ppm image scene bvh manifest shard compare)
 
 # -O1 and line tables only: a fuzzer's speed and a finding's file:line, at much less build time
-# than -O2 -g.
+# than -O2 -g. Assertions on (no NDEBUG), and libstdc++'s own checks of indices and iterators: a
+# broken invariant is a finding, not a quiet wrong answer.
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=None \
-  "-DCMAKE_CXX_FLAGS=-O1 -gline-tables-only -DNDEBUG" -DPIPEDIFF_FUZZ=ON -DBUILD_TESTING=OFF \
-  -DPIPEDIFF_BENCHMARKS=OFF >/dev/null
+  "-DCMAKE_CXX_FLAGS=-O1 -gline-tables-only -D_GLIBCXX_ASSERTIONS" -DPIPEDIFF_FUZZ=ON \
+  -DBUILD_TESTING=OFF -DPIPEDIFF_BENCHMARKS=OFF >/dev/null
 # The fuzzers and what they link, instrumented; then every other file of the project checked by
 # clang without code generation, so that this is also the check that clang builds it all.
 if ! cmake --build build-fuzz --parallel "$(nproc)" --target "${targets[@]/#/pipediff_fuzz_}" \
@@ -37,6 +38,8 @@ seeds() {
     ppm) ls scenes/*.ppm tests/data/*.ppm tests/data/hostile/*.ppm ;;
     image) ls scenes/*.ppm tests/data/*.ppm "$assimp"/*.jpg images/readme-gl-fixed.png ;;
     scene) ls scenes/*.json tests/data/hostile/*.json ;;
+    manifest) ls tests/conformance/*.json examples/*/*.json fuzz/seeds/manifest/* ;;
+    shard | compare) ls fuzz/seeds/"$1"/* ;;
   esac 2>/dev/null || true  # a pattern without matches is not an error
 }
 

@@ -94,6 +94,7 @@ pipediff_test_binary(pipediff_pipeline_tests
 pipediff_test_binary(pipediff_suite_tests
   SOURCES
     unit/suite/manifest_test.cpp
+    unit/suite/outside_command_test.cpp
     unit/suite/suite_reports_test.cpp
   LIBRARIES pipediff_suite nlohmann_json::nlohmann_json)
 

@@ -142,6 +142,23 @@ void keep_logs(const OutputFolder& folder, std::initializer_list<const CommandLo
   }
 }
 
+// A command that failed keeps what it printed in the case's folder. A folder that cannot be
+// made for a reason of the case's own (a file of the user's in its place) is said in the
+// message; a full disk stops the run (OutputError).
+void keep_failed_command_log(const std::string& case_name, const CommandLog& log,
+                             CaseResult& result, const std::string& out) {
+  try {
+    OutputFolder folder(out + "/" + folder_name(case_name));
+    keep_logs(folder, {&log});
+    folder.commit();
+    result.folder = folder_name(case_name);
+  } catch (const OutputError&) {
+    throw;
+  } catch (const InputError& e) {
+    result.message += std::string("; its output could not be kept: ") + e.what();
+  }
+}
+
 }  // namespace
 
 std::vector<std::uint32_t> decode_id_image(const Image& ids, int width, int height,
@@ -396,12 +413,7 @@ CaseResult CaseRunner::run(const SuiteCase& c) {
   } catch (const CaseStop& stop) {
     result.outcome = stop.outcome;
     result.message = stop.message;
-    if (!stop.log.name.empty()) {
-      OutputFolder folder(out_ + "/" + folder_name(c.name));
-      keep_logs(folder, {&stop.log});
-      folder.commit();
-      result.folder = folder_name(c.name);
-    }
+    if (!stop.log.name.empty()) keep_failed_command_log(c.name, stop.log, result, out_);
   } catch (const OutputError&) {
     throw;  // the run's outputs cannot be written: not this case's outcome (worker_main)
   } catch (const InputError& e) {

@@ -71,6 +71,17 @@ std::string picture_cell(const CaseResult& c, const std::string& out_dir,
                          const std::string& html_dir) {
   if (c.folder.empty()) return "";
   const fs::path folder = fs::path(out_dir.empty() ? "." : out_dir) / c.folder;
+  // A case that could not compare (a command that failed) keeps what it printed, not a picture.
+  std::error_code ec;
+  if (fs::is_directory(folder, ec) && !fs::exists(folder / "composite.png", ec)) {
+    std::string links;
+    for (const char* log : {"command-a.log", "command-b.log"}) {
+      if (!fs::exists(folder / log, ec)) continue;
+      links += (links.empty() ? "" : "<br>") + std::string("<a href=\"") +
+               escape_html(link_from(folder / log, html_dir)) + "\">" + log + "</a>";
+    }
+    return links;
+  }
   std::string picture;
   try {
     picture = "<img class=\"thumb\" width=\"240\" alt=\"" + html(c.name) +

@@ -137,9 +137,16 @@ std::string testcase(const SuiteResult& result, std::size_t index, const std::st
     if (!line.empty()) out.push_back(line);
   }
   if (!c.folder.empty()) {
-    const std::filesystem::path dir = out_dir.empty() ? std::filesystem::path(c.folder)
-                                                      : std::filesystem::path(out_dir) / c.folder;
-    out.push_back("[[ATTACHMENT|" + (dir / "composite.png").string() + "]]");
+    namespace fs = std::filesystem;
+    const fs::path dir = out_dir.empty() ? fs::path(c.folder) : fs::path(out_dir) / c.folder;
+    // The composite, unless the folder is there without one (a command that failed: its logs).
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec) || fs::exists(dir / "composite.png", ec)) {
+      out.push_back("[[ATTACHMENT|" + (dir / "composite.png").string() + "]]");
+    }
+    for (const char* log : {"command-a.log", "command-b.log"}) {
+      if (fs::exists(dir / log, ec)) out.push_back("[[ATTACHMENT|" + (dir / log).string() + "]]");
+    }
   }
   if (!out.empty()) body += "      <system-out>" + xml_lines(out) + "</system-out>\n";
   return xml + (body.empty() ? "/>\n" : ">\n" + body + "    </testcase>\n");

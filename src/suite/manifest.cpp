@@ -434,12 +434,17 @@ void add_random_cases(const Reader& r, const json& g, const std::string& where,
 }  // namespace
 
 Manifest load_manifest(const std::string& path, const std::string& generated_folder) {
+  return parse_manifest(read_input_file(path, "a manifest"), path, generated_folder);
+}
+
+Manifest parse_manifest(std::string_view text, const std::string& path,
+                        const std::string& generated_folder) {
   Manifest manifest;
   manifest.path = path;
   manifest.folder = std::filesystem::path(path).parent_path().string();
   if (manifest.folder.empty()) manifest.folder = ".";
   const Reader r(path);
-  const json root = parse_json(read_input_file(path, "a manifest"), path);
+  const json root = parse_json(text, path);
   r.only_keys(root, "manifest",
               {"description", "policy", "warn_policy", "timeout", "gl_version", "groups"});
   if (root.contains("description")) {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "compare/compare.h"
@@ -71,6 +72,10 @@ struct Manifest {
 // unknown keys, wrong types, unknown pipelines or policies, duplicate case names. Generated
 // models of random groups are written into `generated_folder`.
 Manifest load_manifest(const std::string& path, const std::string& generated_folder);
+// The same on the manifest's text; `path` names it in messages and its folder is where relative
+// paths start.
+Manifest parse_manifest(std::string_view text, const std::string& path,
+                        const std::string& generated_folder);
 
 // Whether `name` matches the glob (`*` any run of characters, `?` one, as fnmatch).
 bool matches_filter(const std::string& name, const std::string& glob);

@@ -319,8 +319,12 @@ caps)
   {"name": "named", "scene": "cornell", "size": "48x48", "a": "cpu-raster",
    "b": {"command": "exit 4 # {out}", "name": "$(printf 'n%.0s' $(seq 3000))"}}]}]}
 EOF
-  run suite "$work/m.json" --out "$work/o" --json "$work/r.json" --junit "$work/j.xml" --no-rerun
+  run suite "$work/m.json" --out "$work/o" --json "$work/r.json" --junit "$work/j.xml" --html "$work/h" --no-rerun
   [ "$rc" -eq 1 ] && pass "the failing commands fail the run: exit 1" || fail "exit $rc"
+  grep -qF "[[ATTACHMENT|$work/o/cases/talk.loud/command-b.log]]" "$work/j.xml" && ! grep -qF "talk.loud/composite.png" "$work/j.xml" &&
+    pass "JUnit attaches the command's log, and no composite it does not have" || fail "JUnit: $(grep -A3 'name="loud"' "$work/j.xml")"
+  grep -qF 'href="../o/cases/talk.loud/command-b.log"' "$work/h/index.html" &&
+    pass "the HTML page links the command's log" || fail "HTML: no link to the log"
   python3 - "$work/r.json" "$work/o" <<'PY' 2>"$work/py.err" && pass "messages capped at 1,000 bytes, the whole output in cases/NAME/command-b.log" || fail "caps: $(tail -3 "$work/py.err")"
 import json, os, sys
 cases = {c["name"]: c for c in json.load(open(sys.argv[1]))["cases"]}
