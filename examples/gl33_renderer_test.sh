@@ -74,8 +74,9 @@ PY
   then pass "$case: the id image decodes: $(cat "$work/py")"; else fail "$case: the id image: $(tail -1 "$work/py")"; fi
 done
 
-# Errors: exit 2 with one line.
-for bad in "$work/missing.json" "$here/manifest.json"; do
+# Errors: exit 2 with one line; an export nested 100,000 deep among them.
+python3 -c 'import sys; open(sys.argv[1], "w").write("{\"format\": \"pipediff-export 1\", \"x\": " + "[" * 100000 + "]" * 100000 + "}")' "$work/deep.json"
+for bad in "$work/missing.json" "$here/manifest.json" "$work/deep.json"; do
   "$renderer" "$bad" "$work/x.png" >/dev/null 2>"$work/err"
   rc=$?
   if [ "$rc" -eq 2 ] && [ "$(wc -l <"$work/err")" -eq 1 ] && [ ! -e "$work/x.png" ]; then

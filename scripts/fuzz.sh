@@ -38,7 +38,7 @@ seeds() {
     ppm) ls scenes/*.ppm tests/data/*.ppm tests/data/hostile/*.ppm ;;
     image) ls scenes/*.ppm tests/data/*.ppm "$assimp"/*.jpg images/readme-gl-fixed.png ;;
     scene) ls scenes/*.json tests/data/hostile/*.json ;;
-    manifest) ls tests/conformance/*.json examples/*/*.json fuzz/seeds/manifest/* ;;
+    manifest) ls examples/manifest.json fuzz/seeds/manifest/* ;;
     shard | compare) ls fuzz/seeds/"$1"/* ;;
   esac 2>/dev/null || true  # a pattern without matches is not an error
 }

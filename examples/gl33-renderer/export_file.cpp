@@ -142,7 +142,13 @@ Export read_export(const std::string& path) {
   const Reader read(path);
   json j;
   try {
-    j = json::parse(text);
+    // An export nests a few levels deep: a file nested far deeper is refused as it is read, not
+    // walked later by recursive code until the stack runs out.
+    constexpr int max_depth = 64;
+    j = json::parse(text, [&](int depth, json::parse_event_t, json&) {
+      if (depth > max_depth) read.fail("nested deeper than 64 levels: not a pipediff export");
+      return true;
+    });
   } catch (const json::exception& e) {
     read.fail(std::string("not JSON: ") + e.what());
   }

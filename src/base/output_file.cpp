@@ -29,7 +29,7 @@ std::string output_error_reason(int error) {
     case EACCES:
     case EPERM: return "permission denied" + system + "; check its folder's permissions";
     case ENOENT: return "its folder does not exist" + system;
-    case EFBIG: return "it is too large for its file system" + system;
+    case EFBIG: return "it is larger than a file may be here" + system;
     case EIO: return "an I/O error" + system + "; check the disk";
     default: return std::strerror(error);
   }

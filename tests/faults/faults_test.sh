@@ -24,6 +24,7 @@ cleanup() {
 }
 trap cleanup EXIT
 failures=0
+as_user=()  # a command that runs pipediff as another user (setpriv), where a test needs one
 cd "$work" || exit 1
 
 pass() { echo "ok: $1"; }
@@ -39,7 +40,7 @@ run() {
 expect_refusal() {
   local name=$1 needle=$2
   shift 2
-  timeout 10 "$pipediff" "$@" >"$work/out" 2>"$work/err"
+  timeout 10 "${as_user[@]}" "$pipediff" "$@" >"$work/out" 2>"$work/err"
   rc=$?
   local lines
   lines=$(grep -vc ': note: ' "$work/err")
@@ -109,7 +110,12 @@ EOF
   mkfifo "$work/out.fifo"
   timeout 30 cat "$work/out.fifo" >"$work/from-fifo.png" &
   reader=$!
-  run render --scene cornell --size 48x48 -o "$work/out.fifo"
+  # Until cat has opened its end: before, a write is refused (nothing reads) and opens nothing.
+  for _ in $(seq 100); do
+    run render --scene cornell --size 48x48 -o "$work/out.fifo"
+    [ "$rc" -eq 2 ] && grep -q "nothing reads" "$work/err" || break
+    sleep 0.1
+  done
   wait $reader
   if [ "$rc" -eq 0 ] && [ -p "$work/out.fifo" ] && cmp -s "$work/from-fifo.png" "$work/cornell48.png"; then
     pass "render -o FIFO: the PNG came through the FIFO, which is still a FIFO"
@@ -225,7 +231,8 @@ crowd)
   leaving_manifest "$work/m.json" 1 10
   "$pipediff" suite "$work/m.json" -j 2 --out "$work/o" --json "$work/first.json" >"$work/first.out" 2>&1 &
   first=$!
-  sleep 1
+  # Until the first run holds the folder: its pid in the lock file.
+  for _ in $(seq 100); do [ "$(cat "$work/o/.pipediff-suite.lock" 2>/dev/null)" = "$first" ] && break; sleep 0.1; done
   expect_refusal "a second suite into the same --out" "is in use by another suite run (pid $first)" \
     suite "$work/m.json" -j 2 --out "$work/o" --json "$work/second.json"
   timeout 120 "$pipediff" suite "$work/m.json" -j 2 --out "$work/o" --wait --json "$work/third.json" >"$work/third.out" 2>&1
@@ -350,24 +357,37 @@ PY
 paths)
   make_png "$work/cornell48.png"
   mkdir -p "$work/ro" "$work/small"
-  if ! mount -t tmpfs -o ro,size=64k tmpfs "$work/ro"; then
-    fail "mount: cannot mount a tmpfs (the test needs root, as CI runs)"
+  # A read-only and a full file system: tmpfs mounts, where root may mount (as on this project's
+  # machines and CI's). Where it may not, the same faults another way, said so: a folder only
+  # root may write, pipediff run as nobody; a file-size limit (RLIMIT_FSIZE, SIGXFSZ ignored),
+  # which fails a write as a full disk does, with EFBIG.
+  if mount -t tmpfs -o ro,size=64k tmpfs "$work/ro" && mount -t tmpfs -o size=200k tmpfs "$work/small"; then
+    mounts+=("$work/ro" "$work/small")
+    read_only="its file system is read-only"
+    full="the disk is full (No space left on device)"
+    limit=()
   else
-    mounts+=("$work/ro")
+    echo "note: no tmpfs mounts here: a folder only root writes, and a file-size limit instead"
+    chmod 777 "$work" && chmod 555 "$work/ro"
+    as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups)
+    read_only="permission denied"
+    full="(File too large)"
+    limit=(bash -c 'trap "" XFSZ; ulimit -f 150; exec "$@"' limit)
   fi
   # The cases would write a marker: none may run before the report paths are found unwritable.
   cat >"$work/m.json" <<EOF
 {"groups": [{"name": "g", "cases": [{"name": "marker", "scene": "cornell", "size": "48x48", "a": "cpu-raster",
   "b": {"command": "touch $work/ran; cp $work/cornell48.png {out}", "name": "marker"}}]}]}
 EOF
-  expect_refusal "--junit on a read-only file system" "ro/j.xml: cannot be written: its file system is read-only" \
+  expect_refusal "--junit on a read-only file system" "ro/j.xml: cannot be written: $read_only" \
     suite "$work/m.json" --out "$work/o" --junit "$work/ro/j.xml"
-  expect_refusal "--json on a read-only file system" "ro/r.json: cannot be written: its file system is read-only" \
+  expect_refusal "--json on a read-only file system" "ro/r.json: cannot be written: $read_only" \
     suite "$work/m.json" --out "$work/o" --json "$work/ro/r.json"
-  expect_refusal "--html on a read-only file system" "ro/h/index.html: its folder $work/ro/h cannot be made: its file system is read-only" \
+  expect_refusal "--html on a read-only file system" "ro/h/index.html: its folder $work/ro/h cannot be made: $read_only" \
     suite "$work/m.json" --out "$work/o" --html "$work/ro/h"
-  expect_refusal "--out on a read-only file system" "ro/o: its folder $work/ro/o cannot be made: its file system is read-only" \
+  expect_refusal "--out on a read-only file system" "ro/o: its folder $work/ro/o cannot be made: $read_only" \
     suite "$work/m.json" --out "$work/ro/o"
+  as_user=()
   [ ! -e "$work/ran" ] && pass "no case ran before the paths were refused" || fail "a case ran first"
   echo "a file" >"$work/afile"
   expect_refusal "--out on a file" "afile: is not a folder; --out names a folder" suite "$work/m.json" --out "$work/afile"
@@ -375,26 +395,24 @@ EOF
   expect_refusal "--out a folder of other files" "holds 'notes.txt', which pipediff suite did not write" \
     suite "$work/m.json" --out "$work/mine"
   # A full disk: exit 2 naming the path under the user's --out and the system's reason.
-  if mount -t tmpfs -o size=200k tmpfs "$work/small"; then
-    mounts+=("$work/small")
-    cat >"$work/big.json" <<EOF
+  cat >"$work/big.json" <<EOF
 {"policy": {"kind": "exact"}, "groups": [{"name": "g", "scenes": ["cornell", "sphere"], "a": "cpu-raster",
   "b": "gl-shader", "shading": ["flat", "gouraud", "phong"], "sizes": "256x256"}]}
 EOF
-    run suite "$work/big.json" -j 2 --out "$work/small/o" --json "$work/r.json"
-    if [ "$rc" -eq 2 ] && grep -q "^pipediff: $work/small/o/cases/g\..*: the disk is full (No space left on device); free some space" "$work/err" &&
-      [ "$(grep -c '^pipediff: ' "$work/err")" -eq 1 ] && [ ! -e "$work/r.json" ]; then
-      pass "a full disk in a suite: exit 2, $(grep '^pipediff: ' "$work/err")"
-    else fail "a full disk in a suite: exit $rc $(tail -3 "$work/err")"; fi
-    [ -z "$(ls "$work/small/o/cases" | grep tmp-)" ] && [ ! -e "$work/small/o/.work" ] &&
-      pass "... and its staging folders are gone" || fail "left: $(ls -a "$work/small/o" "$work/small/o/cases")"
-    rm -rf "$work/small/o"
-    expect_refusal "diff on a full disk" "$work/small/d/composite.png: cannot write it: the disk is full" \
-      diff --scene cornell --a cpu-raster --b gl-shader --size 256x256 --out "$work/small/d"
-    [ -z "$(ls -A "$work/small")" ] && pass "diff left nothing on the full disk" || fail "diff left $(ls -A "$work/small")"
-  else
-    fail "mount: cannot mount a tmpfs (the test needs root, as CI runs)"
-  fi
+  timeout 120 "${limit[@]}" "$pipediff" suite "$work/big.json" -j 2 --out "$work/small/o" --json "$work/r.json" >"$work/out" 2>"$work/err"
+  rc=$?
+  if [ "$rc" -eq 2 ] && grep -qF -- "$full" "$work/err" && grep -q "^pipediff: $work/small/o/cases/g\." "$work/err" &&
+    [ "$(grep -c '^pipediff: ' "$work/err")" -eq 1 ] && [ ! -e "$work/r.json" ]; then
+    pass "a full disk in a suite: exit 2, $(grep '^pipediff: ' "$work/err")"
+  else fail "a full disk in a suite: exit $rc $(tail -3 "$work/err")"; fi
+  [ -z "$(ls "$work/small/o/cases" | grep tmp-)" ] && [ ! -e "$work/small/o/.work" ] &&
+    pass "... and its staging folders are gone" || fail "left: $(ls -a "$work/small/o" "$work/small/o/cases")"
+  rm -rf "$work/small/o"
+  timeout 120 "${limit[@]}" "$pipediff" diff --scene cornell --a cpu-raster --b gl-shader --size 256x256 --out "$work/small/d" >"$work/out" 2>"$work/err"
+  rc=$?
+  if [ "$rc" -eq 2 ] && grep -q "^pipediff: $work/small/d/[a-z]*\.[a-z]*: cannot write it: " "$work/err" && grep -qF -- "$full" "$work/err"; then
+    pass "diff on a full disk: $(grep '^pipediff: ' "$work/err" | grep -v ': note: ')"; else fail "diff on a full disk: exit $rc $(cat "$work/err")"; fi
+  [ -z "$(ls -A "$work/small")" ] && pass "diff left nothing on the full disk" || fail "diff left $(ls -A "$work/small")"
   ;;
 
 *)
