@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libembree-dev
   libosmesa6 libosmesa6-dev libegl-dev libgl-dev libgles-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   libglfw3-dev libimgui-dev xvfb xdotool
-  assimp-testmodels imagemagick openimageio-tools chromium
+  assimp-testmodels imagemagick openimageio-tools chromium procps util-linux mount
 )
 # The npm models (the Stanford bunny) need npm; this machine image may carry its own Node.js,
 # which conflicts with Debian's npm package, so Debian's is installed only where none exists.
