@@ -3,7 +3,9 @@
 // random groups go into a folder of the fuzzer's own. A random group over the model sets that
 // load many or large models (all, assimp, builtin, bunny, bunnies, generated) takes a second an
 // input, and their loading is the OBJ fuzzer's and the sweep tests' to check: such inputs are
-// passed over, so that the parsing gets its millions of runs.
+// passed over, so that the parsing gets its millions of runs. For the same reason a manifest here
+// holds at most 500 cases, not a million: 88,880 random views took 12 s to make and send
+// under the sanitizers, and the cap's refusal is what such an input meets.
 #include <string>
 #include <string_view>
 
@@ -16,8 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (text.find(heavy) != text.npos) return 0;
   }
   pipediff::fuzz::expect_input_error_or_success([&] {
-    const pipediff::Manifest manifest =
-        pipediff::parse_manifest(text, "/tmp/fuzz/manifest.json", "/tmp/pipediff-fuzz-generated");
+    const pipediff::Manifest manifest = pipediff::parse_manifest(
+        text, "/tmp/fuzz/manifest.json", "/tmp/pipediff-fuzz-generated", 500);
     const std::vector<pipediff::SuiteCase> back =
         pipediff::parse_cases_json(pipediff::cases_json(manifest.cases));
     if (back.size() != manifest.cases.size()) __builtin_trap();

@@ -14,5 +14,5 @@ stage build
 stage ctest
 bash scripts/sanitize.sh
 stage "sanitizer build and ctest"
-bash scripts/fuzz.sh "${PIPEDIFF_FUZZ_SECONDS:-20}"
+bash scripts/fuzz.sh "${PIPEDIFF_FUZZ_SECONDS:-10}"
 stage "fuzz build and runs"

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -276,9 +277,23 @@ void name_golden(SuiteSide& side, const std::string& case_name) {
   if (at != std::string::npos) side.golden.replace(at, 6, case_name);
 }
 
+// Refuses a group that would take the manifest past `max_cases`, before any of its cases is
+// made. `adding` is SIZE_MAX where counting it overflowed.
+void check_case_count(const Reader& r, const std::string& where, std::size_t before,
+                      std::size_t adding, std::size_t max_cases) {
+  if (adding <= max_cases && before <= max_cases - adding) return;
+  const std::string count =
+      adding == SIZE_MAX ? "over " + std::to_string(SIZE_MAX) : std::to_string(adding);
+  r.fail(where,
+         "expands to " + count + " cases, " +
+             (before ? "which with the " + std::to_string(before) + " before it pass " : "past ") +
+             "the " + std::to_string(max_cases) +
+             " a manifest may hold; split the suite into several manifests");
+}
+
 void add_cross_product(const Reader& r, const json& g, const std::string& where,
                        const std::string& group, const std::string& folder, const Settings& s,
-                       std::vector<SuiteCase>& cases) {
+                       std::size_t max_cases, std::vector<SuiteCase>& cases) {
   if (!g.contains("scenes") || !g.contains("a") || !g.contains("b")) {
     r.fail(where, "a group needs scenes, a and b (or cases, or random)");
   }
@@ -308,6 +323,12 @@ void add_cross_product(const Reader& r, const json& g, const std::string& where,
     }
   }
   const bool wireframe = g.contains("wireframe") && r.boolean(g["wireframe"], where + ".wireframe");
+  std::size_t product = 1;
+  for (std::size_t n : {scenes.size(), as.size(), bs.size(), rules.size(), shadings.size(),
+                        sizes.size(), contexts.size()}) {
+    if (__builtin_mul_overflow(product, n, &product)) product = SIZE_MAX;
+  }
+  check_case_count(r, where, cases.size(), product, max_cases);
 
   for (const std::string& scene : scenes) {
     for (const SuiteSide& a : as) {
@@ -349,8 +370,9 @@ void add_cross_product(const Reader& r, const json& g, const std::string& where,
 
 void add_single_cases(const Reader& r, const json& list, const std::string& where,
                       const std::string& group, const std::string& folder, const Settings& s,
-                      std::vector<SuiteCase>& cases) {
+                      std::size_t max_cases, std::vector<SuiteCase>& cases) {
   if (!list.is_array() || list.empty()) r.fail(where, "must be a non-empty array");
+  check_case_count(r, where, cases.size(), list.size(), max_cases);
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string at = where + "[" + std::to_string(i) + "]";
     const json& e = list[i];
@@ -387,8 +409,9 @@ void add_single_cases(const Reader& r, const json& list, const std::string& wher
 
 void add_random_cases(const Reader& r, const json& g, const std::string& where,
                       const std::string& group, const std::string& generated_folder,
-                      const Settings& s, std::vector<SuiteCase>& cases) {
+                      const Settings& s, std::size_t max_cases, std::vector<SuiteCase>& cases) {
   const int count = r.integer(g["random"], where + ".random", 1, 1000000);
+  check_case_count(r, where, cases.size(), std::size_t(count), max_cases);
   if (!g.contains("models")) r.fail(where, "a random group needs models (a set such as \"all\")");
   const std::vector<std::string> names = r.strings(g["models"], where + ".models");
   const std::uint64_t seed =
@@ -438,7 +461,7 @@ Manifest load_manifest(const std::string& path, const std::string& generated_fol
 }
 
 Manifest parse_manifest(std::string_view text, const std::string& path,
-                        const std::string& generated_folder) {
+                        const std::string& generated_folder, std::size_t max_cases) {
   Manifest manifest;
   manifest.path = path;
   manifest.folder = std::filesystem::path(path).parent_path().string();
@@ -469,11 +492,12 @@ Manifest parse_manifest(std::string_view text, const std::string& path,
     if (!group_names.insert(group).second) r.fail(where + ".name", "'" + group + "' twice");
     const Settings s = settings_in(r, g, where, top);
     if (g.contains("cases")) {
-      add_single_cases(r, g["cases"], where + ".cases", group, manifest.folder, s, manifest.cases);
+      add_single_cases(r, g["cases"], where + ".cases", group, manifest.folder, s, max_cases,
+                       manifest.cases);
     } else if (g.contains("random")) {
-      add_random_cases(r, g, where, group, generated_folder, s, manifest.cases);
+      add_random_cases(r, g, where, group, generated_folder, s, max_cases, manifest.cases);
     } else {
-      add_cross_product(r, g, where, group, manifest.folder, s, manifest.cases);
+      add_cross_product(r, g, where, group, manifest.folder, s, max_cases, manifest.cases);
     }
   }
   std::set<std::string> names;

@@ -74,8 +74,12 @@ struct Manifest {
 Manifest load_manifest(const std::string& path, const std::string& generated_folder);
 // The same on the manifest's text; `path` names it in messages and its folder is where relative
 // paths start.
+// A manifest expands to at most `max_cases` cases (a cross product of short lists grows past any
+// machine's memory long before its text is long).
+constexpr std::size_t max_manifest_cases = 1000000;
 Manifest parse_manifest(std::string_view text, const std::string& path,
-                        const std::string& generated_folder);
+                        const std::string& generated_folder,
+                        std::size_t max_cases = max_manifest_cases);
 
 // Whether `name` matches the glob (`*` any run of characters, `?` one, as fnmatch).
 bool matches_filter(const std::string& name, const std::string& glob);

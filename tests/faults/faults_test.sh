@@ -9,7 +9,8 @@
 #   signals  kill -9, SIGHUP, SIGTERM and SIGINT of a suite mid-run, and a normal end: nothing of
 #            the run survives in the process table; reports of an earlier run do not survive
 #   merge    --merge refuses a missing shard, another manifest's shard, another policy's
-#   caps     a command printing a megabyte on one line: messages capped, the whole in its log
+#   caps     a command printing a megabyte on one line: messages capped, the whole in its log; a
+#            manifest of a billion cases refused before any is made
 #   paths    report paths on a read-only file system checked before any case; a full disk is exit
 #            2 naming the path (tmpfs mounts made here: the test runs as root, as CI does)
 # Each check prints one line; the script fails if any does. Reports are read with python3's json.
@@ -352,6 +353,15 @@ PY
     size=$(wc -c <"$work/$file")
     [ "$size" -lt 20000 ] && pass "$file is $size bytes" || fail "$file is $size bytes"
   done
+  # 1000 scenes x 1000 rules x 1000 sizes in 30 KB: 10^9 cases, refused before one is made (in
+  # well under the 10 s and with none of the gigabytes making them would take).
+  python3 - "$work/huge.json" <<'PY'
+import json, sys
+listed = lambda suffix: [f"{i}{suffix}" for i in range(1, 1001)]
+json.dump({"groups": [{"name": "g", "a": "cpu-raster", "b": "gl-shader", "scenes": listed(".obj"),
+                       "rules": listed(""), "sizes": listed("x1")}]}, open(sys.argv[1], "w"))
+PY
+  expect_refusal "a manifest of 10^9 cases" "huge.json: groups[0]: expands to 1000000000 cases, past the 1000000 a manifest may hold" suite "$work/huge.json" --list
   ;;
 
 paths)

@@ -130,6 +130,70 @@ TEST(Manifest, RefusalsNameTheKey) {
             std::string::npos);
 }
 
+TEST(Manifest, ACrossProductPastTheCapIsRefusedBeforeItIsMade) {
+  TempDir dir;
+  auto refusal = [&](const std::string& text, std::size_t max_cases) {
+    try {
+      parse_manifest(text, dir.file("m.json"), dir.file(""), max_cases);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  auto list = [](int count, const std::string& suffix) {
+    std::string text = "[";
+    for (int i = 1; i <= count; ++i)
+      text += (i > 1 ? ", \"" : "\"") + std::to_string(i) + suffix + "\"";
+    return text + "]";
+  };
+  // 1000 scenes x 1000 rules x 1000 sizes: 10^9 cases from 30 KB of text, gigabytes if made.
+  const std::string billion = R"({"groups": [{"name": "g", "a": "cpu-raster", "b": "gl-shader",
+      "scenes": )" + list(1000, ".obj") +
+                              R"(, "rules": )" + list(1000, "") + R"(, "sizes": )" +
+                              list(1000, "x1") + "}]}";
+  EXPECT_NE(refusal(billion, max_manifest_cases)
+                .find("groups[0]: expands to 1000000000 cases, past the 1000000 a "
+                      "manifest may hold; split the suite into several manifests"),
+            std::string::npos);
+  // 600 values in each of the seven dimensions: 600^7 is past what 64 bits count.
+  auto same = [](int count, const std::string& value) {
+    std::string text = "[";
+    for (int i = 0; i < count; ++i) text += (i ? ", \"" : "\"") + value + "\"";
+    return text + "]";
+  };
+  const std::string past_counting =
+      R"({"groups": [{"name": "g", "scenes": )" + list(600, ".obj") + R"(, "a": )" +
+      same(600, "cpu-raster") + R"(, "b": )" + same(600, "gl-shader") + R"(, "rules": )" +
+      list(600, "") + R"(, "shading": )" + same(600, "flat") + R"(, "sizes": )" + list(600, "x1") +
+      R"(, "contexts": )" + same(600, "egl") + "}]}";
+  EXPECT_NE(refusal(past_counting, max_manifest_cases)
+                .find("groups[0]: expands to over 18446744073709551615 cases, past the 1000000"),
+            std::string::npos);
+  // 2 scenes x 2 a x 3 b = 12 cases: at a cap of 12 they are made, at 11 refused.
+  const std::string twelve = R"({"groups": [{"name": "g", "scenes": ["cornell", "sphere"],
+      "a": ["cpu-raster", "cpu-ray"], "b": ["gl-shader", "gl-fixed", "cpu-raster"]}]})";
+  EXPECT_EQ(refusal(twelve, 12), "accepted");
+  EXPECT_NE(refusal(twelve, 11).find("groups[0]: expands to 12 cases, past the 11"),
+            std::string::npos);
+  // The cap counts across groups: 5 single cases after the 12 pass a cap of 16.
+  std::string cases;
+  for (int i = 0; i < 5; ++i) {
+    cases += std::string(i ? ", " : "") + R"({"name": "c)" + std::to_string(i) +
+             R"(", "scene": "cornell", "a": "cpu-raster", "b": "gl-shader"})";
+  }
+  const std::string seventeen =
+      twelve.substr(0, twelve.size() - 2) + R"(, {"name": "h", "cases": [)" + cases + "]}]}";
+  EXPECT_EQ(refusal(seventeen, 17), "accepted");
+  EXPECT_NE(refusal(seventeen, 16)
+                .find("groups[1].cases: expands to 5 cases, which with the 12 before it pass "
+                      "the 16 a manifest may hold"),
+            std::string::npos);
+  // A random group is counted before its models are made.
+  EXPECT_NE(refusal(R"({"groups": [{"name": "r", "random": 9, "models": ["sphere"]}]})", 8)
+                .find("groups[0]: expands to 9 cases, past the 8"),
+            std::string::npos);
+}
+
 TEST(Manifest, ShardsPartitionTheCasesStably) {
   std::set<std::size_t> seen;
   for (int k = 1; k <= 3; ++k) {
