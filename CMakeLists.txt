@@ -217,6 +217,7 @@ target_link_libraries(pipediff_session PUBLIC pipediff_registry pipediff_compare
 # worker processes, and the reports (JUnit XML, JSON, HTML).
 add_library(pipediff_suite STATIC
   src/suite/baseline.cpp
+  src/suite/case_folder.cpp
   src/suite/case_runner.cpp
   src/suite/child_processes.cpp
   src/suite/ending_signals.cpp

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <csignal>
 #include <cstring>
@@ -22,6 +21,7 @@
 #include "session/diff_folder.h"
 #include "session/export_scene.h"
 #include "session/render_options.h"
+#include "suite/case_folder.h"
 #include "suite/outside_command.h"
 #include "sweep/random_view.h"
 
@@ -273,7 +273,7 @@ CaseRunner::Side CaseRunner::draw_side(const SuiteCase& c, const SuiteSide& side
     replace_all(command, "{height}", std::to_string(prepared.request.height));
     const CommandRun run = run_outside_command(command, manifest_folder_, log);
     // The whole output (up to its cap) goes in the case folder when the case does not pass.
-    out.log = {"command-" + std::string(1, char(std::tolower(letter[0]))) + ".log",
+    out.log = {command_log_names[letter == "A" ? 0 : 1],
                read_input_file(log, "the command's output")};
     const std::string kept = folder_name(c.name) + "/" + out.log.name;
     const std::string said = last_line_of(log);

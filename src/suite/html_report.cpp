@@ -9,6 +9,7 @@
 
 #include "base/error.h"
 #include "compare/html_text.h"
+#include "suite/case_folder.h"
 
 namespace pipediff {
 namespace {
@@ -72,11 +73,10 @@ std::string picture_cell(const CaseResult& c, const std::string& out_dir,
   if (c.folder.empty()) return "";
   const fs::path folder = fs::path(out_dir.empty() ? "." : out_dir) / c.folder;
   // A case that could not compare (a command that failed) keeps what it printed, not a picture.
-  std::error_code ec;
-  if (fs::is_directory(folder, ec) && !fs::exists(folder / "composite.png", ec)) {
+  const CaseFolderContents contents = case_folder_contents(folder);
+  if (!contents.composite) {
     std::string links;
-    for (const char* log : {"command-a.log", "command-b.log"}) {
-      if (!fs::exists(folder / log, ec)) continue;
+    for (const std::string& log : contents.command_logs) {
       links += (links.empty() ? "" : "<br>") + std::string("<a href=\"") +
                escape_html(link_from(folder / log, html_dir)) + "\">" + log + "</a>";
     }

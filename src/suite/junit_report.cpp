@@ -8,6 +8,7 @@
 
 #include "base/error.h"
 #include "compare/html_text.h"
+#include "suite/case_folder.h"
 
 namespace pipediff {
 namespace {
@@ -140,12 +141,11 @@ std::string testcase(const SuiteResult& result, std::size_t index, const std::st
     namespace fs = std::filesystem;
     const fs::path dir = out_dir.empty() ? fs::path(c.folder) : fs::path(out_dir) / c.folder;
     // The composite, unless the folder is there without one (a command that failed: its logs).
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec) || fs::exists(dir / "composite.png", ec)) {
+    const CaseFolderContents contents = case_folder_contents(dir);
+    if (contents.composite)
       out.push_back("[[ATTACHMENT|" + (dir / "composite.png").string() + "]]");
-    }
-    for (const char* log : {"command-a.log", "command-b.log"}) {
-      if (fs::exists(dir / log, ec)) out.push_back("[[ATTACHMENT|" + (dir / log).string() + "]]");
+    for (const std::string& log : contents.command_logs) {
+      out.push_back("[[ATTACHMENT|" + (dir / log).string() + "]]");
     }
   }
   if (!out.empty()) body += "      <system-out>" + xml_lines(out) + "</system-out>\n";

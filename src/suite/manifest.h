@@ -72,11 +72,12 @@ struct Manifest {
 // unknown keys, wrong types, unknown pipelines or policies, duplicate case names. Generated
 // models of random groups are written into `generated_folder`.
 Manifest load_manifest(const std::string& path, const std::string& generated_folder);
-// The same on the manifest's text; `path` names it in messages and its folder is where relative
-// paths start.
-// A manifest expands to at most `max_cases` cases (a cross product of short lists grows past any
-// machine's memory long before its text is long).
+// The most cases a manifest may expand to: a cross product of short lists grows past any
+// machine's memory long before its text is long. A group that would pass it is refused before
+// any of its cases is made.
 constexpr std::size_t max_manifest_cases = 1000000;
+// load_manifest on the manifest's text; `path` names it in messages and its folder is where
+// relative paths start. At most `max_cases` cases.
 Manifest parse_manifest(std::string_view text, const std::string& path,
                         const std::string& generated_folder,
                         std::size_t max_cases = max_manifest_cases);
