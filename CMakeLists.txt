@@ -95,11 +95,13 @@ add_library(pipediff_scene STATIC
 target_link_libraries(pipediff_scene PUBLIC pipediff_image PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(pipediff_scene PRIVATE
   PIPEDIFF_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
-#   pipeline: the rules, the request, the frame, clip space and depth range, the renderer interface
+#   pipeline: the rules, the request, the frame, clip space, eye space and depth range, the renderer
+#   interface
 add_library(pipediff_pipeline STATIC
   src/pipeline/capabilities.cpp
   src/pipeline/clip_space.cpp
   src/pipeline/depth_range.cpp
+  src/pipeline/eye_space.cpp
   src/pipeline/near_cull.cpp
   src/pipeline/primitive_ids.cpp
   src/pipeline/renderer.cpp

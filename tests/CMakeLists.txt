@@ -79,6 +79,7 @@ pipediff_test_binary(pipediff_pipeline_tests
     unit/registry/lighting_glsl_test.cpp
     unit/registry/persistent_renderer_test.cpp
     unit/registry/rule_checklist_test.cpp
+    unit/registry/rounding_ties_test.cpp
     unit/sweep/case_scene_test.cpp
     unit/sweep/generated_models_test.cpp
     unit/sweep/random_view_test.cpp

@@ -9,6 +9,9 @@
 #include <map>
 #include <string>
 
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
 #include "failure.h"
 #include "shader_sources.h"
 
@@ -30,7 +33,8 @@ std::string defines(const Export& scene, bool unlit) {
          define("CLAMP_PER_VERTEX", l.clamp_per_vertex) +
          define("INTEGER_COLOUR", !l.clamp_per_vertex) + define("HALF_VECTOR", l.half_vector) +
          define("ATTENUATION", l.attenuation) + define("AMBIENT_ADDED", l.ambient_added) +
-         define("NOTES_TEXEL", l.texture == TextureLookup::notes_nearest) + define("UNLIT", unlit);
+         define("NOTES_TEXEL", l.texture == TextureLookup::notes_nearest) +
+         define("EYE_SPACE", l.eye_space) + define("UNLIT", unlit);
 }
 
 GLuint compile(GLenum stage, const std::string& source) {
@@ -52,7 +56,7 @@ GLuint compile(GLenum stage, const std::string& source) {
 }
 
 const char* const attributes[] = {"position", "normal", "face_normal", "face_centre",
-                                  "uv",       "base",   "face_base",   "id"};
+                                  "texcoord", "base",   "face_base",   "id"};
 
 class Program {
  public:
@@ -82,14 +86,25 @@ class Program {
     glUseProgram(id_);
     glUniformMatrix4fv(at("world_to_clip"), 1, GL_FALSE, &scene.world_to_clip[0][0]);
     glUniform1i(at("affine"), scene.lighting.perspective ? 0 : 1);
-    glUniform3fv(at("eye"), 1, &scene.eye[0]);
+    // Lit in eye coordinates as fixed-function GL lights (the transform rule's matrix): the
+    // vertices, normals and lights there by GL_MODELVIEW, the eye at the origin.
+    const bool eye_space = scene.lighting.eye_space;
+    const glm::mat4& view = scene.world_to_view;
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(view)));
+    glUniformMatrix4fv(at("world_to_view"), 1, GL_FALSE, &view[0][0]);
+    glUniformMatrix3fv(at("normal_matrix"), 1, GL_FALSE, &normal_matrix[0][0]);
+    const glm::vec3 eye = eye_space ? glm::vec3(0.0f) : scene.eye;
+    glUniform3fv(at("eye"), 1, &eye[0]);
     glUniform1f(at("ambient"), scene.ambient);
     glUniform1i(at("diffuse_map"), 0);
     const GLsizei count = GLsizei(scene.lights.size());
     std::vector<glm::vec3> positions, colours, attenuations;
     std::vector<float> strengths;
     for (const Light& light : scene.lights) {
-      positions.push_back(light.position);
+      // In eye coordinates as glLightfv puts a light there: x m0 + y m1 + z m2 + m3, in order.
+      const glm::vec3 p = light.position;
+      positions.push_back(
+          eye_space ? glm::vec3(((view[0] * p.x + view[1] * p.y) + view[2] * p.z) + view[3]) : p);
       colours.push_back(light.colour);
       strengths.push_back(light.strength);
       attenuations.push_back(light.attenuation);

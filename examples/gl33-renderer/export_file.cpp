@@ -103,6 +103,7 @@ Lighting read_lighting(const Reader& read, const json& values) {
   l.flat_at_vertex = is("flat", "provoking-vertex");
   l.clamp_per_vertex = is("colour", "round-even");
   l.perspective = is("interpolation", "perspective");
+  l.eye_space = is("transform", "matrix");
   l.cull_back = is("faces", "cull-back");
   l.cull_near = is("near", "cull");
   l.texture = is("texture", "nearest")      ? TextureLookup::notes_nearest
@@ -192,6 +193,7 @@ Export read_export(const std::string& path) {
   if (!orientation.is_array() || orientation.size() != 3) read.fail("bad camera 'orientation'");
   e.forward = {orientation[2][0].get<float>(), orientation[2][1].get<float>(),
                orientation[2][2].get<float>()};
+  e.world_to_view = read.matrix(camera, "world_to_view");
   e.world_to_clip = read.matrix(camera, "world_to_clip");
 
   e.ambient = read.number(j, "ambient");

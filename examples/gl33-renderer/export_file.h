@@ -41,6 +41,7 @@ struct Lighting {
   bool flat_at_vertex = true;    // the provoking (last) vertex, else the centroid
   bool clamp_per_vertex = true;  // and round to bytes, else clamp per pixel and truncate
   bool perspective = true;       // else affine interpolation
+  bool eye_space = true;         // lit in GL's eye coordinates (world_to_view), else world space
   bool cull_back = false;        // the faces rule
   bool cull_near = false;        // the near rule: drop a triangle with a corner behind the eye
   TextureLookup texture = TextureLookup::gl_nearest;
@@ -70,6 +71,7 @@ struct Export {
   std::vector<std::string> drawn_as_gl;
   glm::vec3 eye{0.0f};
   glm::vec3 forward{0.0f, 0.0f, 1.0f};  // the camera's f: from the scene into the camera
+  glm::mat4 world_to_view{1.0f};        // GL_MODELVIEW: world to eye coordinates
   glm::mat4 world_to_clip{1.0f};
   float ambient = 0.0f;
   std::vector<Light> lights;

@@ -8,7 +8,9 @@
 
 #include "gl_scene.h"
 #include "image/colour.h"
+#include "pipeline/eye_space.h"
 #include "platform/frame_timer.h"
+#include "scene/camera.h"
 #include "shader/program.h"
 #include "shader/shader_sources.h"
 
@@ -80,7 +82,7 @@ class GlShaderRenderer final : public Renderer {
       try {
         it->second = std::make_unique<Program>(
             scene_.gl(), shader_sources::raster_vert, shader_sources::raster_frag, defines,
-            std::vector<const char*>{"position", "normal", "face_normal", "face_centre", "uv",
+            std::vector<const char*>{"position", "normal", "face_normal", "face_centre", "texcoord",
                                      "base", "face_base", "primitive_id"});
       } catch (...) {
         programs_.erase(it);
@@ -97,7 +99,17 @@ class GlShaderRenderer final : public Renderer {
     const ClipMapping clip = clip_mapping(scene, request.width, request.height);
     const Program& program = program_for(request, unlit);
     program.use();
-    program.set_lighting(scene);
+    // Lit in world space, or in GL's eye coordinates under transform=matrix (raster.vert).
+    const glm::mat4 world_to_eye = world_to_camera_matrix(scene.camera);
+    if (request.rules.transform == Transform::matrix) {
+      program.set_lighting(eye_lights(scene.lights, world_to_eye), glm::vec3(0.0f),
+                           scene.settings.ambient);
+    } else {
+      program.set_lighting(scene.lights, scene.camera.position, scene.settings.ambient);
+    }
+    gl.UniformMatrix4fv(program.uniform("model_view"), 1, GL_FALSE, &world_to_eye[0][0]);
+    const glm::mat3 normal_matrix = eye_normal_matrix(world_to_eye);
+    gl.UniformMatrix3fv(program.uniform("normal_matrix"), 1, GL_FALSE, &normal_matrix[0][0]);
     program.set("camera_position", scene.camera.position);
     gl.UniformMatrix3fv(program.uniform("orientation"), 1, GL_FALSE,
                         &scene.camera.orientation[0][0]);

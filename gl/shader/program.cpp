@@ -74,21 +74,21 @@ std::string lighting_defines(const PipelineRules& rules) {
          "\n#define AMBIENT_RULE " + std::to_string(int(rules.ambient)) + "\n";
 }
 
-void Program::set_lighting(const Scene& scene) const {
+void Program::set_lighting(const std::vector<Light>& lights, glm::vec3 eye, float ambient) const {
   constexpr std::size_t max_lights = 8;  // lighting.glsl's max_lights
-  if (scene.lights.size() > max_lights) {
-    throw InputError("the scene has " + std::to_string(scene.lights.size()) +
+  if (lights.size() > max_lights) {
+    throw InputError("the scene has " + std::to_string(lights.size()) +
                      " lights; the GL pipelines take at most 8");
   }
   std::vector<float> positions, colours, strengths, attenuations;
-  for (const Light& light : scene.lights) {
+  for (const Light& light : lights) {
     positions.insert(positions.end(), {light.position.x, light.position.y, light.position.z});
     colours.insert(colours.end(), {light.colour.r, light.colour.g, light.colour.b});
     strengths.push_back(light.strength);
     attenuations.insert(attenuations.end(),
                         {light.attenuation.x, light.attenuation.y, light.attenuation.z});
   }
-  const GLsizei count = GLsizei(scene.lights.size());
+  const GLsizei count = GLsizei(lights.size());
   set("light_count", int(count));
   if (count > 0) {
     gl_.Uniform3fv(uniform("light_position"), count, positions.data());
@@ -96,8 +96,8 @@ void Program::set_lighting(const Scene& scene) const {
     gl_.Uniform1fv(uniform("light_strength"), count, strengths.data());
     gl_.Uniform3fv(uniform("light_attenuation"), count, attenuations.data());
   }
-  set("eye", scene.camera.position);
-  set("ambient", scene.settings.ambient);
+  set("eye", eye);
+  set("ambient", ambient);
   check_gl(gl_, "glUniform (lighting)");
 }
 

@@ -38,8 +38,9 @@ class Program {
   void set(const char* name, glm::vec2 v) const { gl_.Uniform2f(uniform(name), v.x, v.y); }
   void set(const char* name, glm::vec3 v) const { gl_.Uniform3f(uniform(name), v.x, v.y, v.z); }
 
-  // lighting.glsl's uniforms: the lights, the eye and ambient.
-  void set_lighting(const Scene& scene) const;
+  // lighting.glsl's uniforms: the lights, the eye and ambient, in the space the program lights in
+  // (world space, or eye coordinates with the eye at the origin).
+  void set_lighting(const std::vector<Light>& lights, glm::vec3 eye, float ambient) const;
 
  private:
   GLuint compile(GLenum stage, const char* source, const std::string& defines) const;

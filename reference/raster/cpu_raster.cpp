@@ -16,6 +16,7 @@
 
 #include "base/always_inline.h"
 #include "base/parallel_for.h"
+#include "pipeline/eye_space.h"
 #include "raster/line.h"
 #include "raster/llvmpipe/coverage.h"
 #include "raster/llvmpipe/depth.h"
@@ -207,9 +208,11 @@ float inverse_depth_as_is(float inverse_depth) { return inverse_depth; }
 bool passes_depth_test(float depth, float stored) { return depth > stored; }
 
 // Perspective-correct attributes arrive times 1/w: divided back here (notes 3.3.1), in place (a
-// Varyings is 19 floats, and GLM_FORCE_CTOR_INIT makes each copy a call).
-PIPEDIFF_ALWAYS_INLINE void divide_by_w(Varyings& v) {
+// Varyings is 19 floats, and GLM_FORCE_CTOR_INIT makes each copy a call). A flat surface's face
+// values come from its first corner as they are (take_face_values).
+PIPEDIFF_ALWAYS_INLINE void to_fragment_values(Varyings& v, const ScreenPrimitive& p) {
   if (v.one_over_w != 1.0f) scale(v, 1.0f / v.one_over_w);
+  if (p.surface.flat) take_face_values(v, p.corners[0].v);
 }
 
 // The depth test, against the depth kept as `store_depth` stores it; the colour shaded at the
@@ -271,7 +274,7 @@ struct FragmentStage : WritesWholeFragments<FragmentStage<store_depth, to_rgba8>
     Frame& frame = context.frame;
     frame.depth[i] = depth;
     frame.primitive[i] = p.id;
-    divide_by_w(attributes);
+    to_fragment_values(attributes, p);
     frame.colour[i] = to_rgba8(
         shade_point(context.scene, context.lighting, context.rules, p.surface, attributes));
   }
@@ -284,7 +287,7 @@ struct FragmentStage : WritesWholeFragments<FragmentStage<store_depth, to_rgba8>
     Frame& frame = context.frame;
     frame.depth[i] = depth;
     frame.primitive[i] = p.id;
-    divide_by_w(*std::construct_at(&held.attributes[held.count], attributes));
+    to_fragment_values(*std::construct_at(&held.attributes[held.count], attributes), p);
     held.pixel[held.count++] = i;
     if (held.count == Lanes::count) shade_held(context, p, held);
   }
@@ -338,7 +341,7 @@ struct TracingFragmentStage : WritesWholeFragments<TracingFragmentStage> {
     trace.primitive = p.id;
     tracer.winner = &p;
     tracer.attributes = attributes();
-    divide_by_w(tracer.attributes);
+    to_fragment_values(tracer.attributes, p);
     tracer.sample = sample;
     trace.colour =
         shade_point(context.scene, context.lighting, context.rules, p.surface, tracer.attributes);
@@ -409,17 +412,35 @@ RasterStage pick_raster_stage(const RenderRequest& request) {
              : raster_stage_into<FragmentStage<inverse_depth_as_is, to_rgba8_truncate>>(request);
 }
 
-// The scene's lights, lit as the `specular`, `falloff` and `ambient` rules say.
-LightingModel lighting_model(const Scene& scene, const PipelineRules& rules) {
-  LightingModel lighting;
-  lighting.lights = &scene.lights;
-  lighting.eye = scene.camera.position;
-  lighting.ambient = scene.settings.ambient;
-  lighting.specular = rules.specular;
-  lighting.falloff = rules.falloff;
-  lighting.ambient_rule = rules.ambient;
-  return lighting;
-}
+// Where a render lights the scene (notes 5), as the `specular`, `falloff` and `ambient` rules
+// say: in world space, or under `transform=matrix` in GL's eye coordinates (pipeline/eye_space.h),
+// the meshes and lights carried there by the model-view matrix, the eye at the origin.
+class LightingSpace {
+ public:
+  LightingSpace(const Scene& scene, const std::vector<WorldMesh>& worlds,
+                const PipelineRules& rules, int threads)
+      : model_(world_lighting(scene, rules)) {
+    if (rules.transform != Transform::matrix) return;
+    const glm::mat4 world_to_eye = world_to_camera_matrix(scene.camera);
+    lights_ = eye_lights(scene.lights, world_to_eye);
+    model_.lights = &lights_;
+    model_.eye = glm::vec3(0.0f);
+    eyes_.resize(worlds.size());
+    parallel_for(int(worlds.size()), threads,
+                 [&](int i) { eyes_[i] = to_eye(worlds[i], world_to_eye); });
+  }
+  LightingSpace(const LightingSpace&) = delete;
+  LightingSpace& operator=(const LightingSpace&) = delete;
+
+  const LightingModel& model() const { return model_; }
+  // Each instance's mesh in eye coordinates; none when lit in world space.
+  const std::vector<EyeMesh>& eyes() const { return eyes_; }
+
+ private:
+  std::vector<Light> lights_;  // in eye coordinates
+  std::vector<EyeMesh> eyes_;
+  LightingModel model_;
+};
 
 // ---- The stage loop of one render.
 // `batches`: the vertex stage's output, in the storage the last frame left (run_vertex_stage).
@@ -427,7 +448,8 @@ Frame render_cpu_raster(const Scene& scene, const std::vector<WorldMesh>& worlds
                         const RenderRequest& request, int threads,
                         std::vector<PrimitiveBatch>& batches) {
   Frame frame(request.width, request.height, to_rgba8_truncate(scene.settings.background), 0.0f);
-  const LightingModel lighting = lighting_model(scene, request.rules);
+  const LightingSpace space(scene, worlds, request.rules, threads);
+  const LightingModel& lighting = space.model();
   const RasterContext context{scene, request.rules, lighting, frame, point_pixels(request)};
   // The strategies, once: the raster stage's drawers with their depth store and colour out here,
   // the vertex stage by `transform` in run_vertex_stage.
@@ -435,7 +457,7 @@ Frame render_cpu_raster(const Scene& scene, const std::vector<WorldMesh>& worlds
 
   // The vertex stage, once for every primitive, in batches binned by tile.
   const TileGrid grid(request.width, request.height, point_pixels(request));
-  run_vertex_stage(scene, worlds, request, lighting, threads, &grid, batches);
+  run_vertex_stage(scene, worlds, space.eyes(), request, lighting, threads, &grid, batches);
 
   // The raster stage a tile at a time, the fragment stage as each pixel is drawn. A tile sees its
   // primitives in scene order and owns its pixels, so the picture is the same on any number of
@@ -576,12 +598,13 @@ PixelTrace trace_cpu_raster(const Scene& scene, const std::vector<WorldMesh>& wo
   Frame size_only;
   size_only.width = request.width;
   size_only.height = request.height;
-  const LightingModel lighting = lighting_model(scene, request.rules);
+  const LightingSpace space(scene, worlds, request.rules, threads);
+  const LightingModel& lighting = space.model();
   const RasterContext context{scene,     request.rules,         lighting,
                               size_only, point_pixels(request), &tracer};
   const RasterStage raster_stage = raster_stage_into<TracingFragmentStage>(request);
   std::vector<PrimitiveBatch> batches;
-  run_vertex_stage(scene, worlds, request, lighting, threads, nullptr, batches);
+  run_vertex_stage(scene, worlds, space.eyes(), request, lighting, threads, nullptr, batches);
   const PixelRect row{0, y, request.width, y + 1};
   for (const PrimitiveBatch& batch : batches) {
     for (const ScreenPrimitive& p : batch.primitives) raster_stage.draw(context, p, row);

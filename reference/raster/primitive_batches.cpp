@@ -33,6 +33,7 @@ void add_lines_and_points(const VertexStage& stage, const RenderRequest& request
                           const WorldMesh& world, std::uint32_t primitive, ScreenPrimitives& out) {
   const Material& material = default_material();
   const bool gl_drops_points_outside = request.rules.lines == Lines::gl;
+  const Surface unlit{&material, false};
   auto end_point = [&](int position, bool is_point) -> std::optional<RasterVertex> {
     Varyings v;
     v.world = world.positions[position];
@@ -40,13 +41,12 @@ void add_lines_and_points(const VertexStage& stage, const RenderRequest& request
     v.diffuse_light = glm::vec3(1.0f);
     const auto corner = stage.corner(world.positions[position], v);
     if (behind_camera(corner.camera)) return std::nullopt;
-    const RasterVertex vertex = stage.to_raster(corner);
+    const RasterVertex vertex = stage.to_raster(corner, unlit);
     if (!finite_pixel(vertex)) return std::nullopt;
     if (is_point && gl_drops_points_outside && !centre_in_view(corner, vertex, request))
       return std::nullopt;
     return vertex;
   };
-  const Surface unlit{&material, false};
   for (const auto& segment : mesh.lines) {
     const std::uint32_t id = primitive++;
     if (const auto a = end_point(segment[0], false)) {
@@ -94,11 +94,17 @@ std::vector<Run> cut_into_runs(const Scene& scene, int threads) {
   return runs;
 }
 
+// Where instance i is lit: its world mesh, or its eye mesh where there are eye meshes.
+const WorldMesh& lit_mesh(const std::vector<WorldMesh>& worlds, const std::vector<EyeMesh>& eyes,
+                          int i) {
+  return eyes.empty() ? worlds[i] : eyes[i].mesh;
+}
+
 // Gouraud: every position of each instance of one material lit once (shading/surface_shading.h,
 // light_positions), in runs of positions on every thread; none for instances of several.
 std::vector<std::vector<LightTerms>> lit_positions_of_instances(
-    const Scene& scene, const std::vector<WorldMesh>& worlds, const LightingModel& lighting,
-    int threads) {
+    const Scene& scene, const std::vector<WorldMesh>& worlds, const std::vector<EyeMesh>& eyes,
+    const LightingModel& lighting, int threads) {
   struct Positions {
     int instance;
     std::size_t first, last;
@@ -115,7 +121,7 @@ std::vector<std::vector<LightTerms>> lit_positions_of_instances(
   }
   parallel_for(int(runs.size()), threads, [&](int r) {
     const Positions& run = runs[r];
-    light_positions(scene, lighting, worlds[run.instance], run.first, run.last,
+    light_positions(scene, lighting, lit_mesh(worlds, eyes, run.instance), run.first, run.last,
                     lit[run.instance].data());
   });
   return lit;
@@ -125,11 +131,12 @@ std::vector<std::vector<LightTerms>> lit_positions_of_instances(
 // by the stage; lines and points after each mesh's triangles.
 template <class VertexStage>
 void run_stage(const VertexStage& stage, const Scene& scene, const std::vector<WorldMesh>& worlds,
-               const RenderRequest& request, const LightingModel& lighting, int threads,
-               const TileGrid* grid, std::vector<PrimitiveBatch>& batches) {
+               const std::vector<EyeMesh>& eyes, const RenderRequest& request,
+               const LightingModel& lighting, int threads, const TileGrid* grid,
+               std::vector<PrimitiveBatch>& batches) {
   const std::vector<std::vector<LightTerms>> lit =
       request.shading == Shading::gouraud
-          ? lit_positions_of_instances(scene, worlds, lighting, threads)
+          ? lit_positions_of_instances(scene, worlds, eyes, lighting, threads)
           : std::vector<std::vector<LightTerms>>();
   const std::vector<Run> runs = cut_into_runs(scene, threads);
   batches.resize(runs.size());
@@ -146,9 +153,10 @@ void run_stage(const VertexStage& stage, const Scene& scene, const std::vector<W
       std::uint32_t id = run.first_id;
       const LightTerms* lit_positions =
           lit.empty() || lit[run.instance].empty() ? nullptr : lit[run.instance].data();
+      const EyeMesh* eye = eyes.empty() ? nullptr : &eyes[run.instance];
       for (std::size_t t = run.first; t < run.last; ++t) {
         stage.triangle(shade_triangle(scene, lighting, request.rules, request.shading, mesh, world,
-                                      mesh.triangles[t], lit_positions),
+                                      mesh.triangles[t], lit_positions, eye),
                        id++, out);
       }
     }
@@ -168,14 +176,15 @@ std::vector<WorldMesh> world_meshes(const Scene& scene, int threads) {
 }
 
 void run_vertex_stage(const Scene& scene, const std::vector<WorldMesh>& worlds,
-                      const RenderRequest& request, const LightingModel& lighting, int threads,
-                      const TileGrid* grid, std::vector<PrimitiveBatch>& batches) {
+                      const std::vector<EyeMesh>& eyes, const RenderRequest& request,
+                      const LightingModel& lighting, int threads, const TileGrid* grid,
+                      std::vector<PrimitiveBatch>& batches) {
   if (request.rules.transform == Transform::matrix) {
-    run_stage(MatrixVertexStage(scene, request), scene, worlds, request, lighting, threads, grid,
-              batches);
+    run_stage(MatrixVertexStage(scene, request), scene, worlds, eyes, request, lighting, threads,
+              grid, batches);
   } else {
-    run_stage(NotesVertexStage(scene, request), scene, worlds, request, lighting, threads, grid,
-              batches);
+    run_stage(NotesVertexStage(scene, request), scene, worlds, eyes, request, lighting, threads,
+              grid, batches);
   }
 }
 

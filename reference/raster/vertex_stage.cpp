@@ -33,13 +33,13 @@ CameraVertex NotesVertexStage::corner(glm::vec3 world, const Varyings& v) const 
   return {world_to_camera(camera_, world), v};
 }
 
-RasterVertex NotesVertexStage::to_raster(const CameraVertex& c) const {
+RasterVertex NotesVertexStage::to_raster(const CameraVertex& c, const Surface& surface) const {
   const glm::vec2 pixel = project_to_pixel(c.camera, plane_);
   // GL's window coordinates of the notes' projection, for GL's lines (llvmpipe/lines.h).
   RasterVertex r{pixel, c.v, {pixel.x + 0.5f, float(height_) - 0.5f - pixel.y}};
   // notes 3.4's w = f + |z|: perspective-correct attributes travel divided by it.
   if (rules_.interpolation == Interpolation::perspective) {
-    scale(r.v, 1.0f / (plane_.focal_length - c.camera.z));
+    to_perspective_form(r.v, 1.0f / (plane_.focal_length - c.camera.z), surface);
   }
   r.v.inverse_depth = rules_.depth == DepthRule::window_z24
                           ? window_depth(depth_, plane_.focal_length, c.camera.z)
@@ -62,12 +62,15 @@ void NotesVertexStage::triangle(const ShadedTriangle& shaded, std::uint32_t prim
         clip_near({corners.begin(), corners.end()}, near_distance_);
     for (std::size_t i = 1; i + 1 < polygon.size(); ++i) {
       emit_triangle(rules_.faces,
-                    {to_raster(polygon[0]), to_raster(polygon[i]), to_raster(polygon[i + 1])},
+                    {to_raster(polygon[0], surface), to_raster(polygon[i], surface),
+                     to_raster(polygon[i + 1], surface)},
                     surface, primitive, out);
     }
     return;
   }
-  emit_triangle(rules_.faces, {to_raster(corners[0]), to_raster(corners[1]), to_raster(corners[2])},
+  emit_triangle(rules_.faces,
+                {to_raster(corners[0], surface), to_raster(corners[1], surface),
+                 to_raster(corners[2], surface)},
                 surface, primitive, out);
 }
 

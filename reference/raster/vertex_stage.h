@@ -50,7 +50,7 @@ class NotesVertexStage {
   // camera, notes 3.5).
   CameraVertex corner(glm::vec3 world, const Varyings& v) const;
   // Pixel position, depth (as the depth rule says) and the perspective step of one corner.
-  RasterVertex to_raster(const CameraVertex& c) const;
+  RasterVertex to_raster(const CameraVertex& c, const Surface& surface) const;
 
  private:
   const Camera& camera_;

@@ -150,13 +150,7 @@ Frame trace_image(const Scene& scene, const TraceScene& trace, const RenderReque
       request.shadows.light_radius > 0.0f ? request.shadows.light_radius : 0.02f * scene_size;
   const RayShadows shadows(trace.bvh, scene.lights, request.shadows.samples, light_radius,
                            1e-4f * scene_size);
-  LightingModel lighting;
-  lighting.lights = &scene.lights;
-  lighting.eye = scene.camera.position;
-  lighting.ambient = scene.settings.ambient;
-  lighting.specular = rules.specular;
-  lighting.falloff = rules.falloff;
-  lighting.ambient_rule = rules.ambient;
+  LightingModel lighting = world_lighting(scene, rules);
   if (request.shadows.enabled) lighting.visibility = &shadows;
   const IntersectMethod method = rules.intersect == Intersect::notes
                                      ? IntersectMethod::notes

@@ -124,6 +124,17 @@ PIPEDIFF_ALWAYS_INLINE BasicLightTerms<Vec3Of<Real>> sum_lights(
 
 }  // namespace
 
+LightingModel world_lighting(const Scene& scene, const PipelineRules& rules) {
+  LightingModel model;
+  model.lights = &scene.lights;
+  model.eye = scene.camera.position;
+  model.ambient = scene.settings.ambient;
+  model.specular = rules.specular;
+  model.falloff = rules.falloff;
+  model.ambient_rule = rules.ambient;
+  return model;
+}
+
 LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
                        float shininess) {
   return sum_lights<float, false>(model, position, normal, shininess, nullptr);

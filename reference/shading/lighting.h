@@ -41,6 +41,10 @@ struct LightingModel {
   const LightVisibility* visibility = nullptr;
 };
 
+// The scene's lights in world space, seen from its camera, lit as the `specular`, `falloff` and
+// `ambient` rules say.
+LightingModel world_lighting(const Scene& scene, const PipelineRules& rules);
+
 // The light arriving at a point (or at eight, over LaneVec3), before it meets the material's
 // colours.
 template <class Vec3>

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "pipeline/eye_space.h"
 #include "raster/interpolation.h"
 #include "scene/normals.h"
 
@@ -35,6 +36,19 @@ WorldMesh to_world(const Mesh& mesh, const glm::mat4& model_to_world, bool need_
   return world;
 }
 
+EyeMesh to_eye(const WorldMesh& world, const glm::mat4& world_to_eye) {
+  EyeMesh eye;
+  eye.world_to_eye = world_to_eye;
+  eye.normal_matrix = eye_normal_matrix(world_to_eye);
+  eye.mesh.one_material = world.one_material;
+  eye.mesh.positions.reserve(world.positions.size());
+  for (glm::vec3 p : world.positions) eye.mesh.positions.push_back(eye_point(world_to_eye, p));
+  for (glm::vec3 n : world.normals) eye.mesh.normals.push_back(eye.normal_matrix * n);
+  eye.mesh.mean_normals.reserve(world.mean_normals.size());
+  for (glm::vec3 n : world.mean_normals) eye.mesh.mean_normals.push_back(eye.normal_matrix * n);
+  return eye;
+}
+
 void light_positions(const Scene& scene, const LightingModel& lighting, const WorldMesh& world,
                      std::size_t first, std::size_t last, LightTerms* lit) {
   const float shininess = material_of(scene, world.one_material.value()).shininess;
@@ -46,26 +60,31 @@ void light_positions(const Scene& scene, const LightingModel& lighting, const Wo
 ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
                               const PipelineRules& rules, Shading shading, const Mesh& mesh,
                               const WorldMesh& world, const Triangle& triangle,
-                              const LightTerms* lit_positions) {
+                              const LightTerms* lit_positions, const EyeMesh* eye) {
   const Material& material = material_of(scene, triangle.material);
+  // Where the corners are lit: world space, or GL's eye coordinates.
+  const WorldMesh& lit = eye ? eye->mesh : world;
   ShadedTriangle out;
   for (int k = 0; k < 3; ++k) {
     const Corner& corner = triangle.corners[k];
     out.positions[k] = world.positions[corner.position];
     Varyings& v = out.corners[k];
-    v.world = out.positions[k];
+    v.world = lit.positions[corner.position];
     v.uv = corner.uv >= 0 ? mesh.uvs[corner.uv] : glm::vec2(0.0f);
     v.base = corner_base(material, mesh, corner);
   }
   const auto& positions = out.positions;
-  const glm::vec3 face = face_normal(positions[0], positions[1], positions[2]);
+  const glm::vec3 world_face = face_normal(positions[0], positions[1], positions[2]);
+  const glm::vec3 face = eye ? eye->normal_matrix * world_face : world_face;
   if (shading == Shading::flat) {
     // Flat: one lighting of the face with the face normal and one base colour, at its
     // centroid (the mean of the corners' colours) or, as GL_FLAT, at its last vertex (that
     // vertex's colour: GL takes every flat value from the provoking vertex).
     const bool centroid = rules.flat == FlatPoint::centroid;
+    const glm::vec3 world_centroid = (positions[0] + positions[1] + positions[2]) / 3.0f;
     const glm::vec3 point =
-        centroid ? (positions[0] + positions[1] + positions[2]) / 3.0f : positions[2];
+        centroid ? (eye ? eye_point(eye->world_to_eye, world_centroid) : world_centroid)
+                 : out.corners[2].world;
     const glm::vec3 base =
         centroid ? face_mean_base(material, mesh, triangle) : out.corners[2].base;
     const LightTerms light = light_point(lighting, point, face, material.shininess);
@@ -78,16 +97,16 @@ ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
     for (int k = 0; k < 3; ++k) {
       const Corner& corner = triangle.corners[k];
       const bool mean_normal = corner.normal < 0;
-      glm::vec3 n =
-          mean_normal ? world.mean_normals[corner.position] : world.normals[corner.normal];
+      glm::vec3 n = mean_normal ? lit.mean_normals[corner.position] : lit.normals[corner.normal];
       const bool voted = glm::dot(n, n) != 0.0f;
       if (!voted) n = face;  // a position no face voted for a normal
       out.corners[k].normal = n;
       if (shading == Shading::gouraud) {
         // notes 5.5: light the vertices; the rakes interpolate the light.
-        const LightTerms light = lit_positions && mean_normal && voted
-                                     ? lit_positions[corner.position]
-                                     : light_point(lighting, positions[k], n, material.shininess);
+        const LightTerms light =
+            lit_positions && mean_normal && voted
+                ? lit_positions[corner.position]
+                : light_point(lighting, out.corners[k].world, n, material.shininess);
         out.corners[k].diffuse_light = light.diffuse;
         out.corners[k].specular_light = light.specular;
       }
@@ -102,7 +121,7 @@ ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
       v.specular_light = glm::clamp(material.specular * v.specular_light, 0.0f, 1.0f);
     }
   }
-  out.surface = {&material, shading == Shading::phong, clamp_vertices};
+  out.surface = {&material, shading == Shading::phong, clamp_vertices, shading == Shading::flat};
   return out;
 }
 
@@ -123,7 +142,7 @@ std::uint32_t shaded_components(const Surface& surface) {
     used |= bits_at<glm::vec3>(offsetof(Varyings, world)) |
             bits_at<glm::vec3>(offsetof(Varyings, normal)) |
             bits_at<glm::vec3>(offsetof(Varyings, base));
-  } else {
+  } else if (!surface.flat) {  // a flat surface's base and light are the face's, not planes
     used |= bits_at<glm::vec3>(offsetof(Varyings, diffuse_light)) |
             bits_at<glm::vec3>(offsetof(Varyings, specular_light));
     if (!surface.clamped_at_vertices) used |= bits_at<glm::vec3>(offsetof(Varyings, base));

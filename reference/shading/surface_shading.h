@@ -105,6 +105,17 @@ struct WorldMesh {
 };
 WorldMesh to_world(const Mesh& mesh, const glm::mat4& model_to_world, bool need_normals);
 
+// The same mesh in GL's eye coordinates (pipeline/eye_space.h), where `transform=matrix` lights
+// it: positions and normals carried by the model-view matrix as fixed-function GL carries them.
+// A face's normal and centroid are made in world space, as the GL pipelines make them for GL,
+// and carried after.
+struct EyeMesh {
+  WorldMesh mesh;  // positions, normals and mean normals in eye coordinates
+  glm::mat4 world_to_eye{1.0f};
+  glm::mat3 normal_matrix{1.0f};
+};
+EyeMesh to_eye(const WorldMesh& world, const glm::mat4& world_to_eye);
+
 // How the points of one triangle get their colour.
 struct Surface {
   const Material* material;
@@ -112,6 +123,9 @@ struct Surface {
   // colour=round-even: the vertices carry clamp(base * light) and clamp(Ks * specular), as GL
   // clamps each vertex's colour before interpolating it.
   bool clamped_at_vertices = false;
+  // Flat shading: the base colour and the light are the face's, the same at every corner, and
+  // every fragment takes them as they are (face_values), as GL copies the provoking vertex's.
+  bool flat = false;
 };
 
 struct ShadedTriangle {
@@ -120,14 +134,38 @@ struct ShadedTriangle {
   Surface surface;
 };
 
+// notes 5.5's flat shading gives a face one colour; GL_FLAT copies the provoking vertex's values
+// to every fragment (llvmpipe sets them up as constant planes). Interpolated instead, with the
+// perspective divide, they land a float step either side of the value: a step of 255 wherever
+// the colour sits on a rounding tie (an ambient of 0.1 is 25.5). These are the values a flat
+// surface takes from a corner, never interpolated nor divided by w.
+PIPEDIFF_ALWAYS_INLINE void take_face_values(Varyings& v, const Varyings& face) {
+  v.base = face.base;
+  v.diffuse_light = face.diffuse_light;
+  v.specular_light = face.specular_light;
+}
+
+// Into perspective-correct form (notes 3.3.1): the attributes times the vertex's 1/w, but a flat
+// surface's face values, which travel as they are.
+PIPEDIFF_ALWAYS_INLINE void to_perspective_form(Varyings& v, float one_over_w,
+                                                const Surface& surface) {
+  if (!surface.flat) return scale(v, one_over_w);
+  const Varyings face = v;
+  scale(v, one_over_w);
+  take_face_values(v, face);
+}
+
 // The vertex stage's lighting of one triangle: flat (one lighting of the face, at its centroid
 // or as GL_FLAT at its last vertex), Gouraud (each vertex), or Phong (normals only, lit later).
-// `lit_positions`: light_positions(world) under the same lighting, or null; Gouraud then takes a
-// corner's light from there where the corner has the position's mean normal.
+// Lit in world space, or in eye coordinates where `eye` is given (its lights then `lighting`'s,
+// with the eye at the origin); the corners' world and normal are those of the space it is lit in.
+// `lit_positions`: light_positions of the mesh it is lit in, under the same lighting, or null;
+// Gouraud then takes a corner's light from there where the corner has the position's mean normal.
 ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
                               const PipelineRules& rules, Shading shading, const Mesh& mesh,
                               const WorldMesh& world, const Triangle& triangle,
-                              const LightTerms* lit_positions = nullptr);
+                              const LightTerms* lit_positions = nullptr,
+                              const EyeMesh* eye = nullptr);
 
 // notes 5.5: Gouraud's light at positions [first, last) of a mesh of one material (one_material),
 // each lit with its mean normal: what shade_triangle gives every corner with that normal, bit for
@@ -139,8 +177,11 @@ void light_positions(const Scene& scene, const LightingModel& lighting, const Wo
 PIPEDIFF_ALWAYS_INLINE glm::vec3 texture_texel(const Scene& scene, const PipelineRules& rules,
                                                const Material& material, const Varyings& v) {
   // GL looks a texture up projectively, at (s, t) / q with q = 1 interpolated as every varying
-  // is: after the perspective divide, q is 1 or an ulp from it (one_over_w times w).
-  const glm::vec2 st = rules.texture == TextureFilter::notes_nearest ? v.uv : v.uv / v.one_over_w;
+  // is: after the perspective divide, q is 1 or an ulp from it (one_over_w times w). llvmpipe
+  // divides as a multiplication by 1 / q (its projective lookup, fixed function and GLSL's
+  // textureProj alike); s / q itself picks the next texel where s q lands on a texel edge.
+  const glm::vec2 st =
+      rules.texture == TextureFilter::notes_nearest ? v.uv : v.uv * (1.0f / v.one_over_w);
   return sample_texture(scene.textures[material.diffuse_texture].image, st, rules.texture,
                         material.clamp_texture ? TextureWrap::clamp_to_edge : TextureWrap::repeat);
 }

@@ -46,7 +46,11 @@ PIPEDIFF_ALWAYS_INLINE Rgba8 to_rgba8_round_even(glm::vec3 colour) {
   return {channel(colour.r), channel(colour.g), channel(colour.b), 255};
 }
 
-// 8 bits to float in [0, 1]: c / 255.
-PIPEDIFF_ALWAYS_INLINE glm::vec3 to_float(Rgba8 c) { return glm::vec3(c.r, c.g, c.b) / 255.0f; }
+// 8 bits to float in [0, 1], as GL converts a normalised byte: c times 1/255 (llvmpipe's texel
+// fetch, lp_build_unsigned_norm_to_float). c / 255 is a float step away for 126 of the 256 bytes,
+// a step of 255 wherever the colour lit from it lands on a rounding tie.
+PIPEDIFF_ALWAYS_INLINE glm::vec3 to_float(Rgba8 c) {
+  return glm::vec3(c.r, c.g, c.b) * (1.0f / 255.0f);
+}
 
 }  // namespace pipediff

@@ -41,7 +41,7 @@ struct TracedLight {
 // shaded them.
 struct TracedAttributes {
   float inverse_depth = 0.0f;  // 1/|z| (notes 3.4.1), or GL's window z under depth=window-z24
-  glm::vec3 world{0.0f};       // the point lit (Phong)
+  glm::vec3 world{0.0f};       // the point lit (Phong): eye coordinates under transform=matrix
   glm::vec3 normal{0.0f};      // the normal lit (Phong), not yet unit length
   glm::vec2 uv{0.0f};
   glm::vec3 base{1.0f};           // Kd times the vertex colour

@@ -104,6 +104,7 @@ json lighting_json(const PipelineRules& r) {
       {"clamp", gl_colour ? "per-vertex" : "per-pixel"},
       {"to_bytes", gl_colour ? "round-half-even" : "truncate"},
       {"interpolation", r.interpolation == Interpolation::perspective ? "perspective" : "affine"},
+      {"space", r.transform == Transform::matrix ? "eye" : "world"},
   };
 }
 

@@ -262,6 +262,36 @@ std::vector<GeneratedModel> write_generated_models(const std::string& folder) {
     box(small, 1.25e-3, -6e-4, 1.9e-3, 1.4e-3, -4e-4, 2.1e-3, false);
     write("small", small);
   }
+  {  // Round materials, as users write them: Kd in tenths, eighths and bytes (125/255 as an
+     // exporter prints it), white, Ks in tenths; and 1x1 textures of byte colours, so that every
+     // textured pixel is one texel's colour lit. With round ambients and lights (random_view.h)
+     // lit colours land on rounding ties. The shapes stand apart, above the two textured grids.
+    write_output_file(folder + "/one-texel.ppm", "P3\n1 1\n255\n125 115 135\n");
+    write_output_file(folder + "/one-texel-bright.ppm", "P3\n1 1\n255\n51 204 255\n");
+    write_output_file(
+        folder + "/round.mtl",
+        "newmtl white\nKd 1 1 1\nKs 0 0 0\nNs 1\n"
+        "newmtl tenths\nKd 0.8 0.6 0.4\nKs 0.1 0.1 0.1\nNs 10\n"
+        "newmtl eighths\nKd 0.5 0.25 0.125\nKs 0.25 0.25 0.25\nNs 16\n"
+        "newmtl bytes\nKd 0.490196 0.45098 0.529412\nKs 0.2 0.2 0.2\nNs 32\n"
+        "newmtl texel\nKd 1 1 1\nKs 0 0 0\nNs 1\nmap_Kd one-texel.ppm\n"
+        "newmtl texel-bright\nKd 0.5 0.5 0.5\nKs 0.1 0.1 0.1\nNs 8\nmap_Kd one-texel-bright.ppm\n");
+    ObjText obj;
+    obj.line("mtllib round.mtl");
+    obj.line("usemtl white");
+    sphere(obj, -1.2, 1.0, 0.0, 0.8, 20, 12);
+    obj.line("usemtl tenths");
+    box(obj, 0.2, 0.2, -0.8, 1.4, 1.4, 0.4, false);
+    obj.line("usemtl eighths");
+    sphere(obj, 0.8, 2.1, 0.6, 0.5, 16, 10);
+    obj.line("usemtl bytes");
+    box(obj, -0.6, 1.9, -1.2, 0.2, 2.7, -0.4, false);
+    obj.line("usemtl texel");
+    textured_grid(obj, 0.9, 3, 0.0, 1.0, -0.4);
+    obj.line("usemtl texel-bright");
+    textured_grid(obj, 0.5, 2, -0.5, 1.5, 1.6);
+    write("round", obj);
+  }
   {  // Many lights on a sphere and a box.
     ObjText obj;
     sphere(obj, 0, 0, 0, 1.0, 32, 20);

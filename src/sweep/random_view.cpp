@@ -22,6 +22,18 @@ glm::vec3 on_sphere(SweepRandom& random) {
   return {float(s * std::cos(a)), float(s * std::sin(a)), float(z)};
 }
 
+// A light colour as users write one: white, tenths from 0.4, or bytes from 102 (0.4 x 255).
+glm::vec3 round_colour(SweepRandom& random) {
+  const int kind = random.integer(0, 2);
+  if (kind == 0) return glm::vec3(1.0f);
+  auto channel = [&] {
+    return kind == 1 ? float(random.integer(4, 10)) / 10.0f
+                     : float(random.integer(102, 255)) / 255.0f;
+  };
+  const float r = channel(), g = channel(), b = channel();
+  return {r, g, b};
+}
+
 // The angle between two directions, in radians.
 double angle_between(glm::vec3 a, glm::vec3 b) {
   const double c = glm::dot(glm::normalize(a), glm::normalize(b));
@@ -82,6 +94,14 @@ SweepCase random_case(std::uint64_t seed, int index, const CaseLimits& limits) {
     c.lights.push_back(light);
   }
   c.ambient = float(random.uniform(0.0, 0.3));
+
+  SweepRandom round_draws(seed ^ 0x726f756e64ull, std::uint64_t(index));  // "round": own stream
+  if (round_draws.chance(0.5)) {
+    constexpr float ambients[] = {0.0f, 0.1f, 0.2f, 0.3f, 0.125f, 0.25f};
+    c.round_values = true;
+    c.ambient = ambients[round_draws.integer(0, 5)];
+    for (Light& light : c.lights) light.colour = round_colour(round_draws);
+  }
   return c;
 }
 

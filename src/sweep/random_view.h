@@ -26,6 +26,7 @@ struct SweepCase {
   std::vector<Light> lights;  // attenuation as a scene file without one gets it
   float ambient = 0.0f;
   int width = 256, height = 256;
+  bool round_values = false;  // the ambient and the light colours as users write them
 };
 
 // What the generator may choose from for one model.
@@ -40,6 +41,11 @@ struct CaseLimits {
 // that keeps the bounding sphere inside the picture with 2% to 50% to spare; lights 1.2 to 4
 // radii away, coloured, lighting the centre at 1 to 4 under the notes' falloff; ambient 0 to
 // 0.3; 160 to 480 pixels a side; flat, Gouraud or (gl-shader) Phong; faces all or cull-back.
+// Half the cases then take round values instead (round_values): an ambient of 0, 0.1, 0.2,
+// 0.3, 0.125 or 0.25, and light colours that are white, tenths (0.4 to 1) or bytes (102/255 to
+// 1), a third of the lights each. Users write such values, and lit colours land on rounding ties
+// there (0.1 x 255 = 25.5), which continuous draws never reach. They come from a stream of their
+// own: the rest of a case is the same with or without them.
 SweepCase random_case(std::uint64_t seed, int index, const CaseLimits& limits);
 
 // Sets the scene's camera, lights and render settings to the case's, as loading the case's

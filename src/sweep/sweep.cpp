@@ -164,6 +164,7 @@ std::string sweep_summary(const SweepResult& result) {
     row(result.models[m].name, [&](const CaseOutcome& c) { return c.model == int(m); });
   }
   row("all", [](const CaseOutcome&) { return true; });
+  row("  with round values", [](const CaseOutcome& c) { return c.view.round_values; });
 
   text +=
       "\nfailing cases by cause (the first of: error, coverage, visibility, shading > 1 "
@@ -221,6 +222,7 @@ std::string sweep_json(const SweepResult& result) {
               {"width", c.view.width},
               {"height", c.view.height},
               {"lights", c.view.lights.size()},
+              {"round_values", c.view.round_values},
               {"pass", c.failure == Failure::none},
               {"failure", failure_name(c.failure)},
               {"max_abs", c.max_abs},

@@ -380,14 +380,15 @@ print(c)
     run sweep --models sphere generated --cases 12 --seed 9 --out "$work/sweep" --quiet
     if [ "$rc" -le 1 ] && grep -q "^all " "$work/out" && grep -q "failing cases by cause" "$work/out"; then pass "sweep ends with its table (exit $rc)"; else fail "sweep: exit $rc $(head -c 300 "$work/err")"; fi
     # Each failing case's command draws it again with the figures sweep.json gives (read by
-    # python3 from both outputs, not by pipediff). Seed 9 fails two of its cases today (vertex
-    # colours, flat); with none failing the check says so and passes.
+    # python3 from both outputs, not by pipediff). Seed 9 failed two of its cases (vertex
+    # colours, flat) until flat faces kept their values uninterpolated; Sweep's unit test draws
+    # every case again from its scene file, failing or not.
     if python3 - "$pipediff" "$work/sweep" <<'PY'
 import json, os, shlex, subprocess, sys
 pipediff, folder = sys.argv[1], sys.argv[2]
 d = json.load(open(os.path.join(folder, "sweep.json")))
 assert len(d["cases"]) == 12 and [c["index"] for c in d["cases"]] == list(range(12))
-assert len(d["models"]) == 8, d["models"]
+assert len(d["models"]) == 9, d["models"]
 failing = [c for c in d["cases"] if not c["pass"]]
 folders = sorted(os.listdir(os.path.join(folder, "failures"))) if failing else []
 assert folders == ["case-%04d" % c["index"] for c in failing], (folders, failing)

@@ -5,7 +5,7 @@
 // one; UNLIT 1 for OBJ lines and points, drawn in their base colour.
 in vec3 v_world;
 in vec3 v_normal;
-in vec2 v_uv;
+in vec4 v_texcoord;
 in vec3 v_base;
 in vec3 v_diffuse;
 in vec3 v_specular;
@@ -15,6 +15,7 @@ flat in vec3 v_face_specular;
 flat in vec3 v_face_base;
 flat in uint v_id;
 
+uniform int affine;
 uniform float shininess;
 uniform vec3 specular_colour;
 uniform int textured;
@@ -28,31 +29,35 @@ layout(location = 0) out vec4 colour;
 #endif
 layout(location = 1) out uint id;
 
-vec3 texel(vec2 uv) {
+// A varying as GL interpolated it; under affine interpolation, divided by the interpolated w.
+vec3 unweighted(vec3 v) { return affine == 1 ? v / v_weight : v; }
+
+vec3 texel() {
   if (textured == 0) return vec3(1.0);
 #if NOTES_TEXEL == 1
+  vec2 uv = affine == 1 ? v_texcoord.xy / v_weight : v_texcoord.xy;
   ivec2 size = textureSize(diffuse_map, 0);
   vec2 st = clamped == 1 ? clamp(uv, 0.0, 1.0) : fract(uv);
   ivec2 from_top = min(ivec2(vec2(st.x, 1.0 - st.y) * vec2(size)), size - 1);
   return texelFetch(diffuse_map, ivec2(from_top.x, size.y - 1 - from_top.y), 0).rgb;
 #else
-  return texture(diffuse_map, uv).rgb;
+  return textureProj(diffuse_map, v_texcoord).rgb;  // (s / q, t / q), as fixed-function GL
 #endif
 }
 
 void main() {
-  vec3 map = texel(v_uv / v_weight);
+  vec3 map = texel();
 #if UNLIT == 1
-  vec3 lit = v_base / v_weight;
+  vec3 lit = unweighted(v_base);
 #elif SHADING == 2
-  Light light = light_at(v_world / v_weight, v_normal / v_weight, shininess);
-  vec3 lit = v_base / v_weight * map * light.diffuse + specular_colour * light.specular;
+  Light light = light_at(unweighted(v_world), unweighted(v_normal), shininess);
+  vec3 lit = unweighted(v_base) * map * light.diffuse + specular_colour * light.specular;
 #else
 #if SHADING == 0
   vec3 diffuse = v_face_diffuse, specular = v_face_specular, surface = v_face_base * map;
 #else
-  vec3 diffuse = v_diffuse / v_weight, specular = v_specular / v_weight;
-  vec3 surface = v_base / v_weight * map;
+  vec3 diffuse = unweighted(v_diffuse), specular = unweighted(v_specular);
+  vec3 surface = unweighted(v_base) * map;
 #endif
 #if CLAMP_PER_VERTEX == 1
   vec3 lit = map * diffuse + specular;

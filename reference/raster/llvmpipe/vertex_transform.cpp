@@ -52,7 +52,7 @@ ClipVertex MatrixVertexStage::corner(glm::vec3 world, const Varyings& v) const {
 // GL's way from clip coordinates to the window: divide by w, then the viewport transform
 // (x_w = x_ndc W/2 + W/2, y up). The notes' pixel coordinate puts integers at pixel centres
 // with y down: x_w - 1/2 and H - y_w - 1/2.
-RasterVertex MatrixVertexStage::to_raster(const ClipVertex& c) const {
+RasterVertex MatrixVertexStage::to_raster(const ClipVertex& c, const Surface& surface) const {
   const float one_over_w = 1.0f / c.clip.w;
   const float half_w = 0.5f * float(width_), half_h = 0.5f * float(height_);
   // One fused multiply-add, as llvmpipe's draw module does it (draw_llvm.c, generate_viewport:
@@ -64,7 +64,8 @@ RasterVertex MatrixVertexStage::to_raster(const ClipVertex& c) const {
   const float y_window = c.made_by_clipper ? c.clip.y * one_over_w * half_h + half_h
                                            : std::fma(c.clip.y * one_over_w, half_h, half_h);
   RasterVertex r{{x_window - 0.5f, float(height_) - y_window - 0.5f}, c.v, {x_window, y_window}};
-  if (rules_.interpolation == Interpolation::perspective) scale(r.v, one_over_w);
+  if (rules_.interpolation == Interpolation::perspective)
+    to_perspective_form(r.v, one_over_w, surface);
   // The depth rule: GL's window z (z_ndc / 2 + 1/2), or the notes' 1/|z| (3.4.1).
   r.v.inverse_depth = rules_.depth == DepthRule::window_z24 ? c.clip.z * one_over_w * 0.5f + 0.5f
                                                             : inverse_depth(c.camera);
@@ -88,8 +89,9 @@ void MatrixVertexStage::triangle(const ShadedTriangle& shaded, std::uint32_t pri
   if (rules_.near_plane != NearPlane::clip) clipmask &= ~llvmpipe_near_plane_bit;
   if (clipmask == 0) {
     emit_to_setup(rules_.faces,
-                  {to_raster(corners[0]), to_raster(corners[1]), to_raster(corners[2])}, height_,
-                  surface, primitive, out);
+                  {to_raster(corners[0], surface), to_raster(corners[1], surface),
+                   to_raster(corners[2], surface)},
+                  height_, surface, primitive, out);
     return;
   }
   auto interp = [](const ClipVertex& from, const ClipVertex& to, float t) {
@@ -102,13 +104,13 @@ void MatrixVertexStage::triangle(const ShadedTriangle& shaded, std::uint32_t pri
     // its unfilled stage (draw_pipe_unfilled.c) draws the polygon's flagged edges in order,
     // each as a line, so that the parts of the triangle's edges inside are drawn and the
     // edges along the clip planes are not.
-    if (culled(rules_.faces,
-               {to_raster(corners[0]), to_raster(corners[1]), to_raster(corners[2])})) {
+    if (culled(rules_.faces, {to_raster(corners[0], surface), to_raster(corners[1], surface),
+                              to_raster(corners[2], surface)})) {
       return;
     }
     const auto polygon = llvmpipe_clip_triangle_with_edges(corners, clipmask, interp);
     std::vector<RasterVertex> raster;
-    for (const auto& corner : polygon) raster.push_back(to_raster(corner.v));
+    for (const auto& corner : polygon) raster.push_back(to_raster(corner.v, surface));
     for (std::size_t k = 0; k < polygon.size(); ++k) {
       if (polygon[k].draws_edge()) {
         emit_line(raster[k], raster[(k + 1) % raster.size()], surface, primitive, out);
@@ -118,7 +120,7 @@ void MatrixVertexStage::triangle(const ShadedTriangle& shaded, std::uint32_t pri
   }
   const std::vector<ClipVertex> polygon = llvmpipe_clip_triangle(corners, clipmask, interp);
   std::vector<RasterVertex> raster;
-  for (const ClipVertex& c : polygon) raster.push_back(to_raster(c));
+  for (const ClipVertex& c : polygon) raster.push_back(to_raster(c, surface));
   // The draw module's cull stage takes each triangle of the fan by its float area, then
   // llvmpipe's setup by its snapped one.
   for (std::size_t k = 0; k + 2 < raster.size(); ++k) {

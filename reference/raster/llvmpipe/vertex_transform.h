@@ -37,8 +37,9 @@ class MatrixVertexStage {
   // A corner of a line or a point: camera space and clip coordinates, then the window (the
   // caller drops those behind the camera, notes 3.5).
   ClipVertex corner(glm::vec3 world, const Varyings& v) const;
-  // Divide by w and the viewport: pixel and window position, depth, perspective step.
-  RasterVertex to_raster(const ClipVertex& c) const;
+  // Divide by w and the viewport: pixel and window position, depth, perspective step (the
+  // attributes into perspective-correct form as the surface's shading has them).
+  RasterVertex to_raster(const ClipVertex& c, const Surface& surface) const;
 
  private:
   const Camera& camera_;

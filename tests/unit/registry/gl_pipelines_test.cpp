@@ -19,7 +19,7 @@
 #include "platform/framebuffer.h"
 #include "platform/gl_context.h"
 #include "registry/registry.h"
-#include "render_once.h"
+#include "render_with.h"
 #include "scene/camera.h"
 #include "scene/scene_file.h"
 
@@ -27,13 +27,7 @@ using namespace pipediff;
 
 namespace {
 
-// One frame through a fresh renderer of `pipeline`, the request's rules fitted to it as the
-// CLI's presets are.
-Frame render_with(const char* pipeline, const Scene& scene, const RenderRequest& request,
-                  const char* context = "egl") {
-  return test::render_once(create_renderer(pipeline, {context}), scene,
-                           test::fitted(request, find_pipeline(pipeline)));
-}
+using test::render_with;
 
 struct Case {
   const char* pipeline;

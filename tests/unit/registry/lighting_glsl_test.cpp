@@ -31,7 +31,7 @@ std::vector<ProbeOutput> run_glsl(const GlFunctions& gl, const Scene& scene,
                         {"position", "normal", "probe_shininess"},
                         {"probe_diffuse", "probe_specular"});
   program.use();
-  program.set_lighting(scene);
+  program.set_lighting(scene.lights, scene.camera.position, scene.settings.ambient);
   GLuint vertex_array = 0, buffers[2] = {0, 0};
   gl.GenVertexArrays(1, &vertex_array);
   gl.BindVertexArray(vertex_array);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 
 #include "base/warnings.h"
 #include "scene/scene_file.h"
@@ -21,7 +22,7 @@ TEST(GeneratedModels, EachLoadsWithoutAWarningAndFacesOutwards) {
     const SceneStats stats = scene_stats(scenes[model.name]);
     EXPECT_GT(stats.triangles, 0u) << model.name;
   }
-  ASSERT_EQ(scenes.size(), 7u);
+  ASSERT_EQ(scenes.size(), 8u);
 
   const Mesh& coloured = scenes["vertex-colours"].meshes.at(0);
   ASSERT_EQ(coloured.colours.size(), coloured.positions.size());
@@ -41,6 +42,15 @@ TEST(GeneratedModels, EachLoadsWithoutAWarningAndFacesOutwards) {
   }
   EXPECT_EQ(lowest, -1.5f);
   EXPECT_EQ(highest, 2.5f);
+
+  // Round materials as users write them, and textures of one texel each.
+  const Scene& round = scenes["round"];
+  ASSERT_EQ(round.textures.size(), 2u);
+  for (const Texture& t : round.textures) EXPECT_EQ(t.image.width * t.image.height, 1);
+  EXPECT_EQ(round.textures[0].image.at(0, 0).r, 125);
+  std::set<float> kd;
+  for (const Material& m : round.materials) kd.insert(m.diffuse.r);
+  EXPECT_EQ(kd, (std::set<float>{1.0f, 0.8f, 0.5f, 0.490196f}));
 
   // The ground reaches 500 units out; the slivers include triangles of almost no area.
   EXPECT_EQ(scene_stats(scenes["ground"]).bounds.max.x, 500.0f);

@@ -18,7 +18,7 @@ TEST(Sweep, EveryCaseIsDrawnAndItsSceneFileDrawsItAgain) {
   std::vector<std::string> left_out;
   SweepOptions options;
   options.models = resolve_sweep_models({"sphere", "generated"}, dir.file(""), left_out);
-  ASSERT_EQ(options.models.size(), 8u);
+  ASSERT_EQ(options.models.size(), 9u);
   options.cases = 16;
   options.seed = 5;
   int calls = 0;
@@ -32,7 +32,7 @@ TEST(Sweep, EveryCaseIsDrawnAndItsSceneFileDrawsItAgain) {
   EXPECT_NE(result.gl_version.find("Mesa"), std::string::npos);
 
   for (const CaseOutcome& c : result.cases) {
-    EXPECT_EQ(c.model, c.view.index % 8);
+    EXPECT_EQ(c.model, c.view.index % 9);
     EXPECT_NE(c.failure, Failure::error) << c.error;
     // Drawn again from its scene file alone, with the rules the command names.
     const std::string file = dir.file("case.json");

@@ -22,6 +22,7 @@
 #include "raster/cpu_raster.h"
 #include "raytrace/cpu_ray.h"
 #include "render_once.h"
+#include "scene/camera.h"
 #include "scene/scene_file.h"
 
 using namespace pipediff;
@@ -81,7 +82,9 @@ double twice_area(glm::vec2 a, glm::vec2 b, glm::vec2 c) {
   return (double(b.x) - a.x) * (double(c.y) - a.y) - (double(b.y) - a.y) * (double(c.x) - a.x);
 }
 
-// The light a trace's lights add up to, with ambient as its rule says (notes 5.4).
+// The light a trace's lights add up to, with ambient as its rule says (notes 5.4). Under
+// transform=matrix the point is lit in GL's eye coordinates, where the model-view matrix has
+// taken the lights.
 void expect_lights_add_up(const PixelTrace& t, const Scene& scene, const RenderRequest& request) {
   ASSERT_EQ(t.lights.size(), scene.lights.size());
   glm::vec3 diffuse(0.0f), specular(0.0f);
@@ -91,7 +94,11 @@ void expect_lights_add_up(const PixelTrace& t, const Scene& scene, const RenderR
     const Light& light = scene.lights[i];
     EXPECT_EQ(l.light, int(i));
     // The terms from the scene, by hand (notes 5.1, 5.2), to float precision.
-    const glm::vec3 to_light = light.position - t.attributes.world;
+    const glm::vec3 light_position =
+        request.rules.transform == Transform::matrix
+            ? glm::vec3(world_to_camera_matrix(scene.camera) * glm::vec4(light.position, 1.0f))
+            : light.position;
+    const glm::vec3 to_light = light_position - t.attributes.world;
     const float d = glm::length(to_light);
     EXPECT_NEAR(l.distance, d, 1e-5f * d);
     const float proximity =
