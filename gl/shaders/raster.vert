@@ -74,14 +74,22 @@ void main() {
 #else
   vec3 shading_base = base;
 #endif
+  // Where flat and Gouraud shading light (notes 5.5): each vertex, or the face once.
 #if SHADING == 1
-  LightTerms light = light_point(lit_position, lit_normal, shininess);  // notes 5.5
+  vec3 shaded_point = lit_position, shaded_normal = lit_normal;
 #elif SHADING == 0 && FLAT_AT_VERTEX == 1
-  LightTerms light = light_point(lit_position, lit_face_normal, shininess);
+  vec3 shaded_point = lit_position, shaded_normal = lit_face_normal;
 #elif SHADING == 0
-  LightTerms light = light_point(lit_face_centre, lit_face_normal, shininess);
+  vec3 shaded_point = lit_face_centre, shaded_normal = lit_face_normal;
 #endif
-#if SHADING != 2
+#if SHADING != 2 && CLAMP_PER_VERTEX == 1 && AMBIENT_RULE == 1
+  // Fixed-function GL's colours, summed in its order, clamped as it clamps a vertex's.
+  VertexColours colours =
+      vertex_colours(shaded_point, shaded_normal, shininess, shading_base, material_specular);
+  primary = clamp(colours.primary, 0.0, 1.0);
+  secondary = clamp(colours.secondary, 0.0, 1.0);
+#elif SHADING != 2
+  LightTerms light = light_point(shaded_point, shaded_normal, shininess);
   primary = light.diffuse;
   secondary = light.specular;
 #if CLAMP_PER_VERTEX == 1

@@ -414,31 +414,29 @@ RasterStage pick_raster_stage(const RenderRequest& request) {
 
 // Where a render lights the scene (notes 5), as the `specular`, `falloff` and `ambient` rules
 // say: in world space, or under `transform=matrix` in GL's eye coordinates (pipeline/eye_space.h),
-// the meshes and lights carried there by the model-view matrix, the eye at the origin.
+// the meshes' points and normals and the lights carried there by the model-view, the eye at the
+// origin.
 class LightingSpace {
  public:
-  LightingSpace(const Scene& scene, const std::vector<WorldMesh>& worlds,
-                const PipelineRules& rules, int threads)
+  LightingSpace(const Scene& scene, const PipelineRules& rules)
       : model_(world_lighting(scene, rules)) {
     if (rules.transform != Transform::matrix) return;
     const glm::mat4 world_to_eye = world_to_camera_matrix(scene.camera);
+    eye_.emplace(world_to_eye);
     lights_ = eye_lights(scene.lights, world_to_eye);
     model_.lights = &lights_;
     model_.eye = glm::vec3(0.0f);
-    eyes_.resize(worlds.size());
-    parallel_for(int(worlds.size()), threads,
-                 [&](int i) { eyes_[i] = to_eye(worlds[i], world_to_eye); });
   }
   LightingSpace(const LightingSpace&) = delete;
   LightingSpace& operator=(const LightingSpace&) = delete;
 
   const LightingModel& model() const { return model_; }
-  // Each instance's mesh in eye coordinates; none when lit in world space.
-  const std::vector<EyeMesh>& eyes() const { return eyes_; }
+  // GL's eye coordinates, or null in world space.
+  const EyeSpace* eye() const { return eye_ ? &*eye_ : nullptr; }
 
  private:
+  std::optional<EyeSpace> eye_;
   std::vector<Light> lights_;  // in eye coordinates
-  std::vector<EyeMesh> eyes_;
   LightingModel model_;
 };
 
@@ -448,7 +446,7 @@ Frame render_cpu_raster(const Scene& scene, const std::vector<WorldMesh>& worlds
                         const RenderRequest& request, int threads,
                         std::vector<PrimitiveBatch>& batches) {
   Frame frame(request.width, request.height, to_rgba8_truncate(scene.settings.background), 0.0f);
-  const LightingSpace space(scene, worlds, request.rules, threads);
+  const LightingSpace space(scene, request.rules);
   const LightingModel& lighting = space.model();
   const RasterContext context{scene, request.rules, lighting, frame, point_pixels(request)};
   // The strategies, once: the raster stage's drawers with their depth store and colour out here,
@@ -457,7 +455,7 @@ Frame render_cpu_raster(const Scene& scene, const std::vector<WorldMesh>& worlds
 
   // The vertex stage, once for every primitive, in batches binned by tile.
   const TileGrid grid(request.width, request.height, point_pixels(request));
-  run_vertex_stage(scene, worlds, space.eyes(), request, lighting, threads, &grid, batches);
+  run_vertex_stage(scene, worlds, space.eye(), request, lighting, threads, &grid, batches);
 
   // The raster stage a tile at a time, the fragment stage as each pixel is drawn. A tile sees its
   // primitives in scene order and owns its pixels, so the picture is the same on any number of
@@ -598,13 +596,13 @@ PixelTrace trace_cpu_raster(const Scene& scene, const std::vector<WorldMesh>& wo
   Frame size_only;
   size_only.width = request.width;
   size_only.height = request.height;
-  const LightingSpace space(scene, worlds, request.rules, threads);
+  const LightingSpace space(scene, request.rules);
   const LightingModel& lighting = space.model();
   const RasterContext context{scene,     request.rules,         lighting,
                               size_only, point_pixels(request), &tracer};
   const RasterStage raster_stage = raster_stage_into<TracingFragmentStage>(request);
   std::vector<PrimitiveBatch> batches;
-  run_vertex_stage(scene, worlds, space.eyes(), request, lighting, threads, nullptr, batches);
+  run_vertex_stage(scene, worlds, space.eye(), request, lighting, threads, nullptr, batches);
   const PixelRect row{0, y, request.width, y + 1};
   for (const PrimitiveBatch& batch : batches) {
     for (const ScreenPrimitive& p : batch.primitives) raster_stage.draw(context, p, row);

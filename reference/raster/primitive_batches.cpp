@@ -94,17 +94,11 @@ std::vector<Run> cut_into_runs(const Scene& scene, int threads) {
   return runs;
 }
 
-// Where instance i is lit: its world mesh, or its eye mesh where there are eye meshes.
-const WorldMesh& lit_mesh(const std::vector<WorldMesh>& worlds, const std::vector<EyeMesh>& eyes,
-                          int i) {
-  return eyes.empty() ? worlds[i] : eyes[i].mesh;
-}
-
 // Gouraud: every position of each instance of one material lit once (shading/surface_shading.h,
 // light_positions), in runs of positions on every thread; none for instances of several.
 std::vector<std::vector<LightTerms>> lit_positions_of_instances(
-    const Scene& scene, const std::vector<WorldMesh>& worlds, const std::vector<EyeMesh>& eyes,
-    const LightingModel& lighting, int threads) {
+    const Scene& scene, const std::vector<WorldMesh>& worlds, const EyeSpace* eye,
+    const LightingModel& lighting, const PipelineRules& rules, int threads) {
   struct Positions {
     int instance;
     std::size_t first, last;
@@ -121,8 +115,9 @@ std::vector<std::vector<LightTerms>> lit_positions_of_instances(
   }
   parallel_for(int(runs.size()), threads, [&](int r) {
     const Positions& run = runs[r];
-    light_positions(scene, lighting, lit_mesh(worlds, eyes, run.instance), run.first, run.last,
-                    lit[run.instance].data());
+    const Mesh& mesh = scene.meshes[scene.instances[run.instance].mesh];
+    light_positions(scene, lighting, rules, mesh, worlds[run.instance], run.first, run.last,
+                    lit[run.instance].data(), eye);
   });
   return lit;
 }
@@ -131,12 +126,11 @@ std::vector<std::vector<LightTerms>> lit_positions_of_instances(
 // by the stage; lines and points after each mesh's triangles.
 template <class VertexStage>
 void run_stage(const VertexStage& stage, const Scene& scene, const std::vector<WorldMesh>& worlds,
-               const std::vector<EyeMesh>& eyes, const RenderRequest& request,
-               const LightingModel& lighting, int threads, const TileGrid* grid,
-               std::vector<PrimitiveBatch>& batches) {
+               const EyeSpace* eye, const RenderRequest& request, const LightingModel& lighting,
+               int threads, const TileGrid* grid, std::vector<PrimitiveBatch>& batches) {
   const std::vector<std::vector<LightTerms>> lit =
       request.shading == Shading::gouraud
-          ? lit_positions_of_instances(scene, worlds, eyes, lighting, threads)
+          ? lit_positions_of_instances(scene, worlds, eye, lighting, request.rules, threads)
           : std::vector<std::vector<LightTerms>>();
   const std::vector<Run> runs = cut_into_runs(scene, threads);
   batches.resize(runs.size());
@@ -153,7 +147,6 @@ void run_stage(const VertexStage& stage, const Scene& scene, const std::vector<W
       std::uint32_t id = run.first_id;
       const LightTerms* lit_positions =
           lit.empty() || lit[run.instance].empty() ? nullptr : lit[run.instance].data();
-      const EyeMesh* eye = eyes.empty() ? nullptr : &eyes[run.instance];
       for (std::size_t t = run.first; t < run.last; ++t) {
         stage.triangle(shade_triangle(scene, lighting, request.rules, request.shading, mesh, world,
                                       mesh.triangles[t], lit_positions, eye),
@@ -175,15 +168,14 @@ std::vector<WorldMesh> world_meshes(const Scene& scene, int threads) {
   return worlds;
 }
 
-void run_vertex_stage(const Scene& scene, const std::vector<WorldMesh>& worlds,
-                      const std::vector<EyeMesh>& eyes, const RenderRequest& request,
-                      const LightingModel& lighting, int threads, const TileGrid* grid,
-                      std::vector<PrimitiveBatch>& batches) {
+void run_vertex_stage(const Scene& scene, const std::vector<WorldMesh>& worlds, const EyeSpace* eye,
+                      const RenderRequest& request, const LightingModel& lighting, int threads,
+                      const TileGrid* grid, std::vector<PrimitiveBatch>& batches) {
   if (request.rules.transform == Transform::matrix) {
-    run_stage(MatrixVertexStage(scene, request), scene, worlds, eyes, request, lighting, threads,
+    run_stage(MatrixVertexStage(scene, request), scene, worlds, eye, request, lighting, threads,
               grid, batches);
   } else {
-    run_stage(NotesVertexStage(scene, request), scene, worlds, eyes, request, lighting, threads,
+    run_stage(NotesVertexStage(scene, request), scene, worlds, eye, request, lighting, threads,
               grid, batches);
   }
 }

@@ -26,15 +26,14 @@ struct PrimitiveBatch {
 std::vector<WorldMesh> world_meshes(const Scene& scene, int threads);
 
 // Primitive ids: every instance's triangles in scene order first, then every instance's OBJ
-// lines and points. `worlds`: world_meshes(scene). `eyes`: each instance's mesh in eye
-// coordinates, where `lighting` lights it, or none to light in world space (shade_triangle).
+// lines and points. `worlds`: world_meshes(scene). `eye`: GL's eye coordinates, where `lighting`
+// lights the meshes, or null to light them in world space (shade_triangle).
 // `grid`: the tiles to bin into, or null for no
 // bins (a pixel's trace). Into `batches`, whose storage the last frame's left: a persistent
 // renderer passes the same vector every frame, so that a frame of a million triangles (300 bytes
 // each) writes into memory it already has instead of faulting fresh pages in.
-void run_vertex_stage(const Scene& scene, const std::vector<WorldMesh>& worlds,
-                      const std::vector<EyeMesh>& eyes, const RenderRequest& request,
-                      const LightingModel& lighting, int threads, const TileGrid* grid,
-                      std::vector<PrimitiveBatch>& batches);
+void run_vertex_stage(const Scene& scene, const std::vector<WorldMesh>& worlds, const EyeSpace* eye,
+                      const RenderRequest& request, const LightingModel& lighting, int threads,
+                      const TileGrid* grid, std::vector<PrimitiveBatch>& batches);
 
 }  // namespace pipediff

@@ -124,6 +124,21 @@ PIPEDIFF_ALWAYS_INLINE BasicLightTerms<Vec3Of<Real>> sum_lights(
 
 }  // namespace
 
+VertexColours gl_vertex_colours(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
+                                float shininess, glm::vec3 base, glm::vec3 specular) {
+  VertexColours colours;
+  colours.primary = base * model.ambient;  // the scene's colour: a times the material's ambient
+  const glm::vec3 n = glm::normalize(normal);
+  const glm::vec3 to_eye = glm::normalize(model.eye - position);
+  for (std::size_t i = 0; i < model.lights->size(); ++i) {
+    const OneLightTerms<float> term = light_one<float>(model, i, position, n, to_eye, shininess);
+    const glm::vec3 colour = (*model.lights)[i].colour;
+    colours.primary += (term.falloff * term.incidence) * (colour * base);
+    colours.secondary += (term.falloff * term.specular_factor) * (colour * specular);
+  }
+  return colours;
+}
+
 LightingModel world_lighting(const Scene& scene, const PipelineRules& rules) {
   LightingModel model;
   model.lights = &scene.lights;

@@ -8,7 +8,8 @@
 //          or  H = normalize(L + V),  max(0, N.H)^n, only where N.L > 0  (specular=half-vector)
 // summed over the lights into a diffuse light and a specular light, then ambient (5.4): the
 // diffuse light is raised to at least a (ambient=floor) or has a added (ambient=add).
-// The colour is base * diffuse light + Ks * specular light, with base = Kd (times a texel).
+// The colour is base * diffuse light + Ks * specular light, with base = Kd (times a texel);
+// fixed-function GL's vertex colours are the same sum in its own order (gl_vertex_colours).
 #pragma once
 
 #include <cstddef>
@@ -69,6 +70,18 @@ LightTerms light_point(const LightingModel& model, glm::vec3 position, glm::vec3
 // equation over Lanes, for a rasteriser's run of pixels. Without shadows (model.visibility null).
 LaneLightTerms light_points(const LightingModel& model, const LaneVec3& positions,
                             const LaneVec3& normals, float shininess);
+
+// Fixed-function GL's colours of a lit vertex with the ambient added (GL 2.1, 2.14.1): the
+// primary colour base a plus, light by light, (P D) (L base), the secondary the sum of
+// (P S) (L Ks), added up in that order as Mesa's vertex program adds them (the scene's colour
+// first). light_point's terms times base and Ks, in another order of roundings: a step of 255
+// apart where a colour sits on a tie (Kd 0.8 under an ambient of 0.125 is exactly 0.1).
+struct VertexColours {
+  glm::vec3 primary{0.0f};    // diffuse and ambient: what a texel modulates
+  glm::vec3 secondary{0.0f};  // specular, added after texturing
+};
+VertexColours gl_vertex_colours(const LightingModel& model, glm::vec3 position, glm::vec3 normal,
+                                float shininess, glm::vec3 base, glm::vec3 specular);
 
 // notes 5.3: the reflection of the incident ray i about the unit normal n (a glm::vec3, or
 // eight as a LaneVec3).

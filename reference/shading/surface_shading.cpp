@@ -36,58 +36,81 @@ WorldMesh to_world(const Mesh& mesh, const glm::mat4& model_to_world, bool need_
   return world;
 }
 
-EyeMesh to_eye(const WorldMesh& world, const glm::mat4& world_to_eye) {
-  EyeMesh eye;
-  eye.world_to_eye = world_to_eye;
-  eye.normal_matrix = eye_normal_matrix(world_to_eye);
-  eye.mesh.one_material = world.one_material;
-  eye.mesh.positions.reserve(world.positions.size());
-  for (glm::vec3 p : world.positions) eye.mesh.positions.push_back(eye_point(world_to_eye, p));
-  for (glm::vec3 n : world.normals) eye.mesh.normals.push_back(eye.normal_matrix * n);
-  eye.mesh.mean_normals.reserve(world.mean_normals.size());
-  for (glm::vec3 n : world.mean_normals) eye.mesh.mean_normals.push_back(eye.normal_matrix * n);
-  return eye;
+namespace {
+
+// What a corner (or a flat face) lit at `point` carries to the rasteriser: its light, or, where
+// its colours are clamped at the vertices (colour=round-even), those colours as fixed-function GL
+// makes them (summed as GL sums them where the ambient is added too, gl_vertex_colours), clamped.
+LightTerms carried_light(const LightingModel& lighting, bool clamped, glm::vec3 point,
+                         glm::vec3 normal, const Material& material, glm::vec3 base) {
+  if (clamped && lighting.ambient_rule == Ambient::add) {
+    const VertexColours c =
+        gl_vertex_colours(lighting, point, normal, material.shininess, base, material.specular);
+    return {glm::clamp(c.primary, 0.0f, 1.0f), glm::clamp(c.secondary, 0.0f, 1.0f)};
+  }
+  const LightTerms light = light_point(lighting, point, normal, material.shininess);
+  if (!clamped) return light;
+  return {glm::clamp(base * light.diffuse, 0.0f, 1.0f),
+          glm::clamp(material.specular * light.specular, 0.0f, 1.0f)};
 }
 
-void light_positions(const Scene& scene, const LightingModel& lighting, const WorldMesh& world,
-                     std::size_t first, std::size_t last, LightTerms* lit) {
-  const float shininess = material_of(scene, world.one_material.value()).shininess;
+bool clamped_at_vertices(const PipelineRules& rules, Shading shading) {
+  return shading != Shading::phong && rules.colour_out == ColourOut::clamp_round_even;
+}
+
+// A world point or normal where it is lit: as it is, or in eye coordinates.
+glm::vec3 lit_point(const EyeSpace* eye, glm::vec3 world) {
+  return eye ? eye->point(world) : world;
+}
+glm::vec3 lit_normal(const EyeSpace* eye, glm::vec3 world) {
+  return eye ? eye->normal(world) : world;
+}
+
+}  // namespace
+
+void light_positions(const Scene& scene, const LightingModel& lighting, const PipelineRules& rules,
+                     const Mesh& mesh, const WorldMesh& world, std::size_t first, std::size_t last,
+                     LightTerms* lit, const EyeSpace* eye) {
+  const Material& material = material_of(scene, world.one_material.value());
+  const bool clamped = clamped_at_vertices(rules, Shading::gouraud);
   for (std::size_t p = first; p < last; ++p) {
-    lit[p] = light_point(lighting, world.positions[p], world.mean_normals[p], shininess);
+    lit[p] = carried_light(lighting, clamped, lit_point(eye, world.positions[p]),
+                           lit_normal(eye, world.mean_normals[p]), material,
+                           corner_base(material, mesh, Corner{int(p)}));
   }
 }
 
 ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
                               const PipelineRules& rules, Shading shading, const Mesh& mesh,
                               const WorldMesh& world, const Triangle& triangle,
-                              const LightTerms* lit_positions, const EyeMesh* eye) {
+                              const LightTerms* lit_positions, const EyeSpace* eye) {
   const Material& material = material_of(scene, triangle.material);
-  // Where the corners are lit: world space, or GL's eye coordinates.
-  const WorldMesh& lit = eye ? eye->mesh : world;
+  const bool clamp_vertices = clamped_at_vertices(rules, shading);
+  // Phong lights the corners' interpolated point and normal, so they travel in the space it lights
+  // in; flat and Gouraud shading carry their world ones (taken to eye coordinates only where lit).
+  const bool per_pixel = shading == Shading::phong;
   ShadedTriangle out;
   for (int k = 0; k < 3; ++k) {
     const Corner& corner = triangle.corners[k];
     out.positions[k] = world.positions[corner.position];
     Varyings& v = out.corners[k];
-    v.world = lit.positions[corner.position];
+    v.world = per_pixel ? lit_point(eye, out.positions[k]) : out.positions[k];
     v.uv = corner.uv >= 0 ? mesh.uvs[corner.uv] : glm::vec2(0.0f);
     v.base = corner_base(material, mesh, corner);
   }
   const auto& positions = out.positions;
   const glm::vec3 world_face = face_normal(positions[0], positions[1], positions[2]);
-  const glm::vec3 face = eye ? eye->normal_matrix * world_face : world_face;
   if (shading == Shading::flat) {
     // Flat: one lighting of the face with the face normal and one base colour, at its
     // centroid (the mean of the corners' colours) or, as GL_FLAT, at its last vertex (that
     // vertex's colour: GL takes every flat value from the provoking vertex).
     const bool centroid = rules.flat == FlatPoint::centroid;
     const glm::vec3 world_centroid = (positions[0] + positions[1] + positions[2]) / 3.0f;
-    const glm::vec3 point =
-        centroid ? (eye ? eye_point(eye->world_to_eye, world_centroid) : world_centroid)
-                 : out.corners[2].world;
+    const glm::vec3 point = lit_point(eye, centroid ? world_centroid : positions[2]);
     const glm::vec3 base =
         centroid ? face_mean_base(material, mesh, triangle) : out.corners[2].base;
-    const LightTerms light = light_point(lighting, point, face, material.shininess);
+    const LightTerms light =
+        carried_light(lighting, clamp_vertices, point, lit_normal(eye, world_face), material, base);
     for (Varyings& v : out.corners) {
       v.base = base;
       v.diffuse_light = light.diffuse;
@@ -97,30 +120,29 @@ ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
     for (int k = 0; k < 3; ++k) {
       const Corner& corner = triangle.corners[k];
       const bool mean_normal = corner.normal < 0;
-      glm::vec3 n = mean_normal ? lit.mean_normals[corner.position] : lit.normals[corner.normal];
-      const bool voted = glm::dot(n, n) != 0.0f;
-      if (!voted) n = face;  // a position no face voted for a normal
-      out.corners[k].normal = n;
-      if (shading == Shading::gouraud) {
-        // notes 5.5: light the vertices; the rakes interpolate the light.
-        const LightTerms light =
-            lit_positions && mean_normal && voted
-                ? lit_positions[corner.position]
-                : light_point(lighting, out.corners[k].world, n, material.shininess);
-        out.corners[k].diffuse_light = light.diffuse;
-        out.corners[k].specular_light = light.specular;
+      const glm::vec3 world_normal =
+          mean_normal ? world.mean_normals[corner.position] : world.normals[corner.normal];
+      const bool voted = glm::dot(world_normal, world_normal) != 0.0f;
+      // A position no face voted for a normal takes the face's.
+      if (per_pixel) {
+        out.corners[k].normal = lit_normal(eye, voted ? world_normal : world_face);
+        continue;
       }
+      out.corners[k].normal = voted ? world_normal : world_face;
+      // notes 5.5 (Gouraud): light the vertices; the rakes interpolate the light.
+      if (lit_positions && mean_normal && voted) {
+        out.corners[k].diffuse_light = lit_positions[corner.position].diffuse;
+        out.corners[k].specular_light = lit_positions[corner.position].specular;
+        continue;
+      }
+      const LightTerms light = carried_light(lighting, clamp_vertices, lit_point(eye, positions[k]),
+                                             lit_normal(eye, voted ? world_normal : world_face),
+                                             material, out.corners[k].base);
+      out.corners[k].diffuse_light = light.diffuse;
+      out.corners[k].specular_light = light.specular;
     }
   }
 
-  const bool clamp_vertices =
-      shading != Shading::phong && rules.colour_out == ColourOut::clamp_round_even;
-  if (clamp_vertices) {
-    for (Varyings& v : out.corners) {
-      v.diffuse_light = glm::clamp(v.base * v.diffuse_light, 0.0f, 1.0f);
-      v.specular_light = glm::clamp(material.specular * v.specular_light, 0.0f, 1.0f);
-    }
-  }
   out.surface = {&material, shading == Shading::phong, clamp_vertices, shading == Shading::flat};
   return out;
 }

@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 
 #include "base/always_inline.h"
+#include "pipeline/eye_space.h"
 #include "pipeline/rules.h"
 #include "raster/interpolation.h"
 #include "scene/scene.h"
@@ -105,17 +106,6 @@ struct WorldMesh {
 };
 WorldMesh to_world(const Mesh& mesh, const glm::mat4& model_to_world, bool need_normals);
 
-// The same mesh in GL's eye coordinates (pipeline/eye_space.h), where `transform=matrix` lights
-// it: positions and normals carried by the model-view matrix as fixed-function GL carries them.
-// A face's normal and centroid are made in world space, as the GL pipelines make them for GL,
-// and carried after.
-struct EyeMesh {
-  WorldMesh mesh;  // positions, normals and mean normals in eye coordinates
-  glm::mat4 world_to_eye{1.0f};
-  glm::mat3 normal_matrix{1.0f};
-};
-EyeMesh to_eye(const WorldMesh& world, const glm::mat4& world_to_eye);
-
 // How the points of one triangle get their colour.
 struct Surface {
   const Material* material;
@@ -157,21 +147,24 @@ PIPEDIFF_ALWAYS_INLINE void to_perspective_form(Varyings& v, float one_over_w,
 
 // The vertex stage's lighting of one triangle: flat (one lighting of the face, at its centroid
 // or as GL_FLAT at its last vertex), Gouraud (each vertex), or Phong (normals only, lit later).
-// Lit in world space, or in eye coordinates where `eye` is given (its lights then `lighting`'s,
-// with the eye at the origin); the corners' world and normal are those of the space it is lit in.
-// `lit_positions`: light_positions of the mesh it is lit in, under the same lighting, or null;
+// Lit in world space, or in GL's eye coordinates where `eye` is given (`lighting`'s lights and
+// eye then there too, pipeline/eye_space.h); the corners' world and normal are those of the space
+// it is lit in. `lit_positions`: light_positions under the same lighting and space, or null;
 // Gouraud then takes a corner's light from there where the corner has the position's mean normal.
 ShadedTriangle shade_triangle(const Scene& scene, const LightingModel& lighting,
                               const PipelineRules& rules, Shading shading, const Mesh& mesh,
                               const WorldMesh& world, const Triangle& triangle,
                               const LightTerms* lit_positions = nullptr,
-                              const EyeMesh* eye = nullptr);
+                              const EyeSpace* eye = nullptr);
 
 // notes 5.5: Gouraud's light at positions [first, last) of a mesh of one material (one_material),
-// each lit with its mean normal: what shade_triangle gives every corner with that normal, bit for
-// bit, worked out once per position instead of at each of the (about six) corners that share it.
-void light_positions(const Scene& scene, const LightingModel& lighting, const WorldMesh& world,
-                     std::size_t first, std::size_t last, LightTerms* lit);
+// each lit with its mean normal: what shade_triangle gives every corner with that normal (its
+// light, or its clamped colours under colour=round-even), bit for bit, worked out once per
+// position instead of at each of the (about six) corners that share it; in eye coordinates where
+// `eye` is given.
+void light_positions(const Scene& scene, const LightingModel& lighting, const PipelineRules& rules,
+                     const Mesh& mesh, const WorldMesh& world, std::size_t first, std::size_t last,
+                     LightTerms* lit, const EyeSpace* eye = nullptr);
 
 // The material's map_Kd at the point, as the texture rule samples it.
 PIPEDIFF_ALWAYS_INLINE glm::vec3 texture_texel(const Scene& scene, const PipelineRules& rules,

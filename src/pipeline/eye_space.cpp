@@ -5,11 +5,6 @@
 
 namespace pipediff {
 
-glm::vec3 eye_point(const glm::mat4& world_to_eye, glm::vec3 world) {
-  const glm::mat4& m = world_to_eye;
-  return glm::vec3(((m[0] * world.x + m[1] * world.y) + m[2] * world.z) + m[3]);
-}
-
 glm::mat3 eye_normal_matrix(const glm::mat4& world_to_eye) {
   return glm::transpose(glm::inverse(glm::mat3(world_to_eye)));
 }

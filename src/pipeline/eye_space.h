@@ -21,12 +21,31 @@ namespace pipediff {
 // Model-view times a world point as Mesa computes it, for vertices (the fixed-function program's
 // MUL and MADs by column) and for lights (glLightfv's transform): x m0 + y m1 + z m2 + m3, summed
 // from the left, unfused.
-glm::vec3 eye_point(const glm::mat4& world_to_eye, glm::vec3 world);
+// Inline: the vertex stage takes every corner there.
+inline glm::vec3 eye_point(const glm::mat4& world_to_eye, glm::vec3 world) {
+  const glm::mat4& m = world_to_eye;
+  return glm::vec3(((m[0] * world.x + m[1] * world.y) + m[2] * world.z) + m[3]);
+}
 
 // What normals are multiplied by: the inverse transpose of the model-view's 3x3.
 glm::mat3 eye_normal_matrix(const glm::mat4& world_to_eye);
 
 // The lights with their positions in eye coordinates.
 std::vector<Light> eye_lights(const std::vector<Light>& lights, const glm::mat4& world_to_eye);
+
+// One camera's eye coordinates, for what is lit there: world points and normals taken there as
+// they are lit (a face's normal and centroid are made in world space first, as the GL pipelines
+// make them for GL).
+class EyeSpace {
+ public:
+  explicit EyeSpace(const glm::mat4& world_to_eye)
+      : world_to_eye_(world_to_eye), normal_matrix_(eye_normal_matrix(world_to_eye)) {}
+  glm::vec3 point(glm::vec3 world) const { return eye_point(world_to_eye_, world); }
+  glm::vec3 normal(glm::vec3 world) const { return normal_matrix_ * world; }
+
+ private:
+  glm::mat4 world_to_eye_;
+  glm::mat3 normal_matrix_;
+};
 
 }  // namespace pipediff

@@ -31,31 +31,52 @@ float falloff(int i, float d) {
 #endif
 }
 
+// Light i at the point: falloff times max(0, n.l), and falloff times the highlight.
+vec2 factors(int i, vec3 point, vec3 n, vec3 v, float exponent) {
+  vec3 to_light = light_position[i] - point;
+  float d = length(to_light);
+  if (!(d > 0.0)) return vec2(0.0);  // a light in the surface lights nothing
+  vec3 l = to_light / d;
+  float f = falloff(i, d);
+  float n_dot_l = dot(n, l);
+  float s = 0.0;
+#if HALF_VECTOR == 1
+  if (n_dot_l > 0.0) s = shine(dot(n, normalize(l + v)), exponent);
+#else
+  vec3 r = -l - 2.0 * dot(-l, n) * n;  // the ray from the light, reflected
+  s = shine(dot(r, v), exponent);
+#endif
+  return vec2(f * max(0.0, n_dot_l), f * s);
+}
+
 Light light_at(vec3 point, vec3 normal, float exponent) {
   Light sum = Light(vec3(0.0), vec3(0.0));
   vec3 n = normalize(normal);
   vec3 v = normalize(eye - point);
   for (int i = 0; i < light_count; ++i) {
-    vec3 to_light = light_position[i] - point;
-    float d = length(to_light);
-    if (!(d > 0.0)) continue;  // a light in the surface lights nothing
-    vec3 l = to_light / d;
-    float f = falloff(i, d);
-    float n_dot_l = dot(n, l);
-    sum.diffuse += light_colour[i] * (f * max(0.0, n_dot_l));
-    float s = 0.0;
-#if HALF_VECTOR == 1
-    if (n_dot_l > 0.0) s = shine(dot(n, normalize(l + v)), exponent);
-#else
-    vec3 r = -l - 2.0 * dot(-l, n) * n;  // the ray from the light, reflected
-    s = shine(dot(r, v), exponent);
-#endif
-    sum.specular += light_colour[i] * (f * s);
+    vec2 f = factors(i, point, n, v, exponent);
+    sum.diffuse += light_colour[i] * f.x;
+    sum.specular += light_colour[i] * f.y;
   }
 #if AMBIENT_ADDED == 1
   sum.diffuse += vec3(ambient);
 #else
   sum.diffuse = max(sum.diffuse, vec3(ambient));
 #endif
+  return sum;
+}
+
+// A vertex's colours as fixed-function GL sums them with the ambient added (clamp per-vertex):
+// the surface's colour times the ambient first, then light by light f.x (colour surface) into
+// the diffuse and f.y (colour Ks) into the specular.
+Light colours_at(vec3 point, vec3 normal, float exponent, vec3 surface, vec3 ks) {
+  Light sum = Light(surface * ambient, vec3(0.0));
+  vec3 n = normalize(normal);
+  vec3 v = normalize(eye - point);
+  for (int i = 0; i < light_count; ++i) {
+    vec2 f = factors(i, point, n, v, exponent);
+    sum.diffuse += f.x * (light_colour[i] * surface);
+    sum.specular += f.y * (light_colour[i] * ks);
+  }
   return sum;
 }

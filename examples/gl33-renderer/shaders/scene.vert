@@ -49,22 +49,26 @@ vec3 lit_normal(vec3 n) { return n; }
 
 void main() {
   gl_Position = world_to_clip * vec4(position, 1.0);
+  // Where flat and Gouraud shading light: the face's centroid or last vertex, or each vertex.
 #if SHADING == 0 && FLAT_AT_VERTEX == 0
-  vec3 colour = face_base;
-  Light light = light_at(lit_point(face_centre), lit_normal(face_normal), shininess);
+  vec3 colour = face_base, point = lit_point(face_centre), towards = lit_normal(face_normal);
 #elif SHADING == 0
-  vec3 colour = base;
-  Light light = light_at(lit_point(position), lit_normal(face_normal), shininess);
-#elif SHADING == 1
-  vec3 colour = base;
-  Light light = light_at(lit_point(position), lit_normal(normal), shininess);
+  vec3 colour = base, point = lit_point(position), towards = lit_normal(face_normal);
 #else
-  vec3 colour = base;
-  Light light = Light(vec3(0.0), vec3(0.0));  // lit per fragment
+  vec3 colour = base, point = lit_point(position), towards = lit_normal(normal);
 #endif
-#if CLAMP_PER_VERTEX == 1 && SHADING != 2
+#if SHADING == 2
+  Light light = Light(vec3(0.0), vec3(0.0));  // lit per fragment
+#elif CLAMP_PER_VERTEX == 1 && AMBIENT_ADDED == 1
+  Light light = colours_at(point, towards, shininess, colour, specular_colour);
+  light.diffuse = clamp(light.diffuse, 0.0, 1.0);
+  light.specular = clamp(light.specular, 0.0, 1.0);
+#else
+  Light light = light_at(point, towards, shininess);
+#if CLAMP_PER_VERTEX == 1
   light.diffuse = clamp(colour * light.diffuse, 0.0, 1.0);
   light.specular = clamp(specular_colour * light.specular, 0.0, 1.0);
+#endif
 #endif
   v_weight = affine == 1 ? gl_Position.w : 1.0;
   v_world = lit_point(position) * v_weight;

@@ -1,6 +1,7 @@
 // The lighting equation is written twice, in C++ (reference/shading/lighting.cpp) and in GLSL
 // (gl/shaders/lighting.glsl). Here both evaluate the same random inputs under every combination
-// of the lighting rules, the GLSL side through transform feedback, and must agree.
+// of the lighting rules, the GLSL side through transform feedback, and must agree: the light at a
+// point, and fixed-function GL's colours of a vertex summed in its order.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -21,16 +22,21 @@ struct ProbeInput {
 };
 
 struct ProbeOutput {
-  glm::vec3 diffuse, specular;
+  glm::vec3 diffuse, specular, primary, secondary;
 };
+
+// The material the probes' vertex colours are made with.
+constexpr glm::vec3 probe_base(0.8f, 0.45f, 0.3f), probe_ks(0.25f, 0.5f, 0.7f);
 
 std::vector<ProbeOutput> run_glsl(const GlFunctions& gl, const Scene& scene,
                                   const PipelineRules& rules,
                                   const std::vector<ProbeInput>& inputs) {
   const Program program(gl, shader_sources::lighting_probe_vert, nullptr, lighting_defines(rules),
                         {"position", "normal", "probe_shininess"},
-                        {"probe_diffuse", "probe_specular"});
+                        {"probe_diffuse", "probe_specular", "probe_primary", "probe_secondary"});
   program.use();
+  program.set("probe_base", probe_base);
+  program.set("probe_ks", probe_ks);
   program.set_lighting(scene.lights, scene.camera.position, scene.settings.ambient);
   GLuint vertex_array = 0, buffers[2] = {0, 0};
   gl.GenVertexArrays(1, &vertex_array);
@@ -115,9 +121,14 @@ TEST(LightingGlsl, AgreesWithTheCppEquationUnderEveryRuleCombination) {
         for (std::size_t i = 0; i < inputs.size(); ++i) {
           const LightTerms cpp =
               light_point(model, inputs[i].position, inputs[i].normal, inputs[i].shininess);
+          const VertexColours colours =
+              gl_vertex_colours(model, inputs[i].position, inputs[i].normal, inputs[i].shininess,
+                                probe_base, probe_ks);
           for (int c = 0; c < 3; ++c) {
             worst = std::max({worst, relative_error(glsl[i].diffuse[c], cpp.diffuse[c]),
-                              relative_error(glsl[i].specular[c], cpp.specular[c])});
+                              relative_error(glsl[i].specular[c], cpp.specular[c]),
+                              relative_error(glsl[i].primary[c], colours.primary[c]),
+                              relative_error(glsl[i].secondary[c], colours.secondary[c])});
           }
         }
         EXPECT_LT(worst, 1e-4f) << describe_rules(rules);

@@ -380,3 +380,34 @@ TEST(RoundingTies, FarFromTheOriginGlLightsInEyeCoordinatesAndSoDoesEveryPipelin
     EXPECT_EQ(reds.begin()->first, world_byte) << pipeline << ", transform=notes";
   }
 }
+
+TEST(RoundingTies, AVertexColourIsSummedAsFixedFunctionGlSumsIt) {
+  // Kd 0.8 under an ambient of 0.125 is exactly 0.1, and a light straight ahead adds a little:
+  // attenuation 1 / 1.6e8 at any distance, so each vertex's diffuse is 6.25e-9. Fixed-function GL
+  // sums the scene's colour and each light's Kd-weighted term, 0.8 x 0.125 + 6.25e-9 x (1 x 0.8),
+  // and lands one float above 0.1; the notes' order, 0.8 x (0.125 + 6.25e-9), keeps exactly 0.1
+  // (the term is under half a float of 0.125). Face on at w = 1.1, Gouraud, the interpolation
+  // takes 0.1 just under the tie (25) and the float above it over (26).
+  const float kd = 0.8f, ambient = 0.125f, w = 1.1f;
+  const float diffuse = 1.0f / 1.6e8f;  // the attenuation, times n . l = 1
+  const float gl_colour = kd * ambient + diffuse * (1.0f * kd);
+  const float notes_colour = kd * (ambient + diffuse);
+  const int gl_expected = gl_byte(interpolated_constant(gl_colour, w));
+  ASSERT_EQ(notes_colour, 0.1f);
+  ASSERT_GT(gl_colour, 0.1f);
+  ASSERT_NE(gl_expected, gl_byte(interpolated_constant(notes_colour, w)));
+
+  Scene scene = face_on_scene(ambient);
+  scene.lights[0] = {{0.0f, 0.0f, 1e6f}, glm::vec3(1.0f), 1.0f, glm::vec3(1.6e8f, 0.0f, 0.0f)};
+  Material grey;
+  grey.diffuse = glm::vec3(kd);
+  grey.specular = glm::vec3(0.0f);
+  scene.materials.push_back(grey);
+  add_square(scene, {0, 0}, 0.3f * w, 1.0f - w, 0, unit_uv);
+  for (const char* pipeline : {"cpu-raster", "gl-shader", "gl-fixed"}) {
+    const std::map<int, std::size_t> reds =
+        covered_reds(render_with(pipeline, scene, gl_request(64, 64, Shading::gouraud)));
+    ASSERT_EQ(reds.size(), 1u) << pipeline;
+    EXPECT_EQ(reds.begin()->first, gl_expected) << pipeline;
+  }
+}

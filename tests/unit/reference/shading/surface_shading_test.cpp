@@ -29,7 +29,7 @@ int compare_corners(const Scene& scene, const PipelineRules& rules, const Lighti
     std::vector<LightTerms> lit;
     if (world.one_material) {
       lit.resize(world.positions.size());
-      light_positions(scene, lighting, world, 0, lit.size(), lit.data());
+      light_positions(scene, lighting, rules, mesh, world, 0, lit.size(), lit.data());
     }
     for (const Triangle& t : mesh.triangles) {
       const ShadedTriangle own =
@@ -55,20 +55,23 @@ TEST(SurfaceShading, PositionsLitOnceGiveEachCornerItsOwnLightBitForBit) {
       << "the bunny has one material: the test must exercise the shared light";
   for (const Specular specular : {Specular::reflected_ray, Specular::half_vector})
     for (const Falloff falloff : {Falloff::inverse_square, Falloff::gl_attenuation})
-      for (const ColourOut colour : {ColourOut::clamp_truncate, ColourOut::clamp_round_even}) {
-        PipelineRules rules;
-        rules.specular = specular;
-        rules.falloff = falloff;
-        rules.colour_out = colour;
-        LightingModel lighting;
-        lighting.lights = &bunny.lights;
-        lighting.eye = bunny.camera.position;
-        lighting.ambient = 0.1f;
-        lighting.specular = specular;
-        lighting.falloff = falloff;
-        EXPECT_EQ(compare_corners(bunny, rules, lighting),
-                  3 * int(bunny.meshes[0].triangles.size()));
-      }
+      for (const ColourOut colour : {ColourOut::clamp_truncate, ColourOut::clamp_round_even})
+        for (const Ambient ambient : {Ambient::floor, Ambient::add}) {
+          PipelineRules rules;
+          rules.specular = specular;
+          rules.falloff = falloff;
+          rules.colour_out = colour;
+          rules.ambient = ambient;  // with round-even: the colours summed as fixed-function GL
+          LightingModel lighting;
+          lighting.lights = &bunny.lights;
+          lighting.eye = bunny.camera.position;
+          lighting.ambient = 0.1f;
+          lighting.specular = specular;
+          lighting.falloff = falloff;
+          lighting.ambient_rule = ambient;
+          EXPECT_EQ(compare_corners(bunny, rules, lighting),
+                    3 * int(bunny.meshes[0].triangles.size()));
+        }
 }
 
 TEST(SurfaceShading, SeveralMaterialsOrOwnNormalsKeepTheirOwnLight) {
