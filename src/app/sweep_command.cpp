@@ -55,7 +55,8 @@ Command add_sweep_command(CLI::App& app) {
       "sweep",
       "Random views of many models, cpu-raster against gl-shader and gl-fixed under the gl "
       "rules, held to the 1-step target (no coverage or visibility difference, max_abs <= 1, "
-      "at most 0.1% of pixels)");
+      "at most 0.1% of pixels); half the cases take round values as users write them (an "
+      "ambient in tenths or eighths, light colours white, in tenths or in bytes)");
   auto o = std::make_shared<SweepCommandOptions>();
   command
       ->add_option("--models", o->models,

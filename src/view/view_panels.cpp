@@ -437,7 +437,10 @@ void ViewApp::draw_inspector() {
   }
   const TracedAttributes& a = t.attributes;
   ImGui::Text("1/|z| or z %.7g   1/w %.5g", a.inverse_depth, a.one_over_w);
-  ImGui::Text("world %s", vec3_text(a.world).c_str());
+  // Phong lights the point where the rules light: GL's eye coordinates under transform=matrix.
+  const bool eye = t.lit_per_pixel &&
+                   std::find(t.rules.begin(), t.rules.end(), "transform=matrix") != t.rules.end();
+  ImGui::Text("%s %s", eye ? "eye point" : "world", vec3_text(a.world).c_str());
   ImGui::Text("normal %s", vec3_text(a.normal).c_str());
   ImGui::Text("uv %.4g %.4g   base %s", a.uv.x, a.uv.y, vec3_text(a.base).c_str());
   ImGui::Text("material %s%s", t.material.c_str(), t.textured ? ", textured" : "");
