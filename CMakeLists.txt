@@ -211,6 +211,7 @@ add_library(pipediff_session STATIC
   src/session/export_scene.cpp
   src/session/explain.cpp
   src/session/shapley.cpp
+  src/session/measure.cpp
 )
 target_link_libraries(pipediff_session PUBLIC pipediff_registry pipediff_compare CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json)

@@ -105,6 +105,9 @@ Command add_diff_command(CLI::App& app) {
 
         progress.finish();
         std::printf("%-26s %s\n%-26s %s\n", "A", o->a.c_str(), "B", o->b.c_str());
+        // Named as explain and the window name it, and the command for the other baseline.
+        const std::string comparison = comparison_name(a_options.rules, b_options.rules);
+        std::printf("%-26s %s\n", "compares", comparison.c_str());
         std::printf("%-26s %d\n%-26s %.4f\n%-26s %.4f\n", "max_abs", result.max_abs_overall,
                     "mean_abs", result.mean_abs, "rmse", result.rmse);
         std::printf("%-26s %zu (%.3f%%)\n", "pixels differing", result.pixels_differing,
@@ -123,6 +126,12 @@ Command add_diff_command(CLI::App& app) {
         }
         std::printf("%-26s %s\n", "rules that differ (A/B)",
                     rules.empty() ? "none" : rules.c_str());
+        if (comparison != notes_against_gl) {
+          std::printf(
+              "%-26s pipediff diff --scene %s --a %s --b %s --a-rules notes --b-rules gl "
+              "--out DIR\n",
+              notes_against_gl, o->render.scene.c_str(), o->a.c_str(), o->b.c_str());
+        }
         if (!differences.empty() && result.pixels_differing > 0) {
           std::printf("%-26s pipediff explain --scene %s --a %s --b %s --out DIR\n", "attribute it",
                       o->render.scene.c_str(), o->a.c_str(), o->b.c_str());

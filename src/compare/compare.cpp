@@ -390,6 +390,7 @@ CompareResult compare_sides(const Sides& s, const ComparePolicy& policy) {
   if (policy.include_alpha) r.max_abs_overall = std::max(r.max_abs_overall, r.max_abs[3]);
 
   const double samples = double(n) * (policy.include_alpha ? 4 : 3);
+  r.sum_abs = sum;
   r.mean_abs = double(sum) / samples;
   r.rmse = std::sqrt(double(sum_squares) / samples);
   if (r.rmse > 0) r.psnr = 20.0 * std::log10(255.0 / r.rmse);

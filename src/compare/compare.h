@@ -56,7 +56,8 @@ struct CompareResult {
   int width = 0, height = 0;
   int max_abs[4] = {0, 0, 0, 0};     // per channel r, g, b, a (alpha reported even when excluded)
   int max_abs_overall = 0;           // over the compared channels
-  double mean_abs = 0.0;             // sum |d| / (3 W H) over RGB; / (4 W H) with alpha
+  std::uint64_t sum_abs = 0;         // sum |d| over the pixels and the compared channels
+  double mean_abs = 0.0;             // sum_abs / (3 W H) over RGB; / (4 W H) with alpha
   double rmse = 0.0;                 // sqrt(sum d^2 / (3 W H)), same channels as mean_abs
   std::optional<double> psnr;        // 20 log10(255 / rmse); nullopt when rmse is 0 (identical)
   std::size_t pixels_differing = 0;  // any compared channel differs

@@ -10,6 +10,7 @@
 #include "base/version.h"
 #include "compare/fail_reason.h"
 #include "compare/html_text.h"
+#include "pipeline/rules.h"
 
 namespace pipediff {
 namespace {
@@ -80,6 +81,8 @@ nlohmann::json diff_json(const CompareResult& result, const ComparePolicy& polic
   j["a"] = side_json(a);
   j["b"] = side_json(b);
   j["policy"] = policy_json(policy);
+  if (!a.asked_rules.empty() && !b.asked_rules.empty())
+    j["comparison"] = comparison_name(a.asked_rules, b.asked_rules);
   j["rules_that_differ"] = nlohmann::json::array();
   for (const RuleDifference& d : differing_rules(a, b)) {
     j["rules_that_differ"].push_back({{"rule", d.rule}, {"a", d.a}, {"b", d.b}});

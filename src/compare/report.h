@@ -1,5 +1,5 @@
-// Reports of a comparison: the JSON other tools script against (its keys are a contract, see
-// DESIGN.md) and a self-contained HTML page with every picture embedded.
+// Reports of a comparison: the JSON other tools script against (its keys, listed below, are a
+// contract) and a self-contained HTML page with every picture embedded.
 #pragma once
 
 #include <string>
@@ -19,6 +19,9 @@ struct SideInfo {
   // Each rule's value, {name, value} in the rule table's order (rule_settings); empty for a side
   // no pipeline drew.
   std::vector<std::pair<std::string, std::string>> settings;
+  // The rules as asked for (`--rules`: "notes", "gl", "notes,falloff=gl"); empty for a side no
+  // pipeline drew. diff's report names the comparison from both (comparison_name).
+  std::string asked_rules;
 };
 
 // A rule on which the two sides differ, with each side's value.
@@ -38,7 +41,8 @@ struct ReportInputs {
 // identical, width, height, max_abs, mean_abs, rmse, psnr, pixels_differing,
 // pixels_over_tolerance, fraction_over_tolerance, worst {x, y, a, b}, causes (when known), pass,
 // reason (fail_reason, only when pass is false); then `compare` adds policy, and `diff` adds a,
-// b, policy and rules_that_differ [{rule, a, b}]. diff's inputs are a's and b's pipelines and
+// b, policy, comparison (when both sides were asked for rules) and rules_that_differ
+// [{rule, a, b}]. diff's inputs are a's and b's pipelines and
 // `scene`.
 std::string compare_report_json(const CompareResult& result, const ComparePolicy& policy,
                                 const ReportInputs& inputs);

@@ -48,7 +48,7 @@ class RuleSupport {
 };
 
 struct PipelineCapabilities {
-  std::string_view pipeline;                       // its name, as DESIGN.md gives it
+  std::string_view pipeline;                       // its name, as the README gives it
   std::string_view description;                    // one line for --help
   std::array<bool, 3> shadings{true, true, true};  // indexed by Shading
   std::string_view shading_limit = {};  // why a refused shading mode is refused, and what to use

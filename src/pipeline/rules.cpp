@@ -207,4 +207,11 @@ std::string rule_spec(const PipelineRules& rules) {
   return from_gl.size() < from_notes.size() ? "gl" + from_gl : "notes" + from_notes;
 }
 
+std::string comparison_name(const std::string& a_rules, const std::string& b_rules) {
+  if (a_rules == "notes" && b_rules == "gl") return notes_against_gl;
+  if (a_rules == b_rules && a_rules == "notes") return "both on the notes' rules";
+  if (a_rules == b_rules && a_rules == "gl") return "both on GL's rules";
+  return "A on " + a_rules + ", B on " + b_rules;
+}
+
 }  // namespace pipediff

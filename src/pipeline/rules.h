@@ -1,5 +1,5 @@
 // PipelineRules: every point where the notes' pipeline and OpenGL's differ, each a named choice
-// (DESIGN.md, "Pipeline rules"). Two presets, `notes` and `gl`. Each rule has an id (RuleId) and
+// (docs/pipelines.md). Two presets, `notes` and `gl`. Each rule has an id (RuleId) and
 // a descriptor: the member of PipelineRules it sets, its value labels (the ones the command line,
 // scene files and reports use), its notes and gl values, the stage of the pipeline it acts in and
 // the section of the notes it comes from. docs/adding-a-rule.md says what a new rule needs.
@@ -32,7 +32,7 @@ enum class FlatPoint : std::uint8_t { centroid, provoking_vertex };
 enum class Transform : std::uint8_t { notes, matrix };
 enum class Intersect : std::uint8_t { notes, moller_trumbore };
 
-// The rules in the order of DESIGN.md's table, which is the order of every list of them.
+// The rules in the order of docs/pipelines.md's table, which is the order of every list of them.
 enum class RuleId : std::uint8_t {
   coverage,
   interpolation,
@@ -149,5 +149,12 @@ std::vector<std::pair<std::string, std::string>> rule_settings(const PipelineRul
 // The shortest --rules specification for `rules`: the nearer preset, then each rule that
 // differs from it ("gl,coverage=rakes"); parse_rules gives `rules` back.
 std::string rule_spec(const PipelineRules& rules);
+
+// What a comparison of two sides is called, by the rules they were asked for (`--rules` texts),
+// the same in diff, explain, lesson and the window: "the notes against GL" (A on the notes'
+// rules, B on GL's: explain's start), "both on the notes' rules" (diff's default: B as far as it
+// can follow them), "both on GL's rules", else "A on R1, B on R2".
+std::string comparison_name(const std::string& a_rules, const std::string& b_rules);
+inline constexpr const char* notes_against_gl = "the notes against GL";
 
 }  // namespace pipediff

@@ -1,4 +1,4 @@
-// The table of pipelines, by the names of DESIGN.md.
+// The table of pipelines, by the names the README gives them.
 #include "registry/registry.h"
 
 #include <algorithm>

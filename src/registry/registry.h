@@ -1,5 +1,5 @@
-// The pipelines of this build by the names of DESIGN.md, with what each can do, and the one
-// place that makes their renderers. The CLI, the tests, the window and the benchmarks create
+// The pipelines of this build by the names the README gives them, with what each can do, and the
+// one place that makes their renderers. The CLI, the tests, the window and the benchmarks create
 // renderers here; nothing else in src/ sees reference/ or gl/.
 #pragma once
 
@@ -29,7 +29,7 @@ struct RendererOptions {
 // The threads `options` asks for: its count, or the machine's cores for 0.
 int renderer_threads(const RendererOptions& options);
 
-// Every pipeline's capabilities, in DESIGN.md's order.
+// Every pipeline's capabilities, in the README's order.
 const std::vector<const PipelineCapabilities*>& pipelines();
 
 // Throws InputError listing the available pipelines when `name` is not one of them.

@@ -24,7 +24,8 @@ SideInfo side_info(const DiffSide& s) {
           describe_rules(s.side.request.rules),
           s.frame.device,
           s.side.kept_rules,
-          rule_settings(s.side.request.rules)};
+          rule_settings(s.side.request.rules),
+          s.options.rules};
 }
 
 std::string figures_text(const CompareResult& r) {

@@ -14,10 +14,6 @@
 namespace pipediff {
 namespace {
 
-long long signed_change(std::size_t after, std::size_t before) {
-  return (long long)after - (long long)before;
-}
-
 bool differs_from_gl(const RuleDescriptor& rule) { return rule.notes_value != rule.gl_value; }
 
 // The side as prepare_side makes it with `--rules notes`: the preset as far as it follows it.
@@ -131,14 +127,13 @@ ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const Prep
     step.a_frame = render_a(step.rules);
     step.after = compare(step.a_frame, result.b_frame, exact);
     step.change = compare(result.a_final_frame(), step.a_frame, exact);
-    step.change_in_differing =
-        signed_change(step.after.pixels_differing, last_comparison(result).pixels_differing);
-    result.sum_of_changes += step.change_in_differing;
+    step.change_in = magnitudes(step.after) - magnitudes(last_comparison(result));
+    result.sum_of_changes = result.sum_of_changes + step.change_in;
     result.steps.push_back(std::move(step));
   }
   result.final_result = last_comparison(result);
-  result.telescopes = (long long)result.start.pixels_differing + result.sum_of_changes ==
-                      (long long)result.final_result.pixels_differing;
+  result.telescopes =
+      magnitudes(result.start) + result.sum_of_changes == magnitudes(result.final_result);
 
   // Each rule alone, from the notes' values.
   for (const RuleDescriptor& rule : rule_descriptors()) {
@@ -148,9 +143,8 @@ ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const Prep
     PipelineRules alone = notes_rules();
     rule.set(alone, rule.gl_value);
     const Frame alone_frame = render_a(fitted_for_a(alone));
-    const CompareResult r = compare(alone_frame, result.b_frame, exact);
-    result.solo.push_back({rule.id, setting, r.pixels_differing,
-                           signed_change(r.pixels_differing, result.start.pixels_differing),
+    const Magnitudes against_b = magnitudes(compare(alone_frame, result.b_frame, exact));
+    result.solo.push_back({rule.id, setting, against_b, against_b - magnitudes(result.start),
                            alone_frame.colour != result.a_start_frame.colour});
   }
 
@@ -159,20 +153,20 @@ ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const Prep
     // Each step's rule whatever the order: its Shapley value, from the worth of sets of the rules
     // (a bit each, in table order). The start, the end, each step's rules so far and each rule
     // alone are drawn already.
-    std::map<PlayerSet, std::size_t> worth;
+    std::map<PlayerSet, Magnitudes> worth;
     const PlayerSet everyone = followed == 0 ? 0u : (1u << followed) - 1u;
-    worth[0] = result.start.pixels_differing;
-    worth[everyone] = result.final_result.pixels_differing;
+    worth[0] = magnitudes(result.start);
+    worth[everyone] = magnitudes(result.final_result);
     PlayerSet so_far = 0, changers = 0;
     int bit = 0;
     for (const ExplainStep& step : result.steps) {
       if (step.skipped) continue;
       so_far |= 1u << bit;
-      worth[so_far] = step.after.pixels_differing;
+      worth[so_far] = magnitudes(step.after);
       if (step.change.pixels_differing > 0 || result.solo[bit].changes_a) changers |= 1u << bit;
       ++bit;
     }
-    for (int k = 0; k < followed; ++k) worth[1u << k] = result.solo[k].differing;
+    for (int k = 0; k < followed; ++k) worth[1u << k] = result.solo[k].against_b;
     // Draws the sets not drawn yet; false when cancelled.
     auto draw_sets = [&](const std::vector<PlayerSet>& sets) {
       std::vector<PlayerSet> missing;
@@ -189,7 +183,7 @@ ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const Prep
         for (int k = 0; k < followed; ++k) {
           if (set >> k & 1u) players[k]->set(rules, players[k]->gl_value);
         }
-        worth[set] = compare(render_a(fitted_for_a(rules)), result.b_frame, exact).pixels_differing;
+        worth[set] = magnitudes(compare(render_a(fitted_for_a(rules)), result.b_frame, exact));
         ++result.shares.renders;
       }
       return true;
@@ -204,15 +198,18 @@ ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const Prep
       if (worth.at(playing) == worth.at(everyone)) break;
       playing = everyone;
     }
-    const std::vector<double> share =
-        shapley_values(plan, [&](PlayerSet set) { return (long long)worth.at(set); });
     ExplainShares& shares = result.shares;
     shares.exact = plan.exact();
     shares.orders = plan.order_count();
     for (int k = 0; k < followed; ++k) {
       const std::string setting = players[k]->setting(players[k]->gl_value);
-      shares.rules.push_back({players[k]->id, setting, share[k]});
+      shares.rules.push_back({players[k]->id, setting, {}});
       if (playing >> k & 1u) shares.players.push_back(setting);
+    }
+    for (const Measure measure : all_measures) {
+      const std::vector<double> share =
+          shapley_values(plan, [&](PlayerSet set) { return worth.at(set).of(measure); });
+      for (int k = 0; k < followed; ++k) shares.rules[k].change[std::size_t(measure)] = share[k];
     }
   }
 

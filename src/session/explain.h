@@ -3,10 +3,12 @@
 // rule table's order, and measure what each step changes. The steps telescope: the start's
 // differing pixels plus every step's change are the final comparison's. Also each rule's effect
 // alone, each rule's share whatever the order (its Shapley value), and a second view with both
-// sides on the notes' values wherever B can follow them.
-// Every comparison is exact: each differing pixel counts.
+// sides on the notes' values wherever B can follow them. Every comparison is exact (each
+// differing pixel counts) and is measured three ways (measure.h): pixels, abs and max.
+// The start, A on the notes' rules against B on GL's, is the baseline "the notes against GL".
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <functional>
@@ -18,6 +20,7 @@
 #include "pipeline/frame.h"
 #include "pipeline/rules.h"
 #include "scene/scene.h"
+#include "session/measure.h"
 #include "session/render_options.h"
 
 namespace pipediff {
@@ -32,27 +35,29 @@ struct ExplainStep {
   Frame a_frame;            // A after the step
   CompareResult after;      // a_frame against B
   CompareResult change;     // the previous A frame against this one
-  long long change_in_differing = 0;  // after's differing pixels less the previous step's
+  Magnitudes change_in;     // after's magnitudes less the previous step's
 };
 
 // One rule alone, from the notes' values.
 struct ExplainSolo {
   RuleId rule{};
   std::string setting;
-  std::size_t differing = 0;          // against B
-  long long change_in_differing = 0;  // against the start's
-  bool changes_a = false;             // A's colours differ from the start's
+  Magnitudes against_b;    // A with this rule alone, against B
+  Magnitudes change_in;    // against_b less the start's
+  bool changes_a = false;  // A's colours differ from the start's
 };
 
 // One rule's order-free share of the change from the start to the end: its Shapley value. The
-// players are the steps' rules A drew; a set of them is worth the pixels differing from B with
-// those rules at GL's values and the rest at the notes'. A rule's share is the change it makes
-// when it joins the rules before it, averaged over the orders the rules can be switched in, so
-// that the shares add up to the final figure less the start's in any case.
+// players are the steps' rules A drew; a set of them is worth its comparison with B, under each
+// measure, with those rules at GL's values and the rest at the notes'. A rule's share is the change
+// it makes when it joins the rules before it, averaged over the orders the rules can be switched
+// in, so that the shares add up to the final figure less the start's in any case.
 struct ExplainShare {
   RuleId rule{};
   std::string setting;
-  double change_in_differing = 0.0;
+  std::array<double, all_measures.size()> change{};  // by measure
+
+  double of(Measure measure) const { return change[std::size_t(measure)]; }
 };
 
 struct ExplainShares {
@@ -81,8 +86,8 @@ struct ExplainResult {
   CompareResult start;             // a_start_frame against B
   std::vector<ExplainStep> steps;  // every rule whose notes and gl values differ, in table order
   CompareResult final_result;      // the last step A drew against B (the start without one)
-  long long sum_of_changes = 0;    // of the steps A drew
-  bool telescopes = false;         // start + sum_of_changes == final_result's differing pixels
+  Magnitudes sum_of_changes;       // of the steps A drew
+  bool telescopes = false;         // start + sum_of_changes == final_result, every measure
   std::vector<ExplainSolo> solo;   // the rules A can follow, in table order
   ExplainShares shares;            // each step's rule, order-free
   ExplainNotesView notes_view;

@@ -517,10 +517,10 @@ void ViewApp::draw_explain() {
       ImGui::TableNextColumn();
       ImGui::Text("%zu", s.change.pixels_differing);
       ImGui::TableNextColumn();
-      ImGui::Text("%zu (%+lld)", s.after.pixels_differing, s.change_in_differing);
+      ImGui::Text("%zu (%+lld)", s.after.pixels_differing, s.change_in.pixels);
       ImGui::TableNextColumn();
       for (const ExplainSolo& solo : r.solo) {
-        if (solo.rule == s.rule) ImGui::Text("%+lld", solo.change_in_differing);
+        if (solo.rule == s.rule) ImGui::Text("%+lld", solo.change_in.pixels);
       }
     }
     ImGui::EndTable();

@@ -607,19 +607,26 @@ PY
 import json, os, sys
 d = json.load(open(sys.argv[1]))
 steps = [s for s in d["steps"] if "picture" in s]
-assert d["telescopes"] is True
-assert d["start"]["pixels_differing"] + sum(s["change_in_differing"] for s in steps) == d["final"]["pixels_differing"]
+assert d["telescopes"] is True and d["measure"] == "abs"
+for m, key in (("pixels", "pixels_differing"), ("abs", "sum_abs"), ("max", "max_abs")):
+    assert d["start"][key] + sum(s["change"][m] for s in steps) == d["final"][key], m
 assert steps[0]["rule"] == "coverage=pixel-centre" and len(steps) >= 8, [s["rule"] for s in d["steps"]]
 assert d["final"]["causes"]["coverage"] == 0 and d["final"]["pixels_differing"] < 0.001 * 128 * 128 * 10
 for s in steps:
     assert os.path.getsize(os.path.join(os.path.dirname(sys.argv[1]), s["picture"])) > 0
+    # sum_abs is mean_abs over the three channels of every pixel
+    assert abs(s["after"]["sum_abs"] - s["after"]["mean_abs"] * 3 * 128 * 128) < 1e-6 * max(1, s["after"]["sum_abs"])
 assert "coverage=pixel-centre (gl-shader cannot do rakes)" in d["notes_view"]["rules_only_the_cpu_side_follows"]
 shares = d["shares"]
-assert abs(shares["sum"] - (d["final"]["pixels_differing"] - d["start"]["pixels_differing"])) < 1e-6, shares
-assert shares["final_less_start"] == d["final"]["pixels_differing"] - d["start"]["pixels_differing"]
-assert abs(sum(r["change_in_differing"] for r in shares["rules"]) - shares["sum"]) < 1e-6
+for m in ("pixels", "abs", "max"):
+    assert abs(shares["sum"][m] - shares["final_less_start"][m]) < 1e-6, (m, shares)
+    assert abs(sum(r["share"][m] for r in shares["rules"]) - shares["sum"][m]) < 1e-6
+assert shares["final_less_start"]["pixels"] == d["final"]["pixels_differing"] - d["start"]["pixels_differing"]
 assert len(shares["rules"]) == len(d["solo"]) and shares["orders"] >= 2 and shares["players"]
 assert all("alone" in s and "share" in s for s in steps)
+# the ranking is by the size of the abs share, largest first
+size = {r["rule"]: abs(r["share"]["abs"]) for r in shares["rules"]}
+assert [size[r] for r in d["ranking"]] == sorted(size.values(), reverse=True), d["ranking"]
 assert d["baselines"]["explain_differing"] == d["start"]["pixels_differing"]
 assert d["baselines"]["diff_differing"] == d["notes_view"]["figures"]["pixels_differing"]
 ' "$work/explain/report.json"; then pass "explain: the steps telescope to the final figures; the shares add up"; else fail "explain: exit $rc $(tail -3 "$work/out")"; fi
@@ -632,15 +639,20 @@ assert d["baselines"]["diff_differing"] == d["notes_view"]["figures"]["pixels_di
     if python3 - "$work/out" <<'PY'
 import re, sys
 text = open(sys.argv[1]).read()
-rows = re.findall(r"^(\S+=\S+)\s+([+-]\d+)\s+([+-]\d+)\s+([+-]\d+\.\d)$", text, re.M)
+number = r"([+-]?[\d,]+(?:\.\d)?|-)"
+def value(t): return 0.0 if t == "-" else float(t.replace(",", ""))
+ranked = text[text.index("rules by share of abs"):]
+rows = re.findall(r"^(\S+=\S+)\s+" + number + r"\s+" + number + r"\s+" + number + "$", ranked, re.M)
 assert len(rows) >= 8, text
-total = re.search(r"^sum\s+([+-]\d+)\s+([+-]\d+\.\d)\s+= final (\d+) - start (\d+)$", text, re.M)
+shares = [abs(value(r[1])) for r in rows]
+assert shares == sorted(shares, reverse=True), rows
+total = re.search(r"^sum\s+" + number + r"\s+" + number + r"\s+= final - start: " + number + "$", ranked, re.M)
 assert total, text
-final, start = int(total.group(3)), int(total.group(4))
-assert int(total.group(1)) == final - start
-assert abs(sum(float(r[3]) for r in rows) - (final - start)) <= 0.05 * len(rows) + 1e-9
-assert abs(float(total.group(2)) - (final - start)) < 0.05
-assert "Shapley value" in text and "baselines: explain starts from" in text
+whole = value(total.group(3))
+assert value(total.group(2)) == whole
+assert abs(sum(value(r[1]) for r in rows) - whole) <= 0.05 * len(rows) + 1e-9
+assert abs(value(total.group(1)) - whole) < 0.05 * max(1, abs(whole))
+assert "Shapley value" in text and "baselines: explain starts from the notes against GL" in text
 PY
     then pass "explain: the terminal shows steps, solo effects and shares that add up"; else fail "explain's terminal table: $(tail -5 "$work/out")"; fi
     run explain --scene cornell --size 48x48 --share-orders 0 --out "$work/explain-no-shares"

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The arrows of DESIGN.md's layout, checked on every quoted #include of the tree.
+"""The arrows of docs/architecture.md's layout, checked on every quoted #include of the tree.
 
 Each folder may include only from the folders listed for it: src/ by concept (base, image,
 scene, pipeline, compare) never reaches reference/ or gl/; only the registry and the app see

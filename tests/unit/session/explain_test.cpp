@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -109,15 +110,25 @@ TEST_F(Explain, StepsAreTheRulesThatDifferInTableOrder) {
 TEST_F(Explain, StepsTelescope) {
   const ExplainResult& r = *result_;
   long long differing = (long long)r.start.pixels_differing, sum = 0;
+  long long abs = (long long)r.start.sum_abs, abs_sum = 0;
+  int max = r.start.max_abs_overall;
   for (const ExplainStep& step : r.steps) {
     if (step.skipped) continue;
     const long long after = (long long)step.after.pixels_differing;
-    EXPECT_EQ(step.change_in_differing, after - differing) << step.setting;
-    sum += step.change_in_differing;
+    const long long abs_after = (long long)step.after.sum_abs;
+    EXPECT_EQ(step.change_in.pixels, after - differing) << step.setting;
+    EXPECT_EQ(step.change_in.abs, abs_after - abs) << step.setting;
+    EXPECT_EQ(step.change_in.max, step.after.max_abs_overall - max) << step.setting;
+    max = step.after.max_abs_overall;
+    sum += step.change_in.pixels;
+    abs_sum += step.change_in.abs;
     differing = after;
+    abs = abs_after;
   }
   EXPECT_EQ((long long)r.start.pixels_differing + sum, (long long)r.final_result.pixels_differing);
-  EXPECT_EQ(sum, r.sum_of_changes);
+  EXPECT_EQ((long long)r.start.sum_abs + abs_sum, (long long)r.final_result.sum_abs);
+  EXPECT_EQ(sum, r.sum_of_changes.pixels);
+  EXPECT_EQ(abs_sum, r.sum_of_changes.abs);
   EXPECT_TRUE(r.telescopes);
 }
 
@@ -161,11 +172,15 @@ TEST_F(Explain, SoloAndNotesViewAreTheirOwnRenders) {
     rule.set(alone, rule.gl_value);
     const Frame a = test::render_once(create_renderer("cpu-raster"), *scene_,
                                       cornell_request(*scene_, alone, "cpu-raster"));
-    const std::size_t differing = compare(a, r.b_frame, exact).pixels_differing;
+    const CompareResult against_b = compare(a, r.b_frame, exact);
     EXPECT_EQ(r.solo[index].setting, rule.setting(rule.gl_value));
-    EXPECT_EQ(r.solo[index].differing, differing) << rule.name;
-    EXPECT_EQ(r.solo[index].change_in_differing,
-              (long long)differing - (long long)r.start.pixels_differing);
+    EXPECT_EQ(r.solo[index].against_b.pixels, (long long)against_b.pixels_differing) << rule.name;
+    EXPECT_EQ(r.solo[index].against_b.abs, (long long)against_b.sum_abs) << rule.name;
+    EXPECT_EQ(r.solo[index].against_b.max, against_b.max_abs_overall) << rule.name;
+    EXPECT_EQ(r.solo[index].change_in.pixels,
+              (long long)against_b.pixels_differing - (long long)r.start.pixels_differing);
+    EXPECT_EQ(r.solo[index].change_in.abs,
+              (long long)against_b.sum_abs - (long long)r.start.sum_abs);
     ++index;
   }
   EXPECT_EQ(index, r.solo.size());
@@ -231,9 +246,13 @@ std::uint32_t players_of(const ExplainShares& shares,
 }
 
 // A set's worth, drawn here apart from explain: the pixels differing from B with the set's rules
-// at GL's values and the rest at the notes'. Each set is drawn once for the whole suite.
-long long drawn_worth(std::uint32_t set, const Scene& scene, const Frame& b) {
-  static std::map<std::uint32_t, long long> worth;
+// at GL's values and the rest at the notes', and the summed absolute difference over RGB, added
+// up here byte by byte rather than read from the comparer. Each set is drawn once for the suite.
+struct Worth {
+  long long pixels = 0, abs = 0;
+};
+Worth drawn_worth(std::uint32_t set, const Scene& scene, const Frame& b) {
+  static std::map<std::uint32_t, Worth> worth;
   if (const auto it = worth.find(set); it != worth.end()) return it->second;
   const std::vector<const RuleDescriptor*> followed = followed_rules();
   PipelineRules rules = notes_rules();
@@ -242,17 +261,25 @@ long long drawn_worth(std::uint32_t set, const Scene& scene, const Frame& b) {
   }
   const Frame a = test::render_once(create_renderer("cpu-raster"), scene,
                                     cornell_request(scene, rules, "cpu-raster"));
-  return worth[set] = (long long)compare(a, b, ComparePolicy{}).pixels_differing;
+  Worth w;
+  for (std::size_t i = 0; i < a.colour.size(); ++i) {
+    const int d[3] = {std::abs(int(a.colour[i].r) - int(b.colour[i].r)),
+                      std::abs(int(a.colour[i].g) - int(b.colour[i].g)),
+                      std::abs(int(a.colour[i].b) - int(b.colour[i].b))};
+    w.abs += d[0] + d[1] + d[2];
+    w.pixels += d[0] + d[1] + d[2] > 0;
+  }
+  return worth[set] = w;
 }
 
-double sum_of_shares(const ExplainShares& shares) {
+double sum_of_shares(const ExplainShares& shares, Measure measure) {
   double sum = 0.0;
-  for (const ExplainShare& share : shares.rules) sum += share.change_in_differing;
+  for (const ExplainShare& share : shares.rules) sum += share.of(measure);
   return sum;
 }
 
-long long whole_change(const ExplainResult& r) {
-  return (long long)r.final_result.pixels_differing - (long long)r.start.pixels_differing;
+long long whole_change(const ExplainResult& r, Measure measure) {
+  return (magnitudes(r.final_result) - magnitudes(r.start)).of(measure);
 }
 
 }  // namespace
@@ -265,7 +292,10 @@ TEST_F(Explain, SharesAreShapleyValuesAndAddUpToTheWholeChange) {
   const ExplainShares& shares = r.shares;
   const std::vector<const RuleDescriptor*> followed = followed_rules();
   ASSERT_EQ(shares.rules.size(), followed.size());
-  EXPECT_NEAR(sum_of_shares(shares), double(whole_change(r)), 1e-6);
+  for (const Measure measure : all_measures) {
+    EXPECT_NEAR(sum_of_shares(shares, measure), double(whole_change(r, measure)), 1e-6)
+        << measure_name(measure);
+  }
 
   ASSERT_TRUE(shares.exact) << "the Cornell box has few rules that change cpu-raster's picture";
   std::vector<int> players;
@@ -277,21 +307,26 @@ TEST_F(Explain, SharesAreShapleyValuesAndAddUpToTheWholeChange) {
   ASSERT_LE(players.size(), 8u);
   auto worth = [&](std::uint32_t set) { return drawn_worth(set, *scene_, r.b_frame); };
   // The players together draw the final figure: the others changed nothing.
-  EXPECT_EQ(worth(playing), (long long)r.final_result.pixels_differing);
-  std::vector<long long> total(followed.size(), 0);
+  EXPECT_EQ(worth(playing).pixels, (long long)r.final_result.pixels_differing);
+  EXPECT_EQ(worth(playing).abs, (long long)r.final_result.sum_abs);
+  std::vector<long long> total(followed.size(), 0), total_abs(followed.size(), 0);
   long long orders = 0;
   do {
     std::uint32_t before = 0;
     for (const int k : players) {
-      total[k] += worth(before | 1u << k) - worth(before);
+      total[k] += worth(before | 1u << k).pixels - worth(before).pixels;
+      total_abs[k] += worth(before | 1u << k).abs - worth(before).abs;
       before |= 1u << k;
     }
     ++orders;
   } while (std::next_permutation(players.begin(), players.end()));
   EXPECT_EQ(shares.orders, orders);
   for (int k = 0; k < int(followed.size()); ++k) {
-    const double expected = playing >> k & 1u ? double(total[k]) / double(orders) : 0.0;
-    EXPECT_NEAR(shares.rules[k].change_in_differing, expected, 1e-6) << shares.rules[k].setting;
+    const bool plays = playing >> k & 1u;
+    const double expected = plays ? double(total[k]) / double(orders) : 0.0;
+    const double expected_abs = plays ? double(total_abs[k]) / double(orders) : 0.0;
+    EXPECT_NEAR(shares.rules[k].of(Measure::pixels), expected, 1e-6) << shares.rules[k].setting;
+    EXPECT_NEAR(shares.rules[k].of(Measure::abs), expected_abs, 1e-6) << shares.rules[k].setting;
   }
 }
 
@@ -306,7 +341,7 @@ TEST_F(Explain, SampledSharesAverageTheSampledOrdersAndAddUpToTheWholeChange) {
   EXPECT_FALSE(shares.exact);
   EXPECT_EQ(shares.orders, 6);
   EXPECT_EQ(shares.players, result_->shares.players);
-  EXPECT_NEAR(sum_of_shares(shares), double(whole_change(r)), 1e-6);
+  EXPECT_NEAR(sum_of_shares(shares, Measure::abs), double(whole_change(r, Measure::abs)), 1e-6);
 
   const std::uint32_t playing = players_of(shares, followed);
   const ShapleyPlan plan = plan_shapley(playing, 2, 6);  // the sample: seeded, so explain's
@@ -315,13 +350,13 @@ TEST_F(Explain, SampledSharesAverageTheSampledOrdersAndAddUpToTheWholeChange) {
   for (const std::vector<int>& order : plan.orders) {
     std::uint32_t before = 0;
     for (const int k : order) {
-      total[k] += drawn_worth(before | 1u << k, *scene_, r.b_frame) -
-                  drawn_worth(before, *scene_, r.b_frame);
+      total[k] += drawn_worth(before | 1u << k, *scene_, r.b_frame).pixels -
+                  drawn_worth(before, *scene_, r.b_frame).pixels;
       before |= 1u << k;
     }
   }
   for (int k = 0; k < int(followed.size()); ++k) {
-    EXPECT_NEAR(shares.rules[k].change_in_differing, double(total[k]) / 6.0, 1e-6)
+    EXPECT_NEAR(shares.rules[k].of(Measure::pixels), double(total[k]) / 6.0, 1e-6)
         << shares.rules[k].setting;
   }
   EXPECT_LT(shares.renders, result_->shares.renders) << "a sample draws fewer subsets than all";
