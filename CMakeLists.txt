@@ -199,6 +199,14 @@ target_compile_definitions(pipediff_sweep PRIVATE
 target_link_libraries(pipediff_sweep PUBLIC pipediff_registry pipediff_compare
   PRIVATE nlohmann_json::nlohmann_json)
 
+# The docs lesson quotes, built in (rule_docs.h); CMake configures again when they change.
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/docs/pipelines.md" PIPEDIFF_PIPELINES_MD)
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/docs/notes.md" PIPEDIFF_NOTES_MD)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  docs/pipelines.md docs/notes.md src/session/docs_text.cpp.in)
+configure_file(src/session/docs_text.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/docs_text.cpp"
+  @ONLY)
+
 # session: what the command line and the window share: the rendering and policy options, the
 # prepared sides and their renderers.
 add_library(pipediff_session STATIC
@@ -212,6 +220,9 @@ add_library(pipediff_session STATIC
   src/session/explain.cpp
   src/session/shapley.cpp
   src/session/measure.cpp
+  src/session/lesson.cpp
+  src/session/rule_docs.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/generated/docs_text.cpp"
 )
 target_link_libraries(pipediff_session PUBLIC pipediff_registry pipediff_compare CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json)
@@ -242,6 +253,7 @@ add_executable(pipediff
   src/app/compare_command.cpp
   src/app/diff_command.cpp
   src/app/explain_command.cpp
+  src/app/lesson_command.cpp
   src/app/info_command.cpp
   src/app/render_command.cpp
   src/app/sweep_command.cpp

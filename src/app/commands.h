@@ -18,6 +18,7 @@ Command add_info_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_diff_command(CLI::App& app);
 Command add_explain_command(CLI::App& app);
+Command add_lesson_command(CLI::App& app);
 Command add_sweep_command(CLI::App& app);
 Command add_export_command(CLI::App& app);
 Command add_suite_command(CLI::App& app);

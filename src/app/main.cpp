@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
       pipediff::add_diff_command(app),   pipediff::add_explain_command(app),
       pipediff::add_info_command(app),   pipediff::add_sweep_command(app),
       pipediff::add_export_command(app), pipediff::add_suite_command(app),
+      pipediff::add_lesson_command(app),
   };
 
   try {

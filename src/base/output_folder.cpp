@@ -48,9 +48,9 @@ void check_replaceable(const std::string& path) {
 }  // namespace
 
 bool replaceable_output_name(std::string_view name) {
-  for (std::string_view known :
-       {"a.png", "b.png", "heatmap.png", "mask.png", "composite.png", "report.json", "report.html",
-        "sweep.json", "summary.txt", "command-a.log", "command-b.log"}) {
+  for (std::string_view known : {"a.png", "b.png", "heatmap.png", "mask.png", "composite.png",
+                                 "report.json", "report.html", "sweep.json", "summary.txt",
+                                 "command-a.log", "command-b.log", "lesson.json", "lesson.txt"}) {
     if (name == known) return true;
   }
   // step-NN-RULE.png
