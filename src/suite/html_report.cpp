@@ -67,7 +67,9 @@ const char* status_key(BaselineStatus status) {
   return "as_expected";
 }
 
-// The picture cell: the composite scaled to a thumbnail, linking to the case's report.html.
+// The picture cell: the composite as a thumbnail that opens, clicked, over the page at its own
+// size (no larger than the window), where its words can be read; the case's report.html linked
+// under it.
 std::string picture_cell(const CaseResult& c, const std::string& out_dir,
                          const std::string& html_dir) {
   if (c.folder.empty()) return "";
@@ -84,14 +86,15 @@ std::string picture_cell(const CaseResult& c, const std::string& out_dir,
   }
   std::string picture;
   try {
-    picture = "<img class=\"thumb\" width=\"240\" alt=\"" + html(c.name) +
-              ": A, B, difference\" src=\"" + png_data_uri((folder / "composite.png").string()) +
-              "\">";
+    picture =
+        "<details class=\"picture\"><summary title=\"full size\"><img class=\"thumb\" alt=\"" +
+        html(c.name) + ": A, B, difference\" src=\"" +
+        png_data_uri((folder / "composite.png").string()) + "\"></summary></details>";
   } catch (const InputError& e) {
-    picture = "<small>" + html(e.what()) + "</small>";
+    picture = "<small>" + html(e.what()) + "</small><br>";
   }
-  return "<a href=\"" + escape_html(link_from(folder / "report.html", html_dir)) + "\">" + picture +
-         "</a>";
+  return picture + "<a href=\"" + escape_html(link_from(folder / "report.html", html_dir)) +
+         "\">report.html</a>";
 }
 
 std::string case_row(const SuiteResult& result, std::size_t i, const std::string& out_dir,
@@ -124,7 +127,13 @@ const char* style =
     ".counts .badge{margin-right:.5em;cursor:pointer}.counts .none{opacity:.35}\n"
     ".mark{font-size:.8em;padding:.1em .4em;border:1px solid;border-radius:.3em}\n"
     ".mark.new{color:#ff8a80}.mark.fixed{color:#b9f6ca}.mark.known{color:#aaa}\n"
-    "img.thumb{border:1px solid #444}a{color:#8ab4f8}\n"
+    "img.thumb{border:1px solid #444;width:320px;cursor:zoom-in}a{color:#8ab4f8}\n"
+    "details.picture summary{list-style:none}"
+    "details.picture summary::-webkit-details-marker{display:none}\n"
+    // Opened, the composite lies over the page at its own size, no larger than the window.
+    "details.picture[open] img.thumb{position:fixed;inset:0;margin:auto;width:auto;"
+    "max-width:calc(100vw - 2em);max-height:calc(100vh - 2em);z-index:1;"
+    "image-rendering:pixelated;box-shadow:0 0 0 100vmax rgba(0,0,0,.75);cursor:zoom-out}\n"
     "select{margin-right:1.5em}\n";
 
 // Shows the rows that every select allows; a count's badge picks its outcome. The selection is

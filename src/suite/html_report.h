@@ -1,7 +1,8 @@
 // The suite's summary as one self-contained HTML page (inline CSS and JavaScript, pictures as
 // data: URIs, nothing fetched): the counts by outcome, and a table of every case that selects
 // filter by outcome, group and baseline status, each case with a diff folder shown by a
-// thumbnail of its composite.png that links to its report.html.
+// thumbnail of its composite.png that opens at full size when clicked, and a link to its
+// report.html.
 #pragma once
 
 #include <string>

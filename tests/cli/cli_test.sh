@@ -537,10 +537,11 @@ assert "pipediff: " + d["error"] == open(sys.argv[4]).read().strip(), d
     done
     if [ "$rc" -le 1 ] && [ -z "$missing" ] && grep -q "causes" "$work/out"; then pass "diff writes every output"; else fail "diff: exit $rc, missing:$missing $(cat "$work/err")"; fi
     # heatmap.png and mask.png lie pixel for pixel over a.png and b.png (their scale and key are in
-    # the composite, four panels wide).
+    # the composite, four panels wide, each enlarged by ceil(256 / width) with 8 pixels between).
     sizes=$(identify -format '%wx%h ' "$work/diff"/a.png "$work/diff"/b.png "$work/diff"/heatmap.png "$work/diff"/mask.png)
     composite_width=$(identify -format '%w' "$work/diff/composite.png")
-    if [ "$sizes" = "128x128 128x128 128x128 128x128 " ] && [ "$composite_width" -ge 512 ]; then pass "heatmap and mask are the inputs' size; the composite has their legends"; else fail "diff picture sizes: $sizes, composite $composite_width wide"; fi
+    four_panels=$(( 8 + 4 * (128 * ((256 + 127) / 128) + 8) ))
+    if [ "$sizes" = "128x128 128x128 128x128 128x128 " ] && [ "$composite_width" -eq "$four_panels" ]; then pass "heatmap and mask are the inputs' size; the composite has their legends, enlarged to $four_panels wide"; else fail "diff picture sizes: $sizes, composite $composite_width wide, not $four_panels"; fi
     if python3 -c '
 import json, sys
 d = json.load(open(sys.argv[1]))
@@ -626,7 +627,8 @@ assert d["baselines"]["diff_differing"] == d["notes_view"]["figures"]["pixels_di
     # Each step's picture shows before, after, the pixels it changed and after against B.
     first_step=$(ls "$work/explain"/step-01-*.png | head -1)
     step_width=$(identify -format '%w' "$first_step")
-    [ "$step_width" -ge 512 ] && pass "a step's picture has four panels ($step_width px wide at 128)" || fail "step picture $first_step: $step_width wide"
+    four_panels=$(( 8 + 4 * (128 * ((256 + 127) / 128) + 8) ))
+    [ "$step_width" -eq "$four_panels" ] && pass "a step's picture has four panels, enlarged ($step_width px wide at 128)" || fail "step picture $first_step: $step_width wide, not $four_panels"
     # The terminal prints the ordered steps, each rule alone and the order-free shares, whose sum
     # is the final figure less the start's, and names both baselines.
     if python3 - "$work/out" <<'PY'

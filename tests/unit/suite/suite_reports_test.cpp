@@ -426,6 +426,10 @@ TEST(SuiteHtml, OnePageThatNeedsNothingBesideIt) {
     ++thumbnails;
   }
   EXPECT_EQ(thumbnails, 2u);
+  // Each thumbnail opens at the composite's own size, where its words can be read (issue 28).
+  EXPECT_NE(page.find("<details class=\"picture\"><summary"), std::string::npos);
+  EXPECT_NE(page.find("details.picture[open] img.thumb{"), std::string::npos);
+  EXPECT_EQ(page.find("width=\"240\""), std::string::npos);
   // The links are relative to the page's folder; the crash's folder has no composite.png.
   EXPECT_NE(page.find("href=\"../out/cases/raster.fail/report.html\""), std::string::npos);
   EXPECT_NE(page.find("composite.png: "), std::string::npos);
