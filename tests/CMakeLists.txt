@@ -85,6 +85,7 @@ pipediff_test_binary(pipediff_pipeline_tests
     unit/sweep/random_view_test.cpp
     unit/sweep/sweep_test.cpp
     unit/session/explain_test.cpp
+    unit/session/lesson_test.cpp
     unit/session/shapley_test.cpp
   LIBRARIES pipediff_registry pipediff_reference pipediff_gl pipediff_compare pipediff_sweep
     pipediff_session)
@@ -100,7 +101,7 @@ pipediff_test_binary(pipediff_suite_tests
   LIBRARIES pipediff_suite nlohmann_json::nlohmann_json)
 
 # Command-line tests: real models from Debian's assimp-testmodels and our own hostile inputs.
-foreach(group help builtin ray models invalid hostile gl compare sweep export)
+foreach(group help builtin ray models invalid hostile gl compare sweep export lesson)
   add_test(NAME cli.${group}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:pipediff> ${group})
 endforeach()

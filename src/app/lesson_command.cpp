@@ -64,7 +64,11 @@ std::string lesson_text(const LessonPlan& plan, const LessonResult& result, cons
   text += "  flipped   " + rule.setting(plan.to) + "\n";
   text += wrapped("meaning: " + std::string(rule.meaning), "  ");
   text += "\nwhat the docs say (docs/pipelines.md, \"" + rule_heading(rule.name) + "\"):\n";
-  for (const std::string& paragraph : rule_paragraphs(rule.name)) text += wrapped(paragraph, "  ");
+  // The first two paragraphs, where each section says what the notes and GL do; lesson.json and
+  // docs/pipelines.md hold the rest.
+  const std::vector<std::string> paragraphs = rule_paragraphs(rule.name);
+  for (std::size_t k = 0; k < paragraphs.size() && k < 2; ++k) text += wrapped(paragraphs[k], "  ");
+  if (paragraphs.size() > 2) text += "  (more in docs/pipelines.md)\n";
   text += "\n";
   if (change.pixels_differing == 0) {
     text += "changed   no pixel. Why:\n";

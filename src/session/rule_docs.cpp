@@ -8,6 +8,8 @@ namespace {
 
 // The lines of the section whose heading ("## " then the text) starts with `prefix`, up to the
 // next heading of that level.
+// A heading matches a rule's name alone ("faces") or followed by ':' ("falloff: ..."), and a
+// section number followed by a space ("5.1 Proximity").
 std::vector<std::string> section_lines(const char* text, const std::string& prefix,
                                        std::string* heading) {
   std::istringstream in(text);
@@ -17,7 +19,8 @@ std::vector<std::string> section_lines(const char* text, const std::string& pref
   while (std::getline(in, line)) {
     if (line.rfind("## ", 0) == 0) {
       if (inside) break;
-      inside = line.compare(3, prefix.size(), prefix) == 0;
+      const std::string title = line.substr(3);
+      inside = title.rfind(prefix, 0) == 0 || title + ":" == prefix;
       if (inside && heading) *heading = line.substr(3);
       continue;
     }
@@ -76,11 +79,11 @@ std::vector<std::string> rule_paragraphs(std::string_view rule_name) {
 std::string rule_heading(std::string_view rule_name) {
   std::string heading;
   section_lines(pipelines_md, std::string(rule_name) + ":", &heading);
-  if (heading.empty()) section_lines(pipelines_md, std::string(rule_name), &heading);
   return plain(heading);
 }
 
 std::string notes_heading(std::string_view section) {
+  section = section.substr(0, section.find(','));  // "2.3, 3.4": the first
   std::string heading;
   section_lines(notes_md, std::string(section) + " ", &heading);
   return heading;

@@ -20,7 +20,7 @@ std::vector<std::string> rule_paragraphs(std::string_view rule_name);
 std::string rule_heading(std::string_view rule_name);
 
 // The heading of a section of docs/notes.md ("5.1 Proximity"), empty when it has none, and the
-// link to it ("docs/notes.md#51-proximity").
+// link to it ("docs/notes.md#51-proximity"). Of "2.3, 3.4", the first.
 std::string notes_heading(std::string_view section);
 std::string notes_link(std::string_view section);
 

@@ -676,6 +676,38 @@ assert d["shares"]["rules"] == [] and d["shares"]["renders"] == 0 and d["solo"],
     fi
     expect_error "diff: unknown pipeline" "gl-banana" diff --scene cornell --a cpu-raster --b gl-banana --out "$work/d2"
     ;;
+  lesson)
+    # Every rule's lesson on its own scene: the pixels it says the flip changes are those the
+    # comparer counts between the two pictures it wrote (a.png: the notes' rules, b.png: flipped).
+    for rule in coverage interpolation near depth faces specular falloff ambient colour texture lines flat transform intersect; do
+      run lesson "$rule" --out "$work/lesson-$rule"
+      if [ "$rc" -ne 0 ]; then fail "lesson $rule: exit $rc $(tail -2 "$work/err")"; continue; fi
+      cp "$work/out" "$work/lesson-$rule.txt"
+      run compare "$work/lesson-$rule/a.png" "$work/lesson-$rule/b.png" --json -
+      if python3 - "$work/lesson-$rule/lesson.json" "$work/out" "$work/lesson-$rule.txt" <<'PY'
+import json, re, sys
+lesson = json.load(open(sys.argv[1]))
+compared = json.loads(open(sys.argv[2]).read())
+text = open(sys.argv[3]).read()
+assert lesson["pixels_changed"] == compared["pixels_differing"] > 0, (lesson["pixels_changed"], compared["pixels_differing"])
+assert lesson["max_abs"] == compared["max_abs"]
+assert lesson["docs"] and lesson["notes_link"].startswith("docs/notes.md#"), lesson
+shown = re.search(r"^changed\s+([\d,]+) of", text, re.M)
+assert shown and int(shown.group(1).replace(",", "")) == compared["pixels_differing"], text
+assert "what the docs say" in text and "Wright, notes" in text
+PY
+      then pass "lesson $rule: $(grep -o '^changed *[0-9,]* of [0-9,]*' "$work/lesson-$rule.txt" | tr -s ' '), as compare counts"
+      else fail "lesson $rule: $(head -c 300 "$work/out")"; fi
+    done
+    # A flip that can change nothing here says why and where it does.
+    run lesson flat --scene cornell --size 32x32 --out "$work/lesson-flat-phong"
+    if [ "$rc" -eq 0 ] && grep -q "changed   no pixel" "$work/out" && grep -q "only under flat shading" "$work/out" \
+      && grep -q "it does on the built-in scene lesson-triangles" "$work/out"; then pass "lesson flat under Phong says why nothing changed"
+    else fail "lesson flat under Phong: exit $rc $(cat "$work/out" | tail -3)"; fi
+    run lesson fallof --out "$work/lesson-typo"
+    if [ "$rc" -eq 2 ] && grep -q "'fallof' is not a rule; the rules are coverage" "$work/err" && [ ! -e "$work/lesson-typo" ]; then pass "lesson: a typo'd rule is refused, exit 2, no folder"
+    else fail "lesson typo: exit $rc $(cat "$work/err")"; fi
+    ;;
   export)
     # pipediff export: the JSON another renderer draws from, checked by python3 on its own
     # arithmetic (no numpy here: the 4x4 products are written out).
