@@ -221,6 +221,7 @@ add_library(pipediff_session STATIC
   src/session/shapley.cpp
   src/session/measure.cpp
   src/session/lesson.cpp
+  src/session/empty_picture.cpp
   src/session/rule_docs.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/generated/docs_text.cpp"
 )

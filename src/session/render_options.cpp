@@ -1,6 +1,8 @@
 // Shared rendering options: parsing, validation and the verbose summary.
 #include "session/render_options.h"
 
+#include "session/empty_picture.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +13,7 @@
 #include "pipeline/rules.h"
 #include "scene/scene_file.h"
 #include "scene/scene_info.h"
+#include "session/empty_picture.h"
 #include "session/progress_line.h"
 
 namespace pipediff {
@@ -225,6 +228,10 @@ Frame render_side(Renderers& renderers, const PreparedSide& side, const Scene& s
   }
   Frame frame = renderer.render(side.request);
   if (clock) clock->lap(std::string(side.pipeline->pipeline) + ": frame");
+  if (covers_nothing(frame)) {
+    warn(std::string(side.pipeline->pipeline) +
+         " drew nothing (no pixel covered): " + why_nothing_is_covered(scene, side.request));
+  }
   if (verbose && !renderer.report().empty()) {
     std::fprintf(stderr, "%s\n", renderer.report().c_str());
   }

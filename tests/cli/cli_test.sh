@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Command-line tests of pipediff: usage: cli_test.sh PIPEDIFF GROUP
 # Groups: help, builtin, ray, models (every OBJ of Debian's assimp-testmodels), invalid (its invalid
-# folder), hostile (our own bad inputs), sweep (random views), export (pipediff export). Each check prints one line; the script fails if any does.
+# folder), hostile (our own bad inputs), sweep (random views), export (pipediff export), lesson (pipediff lesson, empty pictures). Each check prints one line; the script fails if any does.
 # Outputs are checked with independent tools (ImageMagick's identify, python3's json).
 set -uo pipefail
 pipediff=$1
@@ -704,6 +704,18 @@ PY
     if [ "$rc" -eq 0 ] && grep -q "changed   no pixel" "$work/out" && grep -q "only under flat shading" "$work/out" \
       && grep -q "it does on the built-in scene lesson-triangles" "$work/out"; then pass "lesson flat under Phong says why nothing changed"
     else fail "lesson flat under Phong: exit $rc $(cat "$work/out" | tail -3)"; fi
+    # A camera that looks away draws a black picture: every command says so, and why.
+    mkdir -p "$work/away" && cp "$here/../../scenes/lesson-triangles.obj" "$here/../../scenes/lesson.mtl" "$work/away/"
+    echo '{"models": [{"file": "lesson-triangles.obj"}], "camera": {"position": [0, 0, -3]}, "width": 32, "height": 32}' >"$work/away/behind.json"
+    echo '{"models": [{"file": "lesson-triangles.obj"}], "camera": {"position": [6, 0, 3]}, "width": 32, "height": 32}' >"$work/away/aside.json"
+    for pipeline in cpu-raster gl-shader; do
+      run render --scene "$work/away/behind.json" --pipeline $pipeline -o "$work/away/behind.png"
+      if [ "$rc" -eq 0 ] && grep -q "warning: $pipeline drew nothing (no pixel covered): every vertex is behind the camera: the camera at (0, 0, -3)" "$work/err"; then pass "render $pipeline: a camera facing away warns, with the numbers"
+      else fail "render $pipeline facing away: exit $rc $(cat "$work/err")"; fi
+    done
+    run diff --scene "$work/away/aside.json" --out "$work/away/diff"
+    if grep -q "cpu-raster drew nothing (no pixel covered): no vertex projects into the 32x32 image" "$work/err" && grep -q "gl-shader drew nothing" "$work/err"; then pass "diff: a model beside the view warns on both sides"
+    else fail "diff beside the view: $(cat "$work/err")"; fi
     run lesson fallof --out "$work/lesson-typo"
     if [ "$rc" -eq 2 ] && grep -q "'fallof' is not a rule; the rules are coverage" "$work/err" && [ ! -e "$work/lesson-typo" ]; then pass "lesson: a typo'd rule is refused, exit 2, no folder"
     else fail "lesson typo: exit $rc $(cat "$work/err")"; fi
