@@ -109,6 +109,9 @@ endforeach()
 # The layout's arrows (docs/architecture.md): which folders may include which. The README's and
 # docs/' links: each to a file in the repository.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The lab (docs/lab): every exercise runs, and its answers are what pipediff prints.
+add_test(NAME lab.answers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lab/check_lab.sh $<TARGET_FILE:pipediff>)
+
 add_test(NAME layout.includes
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_includes.py ${PROJECT_SOURCE_DIR})
 add_test(NAME layout.links
