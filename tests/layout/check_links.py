@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The README and docs/ link only inside the repository, and nothing names files it lacks.
 
-Every Markdown link or image, and every HTML src or href, in README.md and docs/*.md must name a
+Every Markdown link or image, and every HTML src or href, in README.md and docs/**/*.md must name a
 file that exists in the checkout, by a path relative to the page that stays inside the
 repository: no URL, no absolute path, no path that climbs out (as ../shared/ once did). A link
 with an anchor (`notes.md#33-triangles-rakes`, or `#33-triangles-rakes` on the same page) must
@@ -126,7 +126,7 @@ def names_of_missing_files(root):
 
 def main():
     root = pathlib.Path(sys.argv[1]).resolve()
-    pages = [root / "README.md"] + sorted((root / "docs").glob("*.md"))
+    pages = [root / "README.md"] + sorted((root / "docs").rglob("*.md"))
     found = [p for page in pages for p in problems(root, page)]
     named = list(names_of_missing_files(root))
     for problem in found + named:
