@@ -10,6 +10,7 @@ compare.json, stderr), so docs/lab/answers.md can be remade and checked: the lab
 writes it afresh and fails when it differs from the one in the repository.
 """
 import json
+import math
 import os
 import re
 import shlex
@@ -67,23 +68,25 @@ def answer_1(lab, _):
 
 
 def answer_2(lab, _):
-    d = json.load(open(os.path.join(lab, "2", "compare.json")))
+    d = json.load(open(os.path.join(lab, "2", "report.json")))
     w = d["worst"]
     a, b = w["a"][:3], w["b"][:3]
     brighter = "Gouraud" if sum(a) > sum(b) else "Phong"
-    channel = "rgb"[max(range(3), key=lambda k: abs(a[k] - b[k]))]
+    channel = "red green blue".split()[max(range(3), key=lambda k: abs(a[k] - b[k]))]
     return [f"{d['pixels_differing']} pixels differ; the most, by {d['max_abs']} steps, is pixel "
             f"({w['x']}, {w['y']}): Gouraud {tuple(a)}, Phong {tuple(b)}.",
-            f"{brighter} is brighter there; the {channel} channel changes most. Gouraud lights the "
-            "three corners and blends their colours, so a corner lit past 1 (clamped or not) "
-            "spreads its light across the face; Phong lights each pixel with its own normal."]
+            f"{brighter} is brighter there, and {channel} changes most. Gouraud lights only the "
+            "corners and blends their colours across the face, so a corner near the highlight "
+            "carries its light over pixels whose own normals would reflect less of it; Phong "
+            "lights each pixel with its own normal, so its highlight is where the normals put it."]
 
 
 def answer_3(lab, _):
     d = lesson(lab, 3)
     return [changed(d) + ".",
-            "Every lit pixel changes: an added term brightens all of them, a floor only those "
-            "darker than the ambient level. The largest change is bounded by the ambient level "
+            "Every lit pixel changes: an added term brightens each one, a floor lifts only those "
+            "darker than the ambient level. The green triangle, which no light reaches, does not "
+            "change at all: max(0, a) = 0 + a. The largest change is bounded by the ambient level "
             "times the material's colour: 0.15 x 0.8 x 255 = 30.6, so at most 31 steps."]
 
 
@@ -110,18 +113,36 @@ def answer_6(lab, _):
             "another triangle is visibility."]
 
 
+def shown(value):
+    """A share as pipediff's terminal prints it: tenths, half away from zero, thousands apart."""
+    tenths = math.copysign(math.floor(abs(value) * 10.0 + 0.5), value) / 10.0
+    if tenths == 0:
+        return "0"
+    return f"{int(tenths):+,}" if tenths == int(tenths) else f"{tenths:+,.1f}"
+
+
 def answer_7(lab, _):
     lines = []
+    asked = ["colour=round-even", "falloff=gl", "ambient=add"]
     for folder, measure in (("7", "abs"), ("7-pixels", "pixels")):
         d = json.load(open(os.path.join(lab, folder, "report.json")))
         shares = {r["rule"]: r["share"][measure] for r in d["shares"]["rules"]}
-        asked = ["colour=round-even", "falloff=gl", "ambient=add"]
         ranked = [r for r in d["ranking"] if r in asked]
-        lines.append(f"By {measure} ({'the summed absolute difference' if measure == 'abs' else 'pixels differing'}): " +
-                     ", then ".join(f"{r} ({shares[r]:+,.1f})" for r in ranked) + ".")
-    lines.append("By how much, falloff=gl explains most and colour=round-even least; by how many "
-                 "pixels, colour=round-even looks large, as its one-step changes touch many pixels. "
-                 "A negative share brings cpu-raster closer to gl-shader.")
+        meaning = "the summed absolute difference" if measure == "abs" else "pixels differing"
+        lines.append(f"By {measure} ({meaning}): " +
+                     ", then ".join(f"{r} ({shown(shares[r])})" for r in ranked) + ".")
+    d = json.load(open(os.path.join(lab, "7", "report.json")))
+    step = {s["rule"]: s for s in d["steps"] if "change" in s}
+    ambient = step["ambient=add"]
+    lines.append(f"ambient=add by abs: share {shown(ambient['share']['abs'])}, step "
+                 f"{shown(ambient['change']['abs'])}, alone {shown(ambient['alone']['abs'])}.")
+    lines.append("A rule's effect depends on the rules already switched. Alone, ambient=add adds "
+                 "light to a box that the notes' falloff already lights past GL's, so it moves "
+                 "cpu-raster further from gl-shader; as a step it comes after falloff=gl, which has "
+                 "dimmed the box, and brings it closer. The share averages the rule's change over "
+                 "every order the rules can be switched in, so it is the fair figure to rank by; "
+                 "ranked by how many pixels differ, colour=round-even's one-step changes on many "
+                 "pixels look large, by how much they are small.")
     return lines
 
 

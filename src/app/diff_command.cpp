@@ -24,16 +24,19 @@ struct DiffOptions {
   RenderOptions render;
   std::string a = "cpu-raster", b = "gl-shader";
   std::string a_rules, b_rules, a_context, b_context;  // empty: --rules, --context
+  std::string a_shading, b_shading;                    // empty: --shading
   std::string out;
   PolicyOptions policy;
 };
 
 RenderOptions side_options(const DiffOptions& o, const std::string& pipeline,
-                           const std::string& rules, const std::string& context) {
+                           const std::string& rules, const std::string& context,
+                           const std::string& shading) {
   RenderOptions side = o.render;
   side.pipeline = pipeline;
   if (!rules.empty()) side.rules = rules;
   if (!context.empty()) side.context = context;
+  if (!shading.empty()) side.shading = shading;
   return side;
 }
 
@@ -55,6 +58,9 @@ Command add_diff_command(CLI::App& app) {
   command->add_option("--b", o->b, "the second pipeline")->capture_default_str();
   command->add_option("--a-rules", o->a_rules, "rules for A only (default: --rules)");
   command->add_option("--b-rules", o->b_rules, "rules for B only (default: --rules)");
+  command->add_option("--a-shading", o->a_shading,
+                      "shading for A only, e.g. Gouraud against Phong (default: --shading)");
+  command->add_option("--b-shading", o->b_shading, "shading for B only (default: --shading)");
   command->add_option("--a-context", o->a_context, "GL context for A only (default: --context)");
   command->add_option("--b-context", o->b_context, "GL context for B only (default: --context)");
   command
@@ -69,8 +75,10 @@ Command add_diff_command(CLI::App& app) {
         PhaseClock clock(o->render.verbose);
         const ComparePolicy policy = make_policy(o->policy);
         OutputFolder out(o->out);  // before drawing, so a bad --out fails at once
-        const RenderOptions a_options = side_options(*o, o->a, o->a_rules, o->a_context);
-        const RenderOptions b_options = side_options(*o, o->b, o->b_rules, o->b_context);
+        const RenderOptions a_options =
+            side_options(*o, o->a, o->a_rules, o->a_context, o->a_shading);
+        const RenderOptions b_options =
+            side_options(*o, o->b, o->b_rules, o->b_context, o->b_shading);
         check_render_options(a_options);
         check_render_options(b_options);
         ProgressLine progress("diff");
@@ -131,6 +139,21 @@ Command add_diff_command(CLI::App& app) {
               "%-26s pipediff diff --scene %s --a %s --b %s --a-rules notes --b-rules gl "
               "--out DIR\n",
               notes_against_gl, o->render.scene.c_str(), o->a.c_str(), o->b.c_str());
+        }
+        // A rule flipped on one side of two pipelines also meets every rule the other cannot
+        // follow: lesson flips it on one pipeline, so that nothing else differs.
+        for (const std::string& rules_text : {a_options.rules, b_options.rules}) {
+          std::size_t start = 0;
+          while (start < rules_text.size()) {
+            std::size_t end = rules_text.find(',', start);
+            if (end == std::string::npos) end = rules_text.size();
+            const std::string part = rules_text.substr(start, end - start);
+            if (part.find('=') != std::string::npos) {
+              std::printf("%-26s pipediff lesson %s --scene %s --out DIR\n", "that rule alone",
+                          part.c_str(), o->render.scene.c_str());
+            }
+            start = end + 1;
+          }
         }
         if (!differences.empty() && result.pixels_differing > 0) {
           std::printf("%-26s pipediff explain --scene %s --a %s --b %s --out DIR\n", "attribute it",

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <string_view>
 
@@ -22,6 +23,7 @@
 #include "compare/html_text.h"
 #include "compare/report.h"
 #include "session/explain.h"
+#include "session/lesson.h"
 #include "session/measure.h"
 #include "session/policy_options.h"
 #include "session/progress_line.h"
@@ -90,6 +92,27 @@ std::vector<RuleRow> ranked_rules(const ExplainResult& explained, Measure measur
   return rows;
 }
 
+// For each step that changed A's picture nowhere (at its step and alone): why, from what the
+// scene holds (lesson.h), so that a zero is read as "cannot act here", not "does not matter".
+std::map<std::string, std::vector<std::string>> why_unchanged(const ExplainResult& explained,
+                                                              const Scene& scene,
+                                                              const PreparedSide& a) {
+  std::map<std::string, std::vector<std::string>> why;
+  for (const ExplainStep& step : explained.steps) {
+    if (step.skipped || step.change.pixels_differing > 0) continue;
+    bool alone_changes = false;
+    for (const ExplainSolo& solo : explained.solo) {
+      if (solo.rule == step.rule) alone_changes = solo.changes_a;
+    }
+    if (alone_changes) continue;
+    std::vector<std::string> reasons =
+        reasons_rule_cannot_act(describe(step.rule), scene, a.request, a.pipeline->pipeline);
+    if (reasons.empty()) reasons.push_back("its two values draw the same bytes on this view");
+    why[step.setting] = reasons;
+  }
+  return why;
+}
+
 std::string share_method(const ExplainShares& shares, const std::string& a) {
   const std::string players = std::to_string(shares.players.size()) + " of the " +
                               std::to_string(shares.rules.size()) + " rules";
@@ -118,8 +141,8 @@ std::vector<std::string> write_step_pictures(OutputFolder& out, const ExplainRes
                   std::string(describe(step.rule).name).c_str());
     const Image before_image = previous->image(), after_image = step.a_frame.image();
     const Image heat = error_heatmap(step.after);
-    // Before and after can look alike: the pixels the step changed, by how much.
-    const Image changed = error_map(step.change);
+    // Before and after can look alike: the pixels the step changed, by how much, on its own scale.
+    const Image changed = error_heatmap(step.change);
     const std::string changed_text = std::to_string(step.change.pixels_differing);
     save_png(out, name,
              composite({{&before_image, "before\n" + step.setting},
@@ -141,7 +164,8 @@ std::vector<std::string> write_step_pictures(OutputFolder& out, const ExplainRes
 
 nlohmann::json explain_report(const ExplainOptions& o, const PreparedSide& b,
                               const ExplainResult& explained,
-                              const std::vector<std::string>& pictures, Measure measure) {
+                              const std::vector<std::string>& pictures, Measure measure,
+                              const std::map<std::string, std::vector<std::string>>& why) {
   nlohmann::json steps = nlohmann::json::array(), solo = nlohmann::json::array();
   for (std::size_t k = 0; k < explained.steps.size(); ++k) {
     const ExplainStep& step = explained.steps[k];
@@ -161,6 +185,7 @@ nlohmann::json explain_report(const ExplainOptions& o, const PreparedSide& b,
     for (const ExplainShare& share : explained.shares.rules) {
       if (share.rule == step.rule) row["share"] = by_measure(share);
     }
+    if (const auto it = why.find(step.setting); it != why.end()) row["why_unchanged"] = it->second;
     steps.push_back(row);
   }
   for (const ExplainSolo& alone : explained.solo) {
@@ -293,7 +318,8 @@ std::string explain_html(const ExplainOptions& o, const ExplainResult& explained
 }
 
 // The terminal: each step's figures side by side, then the rules ranked by their share.
-void print_explain(const ExplainOptions& o, const ExplainResult& explained, Measure measure) {
+void print_explain(const ExplainOptions& o, const ExplainResult& explained, Measure measure,
+                   const std::map<std::string, std::vector<std::string>>& why) {
   const std::string m(measure_name(measure));
   const std::string heading = "step (A: " + o.a + ")";
   std::printf("%-30s %10s %10s %8s %10s %14s\n", heading.c_str(), "differing", "mean_abs",
@@ -341,6 +367,12 @@ void print_explain(const ExplainOptions& o, const ExplainResult& explained, Meas
               shared ? format_measure(share_sum, true).c_str() : "-",
               format_measure(double(explained.sum_of_changes.of(measure)), true).c_str(), "",
               format_measure(double(whole.of(measure)), true).c_str());
+  for (const auto& [setting, reasons] : why) {
+    std::string text;
+    for (const std::string& reason : reasons) text += (text.empty() ? "" : "; ") + reason;
+    std::printf("%s changes nothing here: %s (pipediff lesson %s shows it)\n", setting.c_str(),
+                text.c_str(), setting.substr(0, setting.find('=')).c_str());
+  }
   if (shared) {
     std::printf(
         "share: the Shapley value, %s (%d more renders); step: on top of the rules above it in "
@@ -418,11 +450,12 @@ Command add_explain_command(CLI::App& app) {
             prepare_side(b_notes, scene);
 
             const std::vector<std::string> pictures = write_step_pictures(out, explained, o->b);
-            const nlohmann::json report = explain_report(*o, b, explained, pictures, measure);
+            const auto why = why_unchanged(explained, scene, a);
+            const nlohmann::json report = explain_report(*o, b, explained, pictures, measure, why);
             out.write("report.json", report.dump(2) + "\n");
             out.write("report.html", explain_html(*o, explained, pictures, report, measure));
             out.commit();
-            print_explain(*o, explained, measure);
+            print_explain(*o, explained, measure, why);
             if (!quiet()) std::printf("wrote %s/report.html\n", o->out.c_str());
             return 0;
           }};

@@ -44,7 +44,7 @@ std::string wrapped(const std::string& text, const std::string& indent, std::siz
 }
 
 // The lesson as the terminal shows it, and lesson.txt holds.
-std::string lesson_text(const LessonPlan& plan, const LessonResult& result, const Scene& scene,
+std::string lesson_text(const LessonPlan& plan, const LessonResult& result,
                         const std::string& out) {
   const RuleDescriptor& rule = *plan.rule;
   const std::string section(rule.notes_section);
@@ -55,7 +55,8 @@ std::string lesson_text(const LessonPlan& plan, const LessonResult& result, cons
       "lesson: " + std::string(rule.name) + ", one rule flipped on " + plan.notes.pipeline + "\n";
   std::snprintf(line, sizeof line, "  %-9s %s%s, %dx%d, %s%s\n", "scene", plan.notes.scene.c_str(),
                 plan.own_scene ? " (the rule's own)" : "", change.width, change.height,
-                shading_name(scene.settings.shading), plan.notes.wireframe ? ", wireframe" : "");
+                shading_name(result.notes_side.request.shading),
+                plan.notes.wireframe ? ", wireframe" : "");
   text += line;
   const std::string heading = notes_heading(section);
   text += "  notes     " + rule.setting(plan.from) + "   (Wright, notes " + section +
@@ -158,8 +159,8 @@ Command add_lesson_command(CLI::App& app) {
             // The folder diff writes, A the notes' side and B the flipped one.
             write_diff_folder(out, {plan.notes, result.notes_side, result.notes_frame},
                               {plan.flipped, result.flipped_side, result.flipped_frame},
-                              result.change, ComparePolicy{}, plan.notes.scene);
-            const std::string text = lesson_text(plan, result, scene, o->out);
+                              result.change, ComparePolicy{}, plan.notes.scene, nullptr, false);
+            const std::string text = lesson_text(plan, result, o->out);
             out.write("lesson.json", lesson_json(plan, result).dump(2) + "\n");
             out.write("lesson.txt", text);
             out.commit();

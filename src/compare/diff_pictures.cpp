@@ -208,6 +208,11 @@ LegendLayout heatmap_layout(const CompareResult& result) {
   // Numbers at both ends; between them ticks at 1, 10 and 100 under the largest error, each
   // where its number keeps 4 font units from its neighbours.
   const int number_y = bottom(layout.bar) + 2, span = layout.bar.width - 1;
+  if (top == 0) {  // a scale from 0 to 0 says nothing
+    layout.words.push_back(word_at("no difference", bar_x0, number_y, scale));
+    fit_height(layout);
+    return layout;
+  }
   const std::string high = std::to_string(top);
   const TextLine high_word = word_at(high, bar_x1 - text_width(high, scale), number_y, scale);
   layout.words.push_back(word_at("0", bar_x0, number_y, scale));

@@ -28,13 +28,13 @@ SideInfo side_info(const DiffSide& s) {
           s.options.rules};
 }
 
-std::string figures_text(const CompareResult& r) {
+std::string figures_text(const CompareResult& r, bool judged) {
   char line[512];
   std::string text;
   std::snprintf(line, sizeof line, "max_abs %d   mean_abs %.4f   rmse %.4f   psnr %s   %s\n",
                 r.max_abs_overall, r.mean_abs, r.rmse,
                 r.psnr ? std::to_string(*r.psnr).substr(0, 6).c_str() : "inf (identical)",
-                r.pass ? "PASS" : "FAIL");
+                judged ? (r.pass ? "PASS" : "FAIL") : "");
   text += line;
   std::snprintf(line, sizeof line, "pixels differing %zu (%.3f%%)", r.pixels_differing,
                 100.0 * double(r.pixels_differing) / double(std::max(1, r.width * r.height)));
@@ -98,7 +98,11 @@ void save_pictures(const OutputFolder& out, std::vector<Picture>& pictures) {
 }  // namespace
 
 std::string panel_label(const char* letter, const RenderOptions& options, const Frame& frame) {
-  std::string label = std::string(letter) + ": " + options.pipeline + ", rules " + options.rules;
+  // "notes, falloff=gl": a space after each comma, where a narrow panel's label may wrap.
+  std::string rules;
+  for (const char c : options.rules) rules += c == ',' ? std::string(", ") : std::string(1, c);
+  std::string label = std::string(letter) + ": " + options.pipeline + ", rules " + rules;
+  if (!options.shading.empty()) label += ", " + options.shading;
   if (!frame.device.renderer.empty()) {
     label += "\n" + options.context + ", " +
              frame.device.renderer.substr(0, frame.device.renderer.find(' '));
@@ -108,15 +112,15 @@ std::string panel_label(const char* letter, const RenderOptions& options, const 
 
 void write_diff_folder(OutputFolder& out, const DiffSide& a, const DiffSide& b,
                        const CompareResult& result, const ComparePolicy& policy,
-                       const std::string& scene_name, PhaseClock* clock) {
+                       const std::string& scene_name, PhaseClock* clock, bool judged) {
   write_diff_folder(out, {a.frame, panel_label("A", a.options, a.frame), side_info(a)},
                     {b.frame, panel_label("B", b.options, b.frame), side_info(b)}, result, policy,
-                    scene_name, clock);
+                    scene_name, clock, judged);
 }
 
 void write_diff_folder(OutputFolder& out, const FolderSide& a, const FolderSide& b,
                        const CompareResult& result, const ComparePolicy& policy,
-                       const std::string& scene_name, PhaseClock* clock) {
+                       const std::string& scene_name, PhaseClock* clock, bool judged) {
   // The frames' own pixels, not copies: at 4K each is 33 MB.
   const ImageView image_a(a.frame.width, a.frame.height, a.frame.colour);
   const ImageView image_b(b.frame.width, b.frame.height, b.frame.colour);
@@ -134,7 +138,7 @@ void write_diff_folder(OutputFolder& out, const FolderSide& a, const FolderSide&
                            {image_b, b.label},
                            {&scaled_heatmap, heatmap_label},
                            {&keyed_mask, "cause of each difference"}},
-                          figures_text(result));
+                          figures_text(result, judged));
          return made;
        }},
       {"a.png", [&](Image&) { return image_a; }},

@@ -23,9 +23,12 @@ struct DiffSide {
 
 // Writes every file into `out`'s staging folder; the caller commits. Each file is a phase of
 // `clock`, when there is one.
+// `judged`: the composite's figures say PASS or FAIL under `policy`; lesson, whose two sides differ
+// on purpose, leaves the verdict out.
 void write_diff_folder(OutputFolder& out, const DiffSide& a, const DiffSide& b,
                        const CompareResult& result, const ComparePolicy& policy,
-                       const std::string& scene_name, PhaseClock* clock = nullptr);
+                       const std::string& scene_name, PhaseClock* clock = nullptr,
+                       bool judged = true);
 
 // A pipeline's panel label in the composite: "A: gl-shader, rules gl" and, for GL, the context
 // and the renderer's first word.
@@ -40,6 +43,7 @@ struct FolderSide {
 };
 void write_diff_folder(OutputFolder& out, const FolderSide& a, const FolderSide& b,
                        const CompareResult& result, const ComparePolicy& policy,
-                       const std::string& scene_name, PhaseClock* clock = nullptr);
+                       const std::string& scene_name, PhaseClock* clock = nullptr,
+                       bool judged = true);
 
 }  // namespace pipediff

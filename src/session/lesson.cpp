@@ -30,7 +30,8 @@ constexpr std::array<LessonScene, rule_count> lesson_scenes = {{
     {RuleId::falloff, "lesson-triangles", "", "", false, "", "",
      "every lit pixel: S / (4 pi d^2) and 1 / (1 + 4 pi d^2 / S) part near the light"},
     {RuleId::ambient, "lesson-triangles", "", "", false, "", "",
-     "every lit pixel: an added ambient term brightens them all, a floor only the darkest"},
+     "every lit pixel: an added term brightens each by the ambient level, a floor lifts only "
+     "those darker than it; a face no light reaches is the same under both (max(0, a) = 0 + a)"},
     {RuleId::colour_out, "lesson-triangles", "", "", false, "", "",
      "the lit side: GL clamps each vertex's colour to 1 before interpolating, so a triangle "
      "with a vertex lit past 1 darkens toward it; elsewhere rounding and truncating part by one "

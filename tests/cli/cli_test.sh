@@ -547,8 +547,9 @@ import json, sys
 d = json.load(open(sys.argv[1]))
 keys = {"identical", "width", "height", "max_abs", "mean_abs", "rmse", "psnr", "pixels_differing",
         "pixels_over_tolerance", "fraction_over_tolerance", "worst", "causes", "pass", "a", "b", "policy",
-        "version", "inputs", "rules_that_differ"} | ({"reason"} if not d["pass"] else set())
+        "version", "inputs", "comparison", "rules_that_differ"} | ({"reason"} if not d["pass"] else set())
 assert set(d) == keys, set(d) ^ keys
+assert d["comparison"] == "both on the notes\x27 rules", d["comparison"]
 assert d["version"] == sys.argv[2], d["version"]
 assert d["inputs"] == {"a": "cpu-raster", "b": "gl-shader", "scene": "cornell"}, d["inputs"]
 assert d["pass"] or d["reason"].startswith("threshold: "), d["reason"]
@@ -657,6 +658,11 @@ assert abs(value(total.group(1)) - whole) < 0.05 * max(1, abs(whole))
 assert "Shapley value" in text and "baselines: explain starts from the notes against GL" in text
 PY
     then pass "explain: the terminal shows steps, solo effects and shares that add up"; else fail "explain's terminal table: $(tail -5 "$work/out")"; fi
+    # A rule that changes nothing on the box says why, from what the box holds.
+    if grep -q "^specular=half-vector changes nothing here: no material has a specular colour (MTL Ks)" "$work/out" \
+      && grep -q "^texture=gl-nearest changes nothing here: no material has a texture" "$work/out" \
+      && python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); s=[x for x in d["steps"] if x["rule"]=="specular=half-vector"][0]; assert "no material has a specular colour" in s["why_unchanged"][0]' "$work/explain/report.json"
+    then pass "explain: the rules that change nothing on the box say why"; else fail "explain why unchanged: $(grep 'changes nothing' "$work/out")"; fi
     run explain --scene cornell --size 48x48 --share-orders 0 --out "$work/explain-no-shares"
     if [ "$rc" -eq 0 ] && grep -q "share: not worked out (--share-orders 0)" "$work/out" && python3 -c '
 import json, sys
