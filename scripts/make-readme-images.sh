@@ -21,6 +21,8 @@ done
 out=$(mktemp -d)
 "$pipediff" diff --scene cornell --a cpu-raster --b gl-shader --out "$out" >/dev/null 2>&1 || [ $? -eq 1 ]
 cp "$out/composite.png" images/cornell-diff.png
+"$pipediff" lesson near --out "$out/lesson" >/dev/null 2>&1
+cp "$out/lesson/composite.png" images/readme-lesson-near.png
 rm -rf "$out"
 # The window, made by its scripted mode under Xvfb: the Cornell box orbited a little, the pixel
 # that differs most pinned in the inspector (key G), with cpu-raster's trace.
