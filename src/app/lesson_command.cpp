@@ -123,6 +123,13 @@ nlohmann::json lesson_json(const LessonPlan& plan, const LessonResult& result) {
   return j;
 }
 
+std::string rule_list() {
+  std::string names;
+  for (const RuleDescriptor& rule : rule_descriptors())
+    names += (names.empty() ? "" : ", ") + std::string(rule.name);
+  return names;
+}
+
 }  // namespace
 
 Command add_lesson_command(CLI::App& app) {
@@ -133,9 +140,12 @@ Command add_lesson_command(CLI::App& app) {
   auto o = std::make_shared<LessonOptions>();
   command
       ->add_option("rule", o->rule,
-                   "a rule (falloff) or a rule and the value to flip to (texture=gl-bilinear)")
+                   "a rule (falloff) or a rule and the value to flip to (texture=gl-bilinear): " +
+                       rule_list())
       ->required();
   add_render_options(*command, o->render, false);
+  // Lesson sets the rules itself: the notes' on one side, one rule flipped on the other.
+  command->remove_option(command->get_option("--rules"));
   command->get_option("--scene")->required(false)->description(
       "the scene to flip it on (default: the rule's own built-in lesson scene)");
   command->add_option("--pipeline", o->pipeline,
