@@ -663,6 +663,18 @@ PY
       && grep -q "^texture=gl-nearest changes nothing here: no material has a texture" "$work/out" \
       && python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); s=[x for x in d["steps"] if x["rule"]=="specular=half-vector"][0]; assert "no material has a specular colour" in s["why_unchanged"][0]' "$work/explain/report.json"
     then pass "explain: the rules that change nothing on the box say why"; else fail "explain why unchanged: $(grep 'changes nothing' "$work/out")"; fi
+    # By how much, not how many: on the box at 256x256, falloff and ambient explain more of the
+    # difference than rounding, whose one-step changes touch more pixels.
+    run explain --scene cornell --size 256x256 --out "$work/explain-256"
+    if [ "$rc" -eq 0 ] && python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+rank = d["ranking"].index
+assert rank("falloff=gl") < rank("colour=round-even") and rank("ambient=add") < rank("colour=round-even"), d["ranking"]
+share = {r["rule"]: r["share"] for r in d["shares"]["rules"]}
+assert abs(share["colour=round-even"]["pixels"]) > abs(share["ambient=add"]["pixels"]), share
+' "$work/explain-256/report.json"; then pass "explain at 256x256 ranks falloff=gl and ambient=add above colour=round-even by abs share"
+    else fail "explain 256 ranking: exit $rc $(head -c 400 "$work/explain-256/report.json")"; fi
     run explain --scene cornell --size 48x48 --share-orders 0 --out "$work/explain-no-shares"
     if [ "$rc" -eq 0 ] && grep -q "share: not worked out (--share-orders 0)" "$work/out" && python3 -c '
 import json, sys
