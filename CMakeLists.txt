@@ -258,18 +258,23 @@ find_package(glfw3 3.3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(pipediff_view_model STATIC
+  src/view/explain_table.cpp
   src/view/frame_worker.cpp
   src/view/orbit_camera.cpp
   src/view/panel_layout.cpp
+  src/view/predict.cpp
   src/view/script.cpp
+  src/view/view_labels.cpp
 )
 target_link_libraries(pipediff_view_model PUBLIC pipediff_session pipediff_sweep)
 add_executable(pipediff-view
   src/view/main.cpp
   src/view/display_texture.cpp
   src/view/view_app.cpp
+  src/view/view_inspector.cpp
   src/view/view_panels.cpp
   src/view/view_pictures.cpp
+  src/view/view_predict.cpp
 )
 target_link_libraries(pipediff-view PRIVATE pipediff_view_model PkgConfig::IMGUI glfw OpenGL::GL
   nlohmann_json::nlohmann_json)

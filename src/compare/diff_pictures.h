@@ -11,6 +11,10 @@
 
 namespace pipediff {
 
+// Where `error` lies on the heatmap's scale, from 0 to 1: log(1 + error) / log(1 + top), so that
+// one step of 255 stays visible next to an error of 200 (the window draws its key with it).
+float heat(int error, int top);
+
 // Each pixel's largest channel difference on viridis, on a log scale from 0 to the result's
 // largest error: the picture alone, pixel for pixel over A and B (the window shows it).
 Image error_map(const CompareResult& result);

@@ -195,7 +195,7 @@ void FrameWorker::draw_frame(FrameJob job) {
 }
 
 void FrameWorker::trace(TraceJob job) {
-  TraceResult result{job.generation, job.x, job.y, std::nullopt, {}};
+  TraceResult result{job.generation, job.x, job.y, job.step, std::nullopt, {}};
   try {
     set_progress("tracing pixel", 0, 1);
     scene_.camera = job.camera;

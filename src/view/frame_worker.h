@@ -42,17 +42,20 @@ struct FrameResult {
   std::string error;  // why nothing was drawn (an InputError's message); the rest is empty
 };
 
-// One pixel of a CPU side, traced (pixel_trace.h), under the camera of `generation`.
+// One pixel of a CPU side, traced (pixel_trace.h), under the camera of `generation`, with the
+// rules of the comparison the window shows (`step`: the live view's, or one of explain's).
 struct TraceJob {
   std::uint64_t generation = 0;
   Camera camera;
   PreparedSide side;
   int x = 0, y = 0;
+  int step = 0;
 };
 
 struct TraceResult {
   std::uint64_t generation = 0;
   int x = 0, y = 0;
+  int step = 0;
   std::optional<PixelTrace> trace;
   std::string error;
 };

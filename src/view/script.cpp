@@ -22,6 +22,7 @@ constexpr Arity commands[] = {
     {"click", 2, 2},      {"key", 1, 1},        {"explain", 0, 0}, {"step", 1, 1},
     {"worst", 1, 1},      {"screenshot", 1, 1}, {"inspect", 1, 1}, {"figures", 1, 1},
     {"save-scene", 1, 1}, {"save-diff", 1, 1},  {"stats", 1, 1},   {"sleep", 1, 1},
+    {"tab", 1, 1},        {"predict", 0, 0},    {"answer", 2, 2},  {"reveal", 0, 0},
     {"quit", 0, 0},
 };
 

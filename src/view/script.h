@@ -16,7 +16,12 @@
 //   click X Y             the same, and pin the inspector there
 //   key NAME              one key press: a letter, a digit, left, right, up, down, home, space
 //   explain               run the explain panel and wait for its steps
-//   step N                show explain's step N (0: the live view again)
+//   step N                show explain's step N (0: the live view again; start: its start)
+//   set measure M         rank explain's rules by pixels, abs or max (abs, as pipediff explain)
+//   tab NAME              show a tab: inspector, controls, explain, predict, save or keys
+//   predict               a round of predict mode (predict.h): explain, then a pixel to guess
+//   answer brighter a|b|same, answer cause coverage|visibility|shading, answer rule RULE|none
+//   reveal                the right answers, B and the trace; the round's score
 //   worst N               the worst of N random views, then stay there
 //   screenshot PATH       the window as a PNG, and PATH.json: where each panel lies in it
 //   inspect PATH          the inspector's values as JSON

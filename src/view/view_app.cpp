@@ -112,7 +112,7 @@ ViewApp::ViewApp(const ViewOptions& options)
     if (!context.empty()) side.context = context;
     check_render_options(side);
     const RuleRequest fitted = fit_rules(side.rules, find_pipeline(side.pipeline));
-    sides_[s] = {side.pipeline, side.context, fitted.rules, fitted.kept};
+    sides_[s] = {side.pipeline, side.context, fitted.rules, fitted.kept, side.rules};
   }
   parse_window_size(options.window, window_size_);
   if (!options.script.empty()) script_ = load_script(options.script);
@@ -193,6 +193,7 @@ int ViewApp::run() {
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
+  update_widths();
 
   worker_ = std::make_unique<FrameWorker>(scene_, [] { glfwPostEmptyEvent(); });
   request_frame();
@@ -235,12 +236,7 @@ void ViewApp::take_results() {
       asked_at_.erase(asked_at_.begin(), std::next(asked));
     }
     if (!result->error.empty()) {
-      message_ = "cannot draw: " + result->error;
-      if (!script_.empty()) {
-        std::fprintf(stderr, "pipediff-view: error: %s\n", result->error.c_str());
-        exit_code_ = 2;
-        glfwSetWindowShouldClose(window_, 1);
-      }
+      fail("cannot draw: " + result->error);
       return;
     }
     if (worst_ && result->generation == worst_->waiting_for) {
@@ -260,8 +256,13 @@ void ViewApp::take_results() {
       }
     }
     frame_ = std::move(*result);
-    // explain's steps belong to the view they were drawn for; a pixel to the size it lay in.
-    if (explain_ && explain_->generation < frame_->generation) explain_.reset();
+    // explain's steps belong to the view they were drawn for, and so does a round of predict;
+    // a pixel to the size it lay in.
+    if (explain_ && explain_->generation < frame_->generation) {
+      explain_.reset();
+      if (predict_.open()) message_ = "the view changed: predict's round is over unscored";
+      predict_.abandon();
+    }
     if (inspected_ && (inspected_->x >= frame_->a.width || inspected_->y >= frame_->a.height)) {
       inspected_.reset();
       pinned_ = false;
@@ -276,25 +277,59 @@ void ViewApp::take_results() {
   }
   if (trace_wanted_ && frame_ && frame_->generation == generation_ && inspected_ &&
       !worker_->progress().busy) {
-    // Trace the CPU side that can (the first of A and B).
-    for (int s = 0; s < 2; ++s) {
-      if (sides_[s].pipeline != "cpu-raster") continue;
-      worker_->submit(
-          TraceJob{generation_, camera_.camera(), prepare(s), inspected_->x, inspected_->y});
-      trace_pending_ = true;
-      break;
-    }
+    request_trace();
     trace_wanted_ = false;
   }
   if (auto trace = worker_->take_trace()) {
+    // An older trace can finish after a newer was asked for: only the one asked for ends the wait.
+    const bool asked = trace->generation == trace_asked_.generation && trace->x == trace_asked_.x &&
+                       trace->y == trace_asked_.y && trace->step == trace_asked_.step;
     trace_ = std::move(*trace);
-    trace_pending_ = false;
+    if (asked) trace_pending_ = false;
   }
   if (auto explained = worker_->take_explain()) {
     explain_ = std::move(*explained);
     explain_running_ = false;
     if (!explain_->error.empty()) message_ = "explain: " + explain_->error;
+    if (predict_waits_for_explain_) {
+      predict_waits_for_explain_ = false;
+      const std::string why =
+          explain_->result ? start_predict() : "predict: explain did not finish";
+      if (!why.empty()) fail(why);
+    }
   }
+}
+
+void ViewApp::fail(const std::string& why) {
+  message_ = why;
+  if (script_.empty()) return;
+  std::fprintf(stderr, "pipediff-view: error: %s\n", why.c_str());
+  exit_code_ = 2;
+  glfwSetWindowShouldClose(window_, 1);
+}
+
+// The side a trace follows: the first that cpu-raster draws (it alone can trace), or -1. explain
+// draws with the same pipelines, so a step's trace is taken on the same side.
+int ViewApp::traced_side() const {
+  for (int s = 0; s < 2; ++s) {
+    if (sides_[s].pipeline == "cpu-raster") return s;
+  }
+  return -1;
+}
+
+// Traces the pixel with the rules of the comparison shown: a step's trace is drawn with that
+// step's rules, as its A frame was (show_step keeps explain_step_ 0 without explain).
+void ViewApp::request_trace() {
+  const int s = traced_side();
+  if (s < 0) return;
+  PreparedSide side = explain_step_ != 0 ? explain_sides_[s] : prepare(s);
+  const ShownView view = shown();
+  side.request.rules = s == 0 ? view.a_rules : view.b_rules;
+  trace_rules_ = side.request.rules;
+  const glm::ivec2 p = *inspected_;
+  trace_asked_ = TraceResult{generation_, p.x, p.y, explain_step_, std::nullopt, {}};
+  worker_->submit(TraceJob{generation_, camera_.camera(), side, p.x, p.y, explain_step_});
+  trace_pending_ = true;
 }
 
 // ---- Requests to the worker.
@@ -319,9 +354,12 @@ void ViewApp::request_explain() {
   PreparedSide a = prepare(0), b = prepare(1);
   a.request.rules = fit_rules("notes", *a.pipeline).rules;
   b.request.rules = fit_rules("gl", *b.pipeline).rules;
+  explain_sides_[0] = a;
+  explain_sides_[1] = b;
   explain_running_ = true;
   explain_.reset();
-  explain_step_ = 0;
+  predict_.abandon();
+  show_step(0);
   worker_->submit(ExplainJob{generation_, camera_.camera(), a, b});
 }
 
@@ -349,14 +387,29 @@ void ViewApp::set_mode(ViewMode mode) {
   viewport_ = fit_viewport(mode_, picture_area(), width_, height_);
 }
 
-void ViewApp::set_pipeline(int side, const std::string& pipeline) {
+// The rules as they are where the new pipeline follows them, else its own (as a preset). What
+// else the view asks of it (its shading, wireframe) it must draw as it is: the window changes
+// nothing behind the student's back, and refuses in the command line's words.
+std::string ViewApp::pipeline_refusal(int side, const std::string& pipeline) const {
   const PipelineCapabilities& p = find_pipeline(pipeline);
+  RenderRequest request = prepare(side).request;
+  request.rules = fit_rules(RuleSpec{sides_[side].rules, {}}, p).rules;
+  request.shadows = p.shadows ? shadows_ : Shadows{};
+  const std::vector<std::string> refused = refusals(p, request);
+  return refused.empty() ? std::string() : refused.front();
+}
+
+void ViewApp::set_pipeline(int side, const std::string& pipeline) {
+  if (const std::string why = pipeline_refusal(side, pipeline); !why.empty()) {
+    throw InputError(why);
+  }
+  const RuleRequest fitted = fit_rules(RuleSpec{sides_[side].rules, {}}, find_pipeline(pipeline));
   sides_[side].pipeline = pipeline;
-  // The rules as they are where the new pipeline follows them, else its own (as a preset).
-  const RuleRequest fitted = fit_rules(RuleSpec{sides_[side].rules, {}}, p);
   sides_[side].rules = fitted.rules;
   sides_[side].kept = fitted.kept;
-  if (!p.can_shade(shading_)) shading_ = Shading::gouraud;
+  if (!fitted.kept.empty()) {
+    message_ = std::string(side_letters[side]) + ": " + pipeline + " keeps " + fitted.kept.front();
+  }
   request_frame();
 }
 
@@ -373,6 +426,7 @@ void ViewApp::set_rule(int side, RuleId rule, int value) {
       throw InputError(sides_[s].pipeline + " cannot follow " + describe(rule).setting(value));
     }
     set_rule_value(sides_[s].rules, rule, value);
+    sides_[s].asked = rule_spec(sides_[s].rules);
   }
   request_frame();
 }
@@ -382,11 +436,19 @@ void ViewApp::apply_preset(const std::string& preset) {
     const RuleRequest fitted = fit_rules(preset, find_pipeline(side.pipeline));
     side.rules = fitted.rules;
     side.kept = fitted.kept;
+    side.asked = preset;
   }
   request_frame();
 }
 
 void ViewApp::set_shading(Shading shading) {
+  // Both sides draw it, or neither changes: the command line's words say which cannot.
+  for (int s = 0; s < 2; ++s) {
+    PreparedSide side = prepare(s);
+    if (side.pipeline->can_shade(shading)) continue;
+    side.request.shading = shading;
+    throw InputError(refusals(*side.pipeline, side.request).front());
+  }
   shading_ = shading;
   request_frame();
 }
@@ -396,6 +458,7 @@ void ViewApp::set_size(int width, int height) {
   width_ = width;
   height_ = height;
   fit_pending_ = true;
+  update_widths();  // explain's figures may have more digits
   request_frame();
 }
 
@@ -412,9 +475,10 @@ void ViewApp::move_inspector(glm::ivec2 pixel, bool pin) {
 
 // ---- Input.
 
+// Left of the side panel, above the status bar, with room for the titles and the keys.
 Rect ViewApp::picture_area() const {
-  return {0.0f, 0.0f, std::max(1.0f, float(window_size_.x) - side_panel_width),
-          std::max(1.0f, float(window_size_.y) - status_bar_height)};
+  return {0.0f, title_band, std::max(1.0f, float(window_size_.x) - widths_.side_panel),
+          std::max(1.0f, float(window_size_.y) - status_bar_height - title_band - key_band)};
 }
 
 std::vector<PanelPlace> ViewApp::panels() const {
@@ -650,7 +714,8 @@ std::string ViewApp::save_screenshot(const std::string& path) {
   const nlohmann::json layout = {{"window", {shot.width, shot.height}},
                                  {"zoom", viewport_.zoom},
                                  {"image", {width_, height_}},
-                                 {"panels", places}};
+                                 {"panels", places},
+                                 {"controls", controls_json()}};
   write_output_file(path + ".json", layout.dump(2) + "\n");
   return "wrote " + path;
 }
@@ -658,7 +723,8 @@ std::string ViewApp::save_screenshot(const std::string& path) {
 // ---- The script.
 
 bool ViewApp::settled() const {
-  if (worst_ || explain_running_ || trace_wanted_ || trace_pending_) return false;
+  if (worst_ || explain_running_ || trace_wanted_ || trace_pending_ || predict_waits_for_explain_)
+    return false;
   if (!side_error_.empty()) return true;
   return frame_ && frame_->generation == generation_ && !worker_->progress().busy;
 }
@@ -739,6 +805,8 @@ void ViewApp::run_script_command(const ScriptCommand& c) {
     } else if (what == "shadows") {
       shadows_.enabled = on_off(value);
       request_frame();
+    } else if (what == "measure") {
+      explain_measure_ = parse_measure(value);
     } else if (what == "size") {
       int w = 0, h = 0;
       char x = 0;
@@ -802,6 +870,9 @@ void ViewApp::run_script_command(const ScriptCommand& c) {
     if (key != GLFW_KEY_SPACE) on_key(key, false, 0);
   } else if (c.name == "explain") {
     request_explain();
+  } else if (c.name == "step" && c.args[0] == "start") {
+    if (!explain_ || !explain_->result) throw InputError("step: run 'explain' first");
+    show_step(start_step);
   } else if (c.name == "step") {
     const int step = int(number(0));
     if (!explain_ || !explain_->result || step < 0 || step > int(explain_->result->steps.size())) {
@@ -813,6 +884,15 @@ void ViewApp::run_script_command(const ScriptCommand& c) {
                        ") was skipped: " + explain_->result->steps[step - 1].skip_reason);
     }
     show_step(step);
+  } else if (c.name == "predict" || c.name == "answer" || c.name == "reveal") {
+    run_predict_command(c);
+  } else if (c.name == "tab") {
+    const auto known = [&](const char* tab) { return c.args[0] == tab; };
+    if (std::none_of(std::begin(view_tabs), std::end(view_tabs), known)) {
+      throw InputError("tab: unknown tab '" + c.args[0] +
+                       "'; use inspector, controls, explain, predict, save or keys");
+    }
+    tab_wanted_ = c.args[0];
   } else if (c.name == "worst") {
     start_worst_view(std::max(1, int(number(0))));
   } else if (c.name == "screenshot") {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <glm/vec2.hpp>
+#include <nlohmann/json.hpp>
 
 #include "compare/compare.h"
 #include "session/policy_options.h"
@@ -21,14 +22,22 @@
 #include "view/frame_worker.h"
 #include "view/orbit_camera.h"
 #include "view/panel_layout.h"
+#include "view/predict.h"
 #include "view/script.h"
+#include "view/view_labels.h"
 
 struct GLFWwindow;
 
 namespace pipediff {
 
-inline constexpr float side_panel_width = 430.0f;
+// The side panel is as wide as its widest table needs (view_labels.h), and no narrower than this.
+inline constexpr float min_side_panel_width = 430.0f;
 inline constexpr float status_bar_height = 26.0f;
+// Room above the pictures for their titles (three lines) and below for the keys.
+inline constexpr float title_band = 48.0f;
+inline constexpr float key_band = 40.0f;
+// explain_step_'s value for explain's start, the notes against GL (predict mode shows it).
+inline constexpr int start_step = -1;
 
 // The keys, as the Keys tab and the README list them.
 inline constexpr const char* view_keys_text =
@@ -47,7 +56,12 @@ inline constexpr const char* view_keys_text =
     "Home or R  the scene's camera again\n"
     "hover  inspect a pixel; click pins it; arrows move it; Esc lets go\n"
     "G  inspect the pixel that differs most\n"
-    "E  explain this view    P  screenshot    Ctrl-Q  quit\n";
+    "E  explain this view    P  screenshot    Ctrl-Q  quit\n"
+    "Predict tab: guess a pixel's brighter side, cause and rule\n";
+
+// The side panel's tabs, as the script's `tab NAME` names them, in their order.
+inline constexpr const char* view_tabs[] = {"inspector", "controls", "explain",
+                                            "predict",   "save",     "keys"};
 
 // The command line: diff's options, and the window's own.
 struct ViewOptions {
@@ -65,6 +79,18 @@ struct SideChoice {
   std::string pipeline, context;
   PipelineRules rules;
   std::vector<std::string> kept;  // rules the last preset could not set on this pipeline
+  std::string asked;  // the rules asked for, a --rules text: the panels' titles name them
+};
+
+// What the pictures, the figures and the inspector show: the live view, or one of explain's
+// comparisons (its start or a step), with the rules each side drew it with.
+struct ShownView {
+  const Frame* a = nullptr;
+  const Frame* b = nullptr;
+  const CompareResult* figures = nullptr;
+  PipelineRules a_rules, b_rules;
+  std::string a_asked, b_asked;  // --rules texts, for the titles
+  std::string name;              // "live", "explain start: ...", "explain step 3: near=clip"
 };
 
 class ViewApp {
@@ -86,7 +112,8 @@ class ViewApp {
  private:
   // ---- State changes, each asking for a new frame where the picture changes.
   void set_mode(ViewMode mode);
-  void set_pipeline(int side, const std::string& pipeline);
+  void set_pipeline(int side, const std::string& pipeline);  // throws InputError if it cannot
+  std::string pipeline_refusal(int side, const std::string& pipeline) const;  // why not, or empty
   void set_context(int side, const std::string& context);
   void set_rule(int side, RuleId rule, int value);  // side -1: both
   void apply_preset(const std::string& preset);
@@ -96,18 +123,31 @@ class ViewApp {
   void request_explain();
   void start_worst_view(int views);
   void move_inspector(glm::ivec2 pixel, bool pin);
-  void show_step(int step);  // 0: the live view; k: explain's step k (textures follow)
+  void show_step(int step);  // 0: the live view; k: explain's step k; start_step: its start
+  void update_widths();      // the controls' widths from their labels (view_labels.h)
+  void fail(const std::string& why);  // a visible status line; a script stops with exit 2
 
   // ---- One pass of the main loop.
   void take_results();
   void draw_interface();
   void draw_pictures();
+  void draw_panel(const PanelPlace& panel, const ShownView& shown);
+  void draw_wipe(const Rect& panel);
+  void draw_cells(const PanelPlace& panel, const ShownView& shown);
   void draw_side_panel();
   void draw_controls();
   void draw_figures();
   void draw_inspector();
+  void draw_pixel_values(const ShownView& shown, std::size_t i);
+  void draw_trace();
   void draw_explain();
+  void draw_explain_table(const ExplainResult& r);
+  void draw_predict();
+  std::string panel_title(PanelContent content, const ShownView& shown) const;
+  void draw_titles(const PanelPlace& panel, const ShownView& shown);
+  void draw_key(const PanelPlace& panel, const ShownView& shown);
   void draw_save();
+  void draw_keys();
   void draw_status_bar();
 
   // ---- Saving.
@@ -122,12 +162,19 @@ class ViewApp {
   void script_tick();
   bool settled() const;
   void run_script_command(const ScriptCommand& command);
+  void run_predict_command(const ScriptCommand& command);  // predict, answer, reveal
+  // A round on explain's start, explaining the view first if need be; why it cannot, or empty.
+  std::string start_predict();
   void drag(int button, glm::vec2 delta);
 
   PreparedSide prepare(int side) const;
   Rect picture_area() const;
   std::vector<PanelPlace> panels() const;
-  const Frame* shown_a() const;  // the live A, or explain's chosen step
+  ShownView shown() const;  // the live view, or explain's chosen comparison
+  bool b_hidden() const { return predict_.open(); }  // predict mode keeps B to the reveal
+  int traced_side() const;
+  void request_trace();
+  nlohmann::json controls_json() const;  // the widths the layout gave, for screenshot's JSON
 
   ViewOptions options_;
   Scene scene_;  // the worker draws it; only the worker writes its camera
@@ -164,12 +211,22 @@ class ViewApp {
   std::optional<glm::ivec2> inspected_;
   bool pinned_ = false;
   std::optional<TraceResult> trace_;
-  bool trace_wanted_ = false;   // the inspected pixel or the frame changed: trace again
+  bool trace_wanted_ = false;   // the inspected pixel, the frame or the step changed: trace again
   bool trace_pending_ = false;  // a trace is on the worker
+  TraceResult trace_asked_;     // what it was asked for: its generation, pixel and step
+  PipelineRules trace_rules_;   // the rules the traced side drew with
 
   std::optional<ExplainOutcome> explain_;
   bool explain_running_ = false;
-  int explain_step_ = 0;  // 0: the live view; k: step k's A against B
+  int explain_step_ = 0;  // 0: the live view; k: step k's A against B; start_step: the start
+  PreparedSide explain_sides_[2];  // what explain drew A and B from (the notes' rules, GL's)
+  Measure explain_measure_ = Measure::abs;  // what the Explain tab ranks the rules by
+
+  PredictGame predict_;
+  bool predict_waits_for_explain_ = false;
+
+  ControlWidths widths_;
+  std::string tab_wanted_;  // a tab to select on the next frame (the script's `tab`)
 
   struct WorstSearch {
     int views = 0, done = 0, seed = 1;

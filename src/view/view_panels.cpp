@@ -1,7 +1,8 @@
-// The Dear ImGui panels: the live figures, the controls (pipelines, shading, every rule with the
-// values a pipeline cannot follow shown disabled and why), the pixel inspector with the CPU
-// side's trace, explain's steps, saving, and the status bar. Also the inspector's and the
-// figures' JSON for --script, built from the same values the panels show.
+// The Dear ImGui panels: the figures of the comparison shown, the controls (pipelines, shading,
+// every rule with the values a pipeline cannot follow shown disabled and why, each drop-down as
+// wide as its longest value), explain's rules ranked by their share, saving, and the status bar
+// with the last message. Also the figures' JSON for --script, built from the values the panels
+// show. The inspector is in view_inspector.cpp, the Predict tab in view_predict.cpp.
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -16,26 +17,13 @@
 
 #include "compare/diff_pictures.h"
 #include "pipeline/capabilities.h"
-#include "pipeline/primitive_ids.h"
 #include "registry/registry.h"
+#include "view/explain_table.h"
 #include "view/view_app.h"
+#include "view/view_widgets.h"
 
 namespace pipediff {
 namespace {
-
-constexpr const char* cause_names[] = {"same", "coverage", "visibility", "shading"};
-constexpr const char* side_names[] = {"A", "B"};
-
-ImVec4 cause_ink(Cause cause) {
-  const Rgba8 c = cause_colour(cause);
-  return {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1.0f};
-}
-
-std::string vec3_text(glm::vec3 v) {
-  char text[96];
-  std::snprintf(text, sizeof text, "%.4g %.4g %.4g", v.x, v.y, v.z);
-  return text;
-}
 
 // Why `pipeline` cannot draw `request` with `rule` at `value`, or empty.
 std::string rule_refusal(const PipelineCapabilities& pipeline, RenderRequest request, RuleId rule,
@@ -48,58 +36,18 @@ std::string rule_refusal(const PipelineCapabilities& pipeline, RenderRequest req
   return std::string(pipeline.pipeline) + " cannot follow " + describe(rule).setting(value);
 }
 
-// A heading between groups of controls.
-void section(const char* title) {
-  ImGui::Spacing();
-  ImGui::TextDisabled("%s", title);
-  ImGui::Separator();
-}
-
-nlohmann::json rgba_json(Rgba8 c) { return {c.r, c.g, c.b, c.a}; }
 nlohmann::json vec_json(glm::vec3 v) { return {v.x, v.y, v.z}; }
 
-nlohmann::json trace_json(const PixelTrace& t) {
-  static const char* kinds[] = {"none", "triangle", "edge", "line", "point"};
-  nlohmann::json lights = nlohmann::json::array();
-  for (const TracedLight& l : t.lights) {
-    lights.push_back({{"light", l.light},
-                      {"distance", l.distance},
-                      {"falloff", l.falloff},
-                      {"incidence", l.incidence},
-                      {"specular_factor", l.specular_factor},
-                      {"diffuse", vec_json(l.diffuse)},
-                      {"specular", vec_json(l.specular)}});
-  }
-  nlohmann::json history = nlohmann::json::array();
-  for (const TracedFragment& f : t.history) {
-    history.push_back(
-        {{"primitive", f.primitive}, {"depth", f.depth}, {"passed", f.passed_depth_test}});
-  }
-  const TracedAttributes& a = t.attributes;
-  return {{"kind", kinds[int(t.kind)]},
-          {"primitive", t.primitive},
-          {"barycentric", vec_json(t.barycentric)},
-          {"sample", {t.sample.x, t.sample.y}},
-          {"attributes",
-           {{"inverse_depth", a.inverse_depth},
-            {"world", vec_json(a.world)},
-            {"normal", vec_json(a.normal)},
-            {"uv", {a.uv.x, a.uv.y}},
-            {"base", vec_json(a.base)},
-            {"diffuse_light", vec_json(a.diffuse_light)},
-            {"specular_light", vec_json(a.specular_light)},
-            {"one_over_w", a.one_over_w}}},
-          {"material", t.material},
-          {"lit_per_pixel", t.lit_per_pixel},
-          {"lights", lights},
-          {"ambient", t.ambient},
-          {"diffuse_light", vec_json(t.diffuse_light)},
-          {"specular_light", vec_json(t.specular_light)},
-          {"colour", vec_json(t.colour)},
-          {"rgba", rgba_json(t.rgba)},
-          {"depth", t.depth},
-          {"rules", t.rules},
-          {"history", history}};
+// Dear ImGui's sizes that widths add to their text, for `font`.
+WidgetStyle widget_style(const ImFont* font) {
+  const ImGuiStyle& st = ImGui::GetStyle();
+  return {st.FramePadding.x, font->FontSize + 2 * st.FramePadding.y, st.CellPadding.x,
+          st.WindowPadding.x, st.ScrollbarSize};
+}
+
+// A text's width as this frame draws it.
+float drawn_width(std::string_view text) {
+  return ImGui::CalcTextSize(text.data(), text.data() + text.size()).x;
 }
 
 }  // namespace
@@ -118,79 +66,149 @@ void ViewApp::draw_interface() {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-void ViewApp::show_step(int step) {
-  explain_step_ = step;
-  const bool live = step == 0 || !explain_ || !explain_->result;
-  if (live) {
-    explain_step_ = 0;
-    if (!frame_) return;
-    texture_a_.upload(frame_->a.width, frame_->a.height, frame_->a.colour.data());
-    texture_b_.upload(frame_->b.width, frame_->b.height, frame_->b.colour.data());
-    texture_difference_.upload(frame_->error_map);
-    texture_causes_.upload(frame_->cause_map);
-    return;
+ShownView ViewApp::shown() const {
+  ShownView view;
+  if (!frame_) return view;
+  if (explain_step_ == 0) {
+    view = {&frame_->a,      &frame_->b,      &frame_->figures, sides_[0].rules,
+            sides_[1].rules, sides_[0].asked, sides_[1].asked,  "live"};
+    return view;
   }
   const ExplainResult& r = *explain_->result;
-  const ExplainStep& s = r.steps[step - 1];
-  texture_a_.upload(s.a_frame.width, s.a_frame.height, s.a_frame.colour.data());
-  texture_b_.upload(r.b_frame.width, r.b_frame.height, r.b_frame.colour.data());
-  texture_difference_.upload(error_map(s.after));
-  texture_causes_.upload(cause_map_picture(s.after));
+  view.b = &r.b_frame;
+  view.b_rules = explain_sides_[1].request.rules;
+  view.b_asked = "gl";
+  if (explain_step_ == start_step) {
+    view.a = &r.a_start_frame;
+    view.figures = &r.start;
+    view.a_rules = explain_sides_[0].request.rules;
+    view.a_asked = "notes";
+    view.name = "explain start: " + std::string(notes_against_gl);
+    return view;
+  }
+  const ExplainStep& step = r.steps[std::size_t(explain_step_) - 1];
+  view.a = &step.a_frame;
+  view.figures = &step.after;
+  view.a_rules = step.rules;
+  // Its rules by how explain reached them: the whole list would not fit a title.
+  view.a_asked =
+      "notes + steps 1-" + std::to_string(explain_step_) + " at GL's (" + step.setting + ")";
+  view.name = "explain step " + std::to_string(explain_step_) + ": " + step.setting;
+  return view;
+}
+
+void ViewApp::show_step(int step) {
+  const int before = explain_step_;
+  explain_step_ = explain_ && explain_->result ? step : 0;
+  if (explain_step_ != before && inspected_) {
+    trace_.reset();
+    trace_wanted_ = true;  // the trace follows the rules of what is shown
+  }
+  const ShownView view = shown();
+  if (!view.a) return;
+  texture_a_.upload(view.a->width, view.a->height, view.a->colour.data());
+  texture_b_.upload(view.b->width, view.b->height, view.b->colour.data());
+  if (explain_step_ == 0) {  // the worker drew the live view's pictures
+    texture_difference_.upload(frame_->error_map);
+    texture_causes_.upload(frame_->cause_map);
+  } else {
+    texture_difference_.upload(error_map(*view.figures));
+    texture_causes_.upload(cause_map_picture(*view.figures));
+  }
+}
+
+void ViewApp::update_widths() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.Fonts->Fonts.empty()) io.Fonts->AddFontDefault();
+  if (!io.Fonts->IsBuilt()) io.Fonts->Build();
+  // Before the first frame Dear ImGui has no current font: measure with the font itself.
+  const ImFont* font = io.Fonts->Fonts[0];
+  const TextWidth text = [font](std::string_view s) {
+    return font->CalcTextSizeA(font->FontSize, FLT_MAX, 0.0f, s.data(), s.data() + s.size()).x;
+  };
+  const WidgetStyle style = widget_style(font);
+  std::vector<std::string_view> names;
+  for (const PipelineCapabilities* p : pipelines()) names.push_back(p->pipeline);
+  const float before = widths_.side_panel;
+  widths_ = control_widths(names, text, style, min_side_panel_width,
+                           (long long)width_ * (long long)height_);
+  // The pictures keep at least half the window.
+  widths_.side_panel =
+      std::min(widths_.side_panel, std::max(min_side_panel_width, 0.5f * float(window_size_.x)));
+  if (widths_.side_panel != before)
+    viewport_ = fit_viewport(mode_, picture_area(), width_, height_);
+}
+
+// The widths the layout gave the controls, and each label's width as Dear ImGui draws it, so
+// that a test can hold every drop-down to its longest label.
+nlohmann::json ViewApp::controls_json() const {
+  const ImGuiStyle& st = ImGui::GetStyle();
+  nlohmann::json rules = nlohmann::json::array();
+  for (const RuleDescriptor& rule : rule_descriptors()) {
+    nlohmann::json labels = nlohmann::json::array();
+    for (const std::string_view label : rule.values()) {
+      const std::string text(label);
+      labels.push_back({{"label", text}, {"text_width", ImGui::CalcTextSize(text.c_str()).x}});
+    }
+    rules.push_back({{"rule", std::string(rule.name)},
+                     {"combo_width", widths_.rule_value_combo},
+                     {"labels", labels}});
+  }
+  return {{"frame_padding_x", st.FramePadding.x},
+          {"arrow_width", ImGui::GetFrameHeight()},
+          {"rule_combos", rules},
+          {"pipeline_combo_width", widths_.pipeline_combo},
+          {"rules_table_width", widths_.rules_table},
+          {"explain_table_width", widths_.explain_table},
+          {"side_panel_width", widths_.side_panel}};
 }
 
 void ViewApp::draw_side_panel() {
-  const float x = float(window_size_.x) - side_panel_width;
-  ImGui::SetNextWindowPos({x, 0});
-  ImGui::SetNextWindowSize({side_panel_width, float(window_size_.y) - status_bar_height});
+  const float width = widths_.side_panel;
+  ImGui::SetNextWindowPos({float(window_size_.x) - width, 0});
+  ImGui::SetNextWindowSize({width, float(window_size_.y) - status_bar_height});
   ImGui::Begin("pipediff-view", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   draw_figures();
+  // In view_tabs' order.
+  static const std::pair<const char*, void (ViewApp::*)()> tabs[] = {
+      {"Inspector", &ViewApp::draw_inspector}, {"Controls", &ViewApp::draw_controls},
+      {"Explain", &ViewApp::draw_explain},     {"Predict", &ViewApp::draw_predict},
+      {"Save", &ViewApp::draw_save},           {"Keys", &ViewApp::draw_keys}};
+  static_assert(std::size(tabs) == std::size(view_tabs));
   if (ImGui::BeginTabBar("tabs")) {
-    if (ImGui::BeginTabItem("Inspector")) {
-      draw_inspector();
-      ImGui::EndTabItem();
+    for (std::size_t k = 0; k < std::size(tabs); ++k) {
+      const bool wanted = tab_wanted_ == view_tabs[k];
+      const auto [label, draw] = tabs[k];
+      if (ImGui::BeginTabItem(label, nullptr, wanted ? ImGuiTabItemFlags_SetSelected : 0)) {
+        (this->*draw)();
+        ImGui::EndTabItem();
+      }
     }
-    if (ImGui::BeginTabItem("Controls")) {
-      draw_controls();
-      ImGui::EndTabItem();
-    }
-    if (ImGui::BeginTabItem("Explain")) {
-      draw_explain();
-      ImGui::EndTabItem();
-    }
-    if (ImGui::BeginTabItem("Save")) {
-      draw_save();
-      ImGui::EndTabItem();
-    }
-    if (ImGui::BeginTabItem("Keys")) {
-      ImGui::TextUnformatted(view_keys_text);
-      ImGui::EndTabItem();
-    }
+    tab_wanted_.clear();
     ImGui::EndTabBar();
   }
   ImGui::End();
 }
 
+void ViewApp::draw_keys() { ImGui::TextUnformatted(view_keys_text); }
+
 void ViewApp::draw_figures() {
+  const ShownView view = shown();
   for (int s = 0; s < 2; ++s) {
-    ImGui::Text("%s: %s%s", side_names[s], sides_[s].pipeline.c_str(),
-                find_pipeline(sides_[s].pipeline).gl_context
-                    ? (" (" + sides_[s].context + ")").c_str()
-                    : "");
+    const bool gl = find_pipeline(sides_[s].pipeline).gl_context;
+    ImGui::Text("%s: %s%s", side_letters[s], sides_[s].pipeline.c_str(),
+                gl ? (" (" + sides_[s].context + ")").c_str() : "");
     ImGui::SameLine(170);
     ImGui::PushTextWrapPos(0);
-    ImGui::TextDisabled("rules %s", rule_spec(sides_[s].rules).c_str());
+    const PipelineRules& rules = !view.a ? sides_[s].rules : s == 0 ? view.a_rules : view.b_rules;
+    ImGui::TextDisabled("rules %s", rule_spec(rules).c_str());
     ImGui::PopTextWrapPos();
   }
   if (!side_error_.empty()) ImGui::TextColored({1, 0.4f, 0.4f, 1}, "%s", side_error_.c_str());
-  if (!frame_) return;
-  const bool step = explain_step_ > 0;
-  const CompareResult& r =
-      step ? explain_->result->steps[explain_step_ - 1].after : frame_->figures;
-  if (step) {
-    ImGui::TextColored({1, 0.8f, 0.3f, 1}, "explain step %d: %s (A) against B", explain_step_,
-                       explain_->result->steps[explain_step_ - 1].setting.c_str());
-  }
+  if (!view.a) return;
+  const CompareResult& r = *view.figures;
+  if (explain_step_ != 0) ImGui::TextColored({1, 0.8f, 0.3f, 1}, "%s", view.name.c_str());
   ImGui::Text("max_abs %d   mean_abs %.4f   rmse %.4f", r.max_abs_overall, r.mean_abs, r.rmse);
   ImGui::Text("pixels differing %zu (%.3f%%)  %s", r.pixels_differing,
               100.0 * double(r.pixels_differing) / double(std::max(1, r.width * r.height)),
@@ -211,12 +229,25 @@ void ViewApp::draw_controls() {
   const std::vector<const PipelineCapabilities*>& all = pipelines();
   for (int s = 0; s < 2; ++s) {
     ImGui::PushID(s);
-    ImGui::SetNextItemWidth(160);
-    if (ImGui::BeginCombo(side_names[s], sides_[s].pipeline.c_str())) {
+    ImGui::SetNextItemWidth(widths_.pipeline_combo);
+    if (ImGui::BeginCombo(side_letters[s], sides_[s].pipeline.c_str())) {
       for (const PipelineCapabilities* p : all) {
         const std::string name(p->pipeline);
-        if (ImGui::Selectable(name.c_str(), name == sides_[s].pipeline)) set_pipeline(s, name);
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(p->description).c_str());
+        // A pipeline that cannot draw this view is greyed, with the command line's reason.
+        const std::string refusal = pipeline_refusal(s, name);
+        ImGui::BeginDisabled(!refusal.empty());
+        if (ImGui::Selectable(name.c_str(), name == sides_[s].pipeline)) {
+          try {
+            set_pipeline(s, name);
+          } catch (const std::exception& e) {
+            message_ = e.what();
+          }
+        }
+        ImGui::EndDisabled();
+        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+          ImGui::SetTooltip("%s%s%s", std::string(p->description).c_str(),
+                            refusal.empty() ? "" : "\n", refusal.c_str());
+        }
       }
       ImGui::EndCombo();
     }
@@ -281,10 +312,11 @@ void ViewApp::draw_controls() {
   if (ImGui::Button("gl")) apply_preset("gl");
   ImGui::SameLine();
   ImGui::TextDisabled("presets, on both sides");
-  if (ImGui::BeginTable("rules", 3, ImGuiTableFlags_SizingStretchProp)) {
-    ImGui::TableSetupColumn("rule");
-    ImGui::TableSetupColumn("A");
-    ImGui::TableSetupColumn("B");
+  // Each column as wide as its longest text: a value reads whole ("pixel-centre", not "p").
+  if (ImGui::BeginTable("rules", 3, ImGuiTableFlags_SizingFixedFit)) {
+    ImGui::TableSetupColumn("rule", ImGuiTableColumnFlags_WidthFixed, widths_.rule_name);
+    ImGui::TableSetupColumn("A", ImGuiTableColumnFlags_WidthFixed, widths_.rule_value_combo);
+    ImGui::TableSetupColumn("B", ImGuiTableColumnFlags_WidthFixed, widths_.rule_value_combo);
     ImGui::TableHeadersRow();
     for (const RuleDescriptor& rule : rule_descriptors()) {
       ImGui::TableNextRow();
@@ -305,7 +337,7 @@ void ViewApp::draw_controls() {
         ImGui::TableNextColumn();
         ImGui::PushID(int(rule.id) * 2 + s);
         const int current = rule.get(sides_[s].rules);
-        ImGui::SetNextItemWidth(-1);
+        ImGui::SetNextItemWidth(widths_.rule_value_combo);
         if (ImGui::BeginCombo("##v", std::string(rule.labels[current]).c_str())) {
           const RenderRequest request = prepare(s).request;
           for (int v = 0; v < rule.value_count; ++v) {
@@ -328,7 +360,7 @@ void ViewApp::draw_controls() {
   }
   for (int s = 0; s < 2; ++s) {
     for (const std::string& kept : sides_[s].kept)
-      ImGui::TextDisabled("%s keeps %s", side_names[s], kept.c_str());
+      ImGui::TextDisabled("%s keeps %s", side_letters[s], kept.c_str());
   }
 
   section("view");
@@ -361,122 +393,28 @@ void ViewApp::draw_controls() {
   if (worst_) ImGui::Text("view %d of %d", worst_->done + 1, worst_->views);
 }
 
-void ViewApp::draw_inspector() {
-  if (!inspected_ || !frame_) {
-    ImGui::TextWrapped("Hover a pixel to inspect it; click to pin it; the arrow keys move it.");
-    if (frame_ && ImGui::Button("the pixel that differs most (G)")) on_key(GLFW_KEY_G, true, 0);
-    return;
-  }
-  const Frame* frames[2] = {shown_a(), explain_step_ > 0 ? &explain_->result->b_frame : &frame_->b};
-  const CompareResult& r =
-      explain_step_ > 0 ? explain_->result->steps[explain_step_ - 1].after : frame_->figures;
-  const int x = inspected_->x, y = inspected_->y;
-  if (x >= frames[0]->width || y >= frames[0]->height) return;  // a new size is on its way
-  const std::size_t i = frames[0]->index(x, y);
-  ImGui::Text("pixel (%d, %d)%s", x, y, pinned_ ? "  pinned (Esc lets go)" : "");
-  const Rgba8 ca = frames[0]->colour[i], cb = frames[1]->colour[i];
-  if (ImGui::BeginTable("pixel", 4, ImGuiTableFlags_Borders)) {
-    ImGui::TableSetupColumn("");
-    ImGui::TableSetupColumn("A");
-    ImGui::TableSetupColumn("B");
-    ImGui::TableSetupColumn("|A-B|");
-    ImGui::TableHeadersRow();
-    const char* channels[] = {"r", "g", "b", "a"};
-    const int va[] = {ca.r, ca.g, ca.b, ca.a}, vb[] = {cb.r, cb.g, cb.b, cb.a};
-    for (int c = 0; c < 4; ++c) {
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(channels[c]);
-      ImGui::TableNextColumn();
-      ImGui::Text("%d", va[c]);
-      ImGui::TableNextColumn();
-      ImGui::Text("%d", vb[c]);
-      ImGui::TableNextColumn();
-      ImGui::Text("%d", std::abs(va[c] - vb[c]));
-    }
-    ImGui::TableNextRow();
-    ImGui::TableNextColumn();
-    ImGui::TextUnformatted("depth");
-    for (int s = 0; s < 2; ++s) {
-      ImGui::TableNextColumn();
-      ImGui::Text("%.7g", frames[s]->depth[i]);
-    }
-    ImGui::EndTable();
-  }
-  const Cause cause = r.cause_map.empty() ? Cause::none : r.cause_map[i];
-  ImGui::TextColored(cause_ink(cause), "cause: %s", cause_names[int(cause)]);
-  for (int s = 0; s < 2; ++s) {
-    const std::uint32_t id = frames[s]->primitive[i];
-    const auto origin = describe_primitive(scene_, id);
-    ImGui::TextWrapped(
-        "%s: %s", side_names[s],
-        origin
-            ? ("primitive " + std::to_string(id) + ": " + primitive_label(scene_, *origin)).c_str()
-            : "background");
-  }
-  section("trace (CPU side)");
-  if (!trace_ || trace_->x != x || trace_->y != y) {
-    ImGui::TextDisabled(sides_[0].pipeline == "cpu-raster" || sides_[1].pipeline == "cpu-raster"
-                            ? "tracing..."
-                            : "only cpu-raster can trace a pixel: choose it for A or B");
-    return;
-  }
-  if (!trace_->error.empty()) {
-    ImGui::TextWrapped("%s", trace_->error.c_str());
-    return;
-  }
-  if (!trace_->trace) return;
-  const PixelTrace& t = *trace_->trace;
-  static const char* kinds[] = {"background", "triangle", "triangle edge", "line", "point"};
-  ImGui::Text("%s %s", kinds[int(t.kind)],
-              t.primitive == Frame::no_primitive ? "" : std::to_string(t.primitive).c_str());
-  if (t.kind == PixelTrace::Kind::none) return;
-  ImGui::Text("sample (%.3f, %.3f)", t.sample.x, t.sample.y);
-  if (t.kind == PixelTrace::Kind::triangle || t.kind == PixelTrace::Kind::edge) {
-    ImGui::Text("barycentric %s", vec3_text(t.barycentric).c_str());
-  }
-  const TracedAttributes& a = t.attributes;
-  ImGui::Text("1/|z| or z %.7g   1/w %.5g", a.inverse_depth, a.one_over_w);
-  // Phong lights the point where the rules light: GL's eye coordinates under transform=matrix.
-  const bool eye = t.lit_per_pixel &&
-                   std::find(t.rules.begin(), t.rules.end(), "transform=matrix") != t.rules.end();
-  ImGui::Text("%s %s", eye ? "eye point" : "world", vec3_text(a.world).c_str());
-  ImGui::Text("normal %s", vec3_text(a.normal).c_str());
-  ImGui::Text("uv %.4g %.4g   base %s", a.uv.x, a.uv.y, vec3_text(a.base).c_str());
-  ImGui::Text("material %s%s", t.material.c_str(), t.textured ? ", textured" : "");
-  if (t.textured) ImGui::Text("texel %s", vec3_text(t.texel).c_str());
-  ImGui::Text("%s", t.lit_per_pixel ? "lit here (Phong):" : "lit at the vertices, interpolated:");
-  for (const TracedLight& l : t.lights) {
-    ImGui::Bullet();
-    ImGui::TextWrapped("light %d: d %.4g, falloff %.4g, N.L %.4g, specular %.4g", l.light,
-                       l.distance, l.falloff, l.incidence, l.specular_factor);
-  }
-  ImGui::Text("ambient %.3g (%s)", t.ambient, t.ambient_rule == Ambient::floor ? "floor" : "add");
-  ImGui::Text("diffuse light %s", vec3_text(t.diffuse_light).c_str());
-  ImGui::Text("specular light %s", vec3_text(t.specular_light).c_str());
-  ImGui::Text("colour %s -> %d %d %d", vec3_text(t.colour).c_str(), t.rgba.r, t.rgba.g, t.rgba.b);
-  ImGui::TextWrapped("rules: %s",
-                     [&] {
-                       std::string all;
-                       for (const std::string& rule : t.rules)
-                         all += (all.empty() ? "" : ", ") + rule;
-                       return all;
-                     }()
-                         .c_str());
-  ImGui::Text("history (%zu fragments):", t.history.size());
-  for (const TracedFragment& f : t.history) {
-    ImGui::BulletText("primitive %u, depth %.7g, %s", f.primitive, f.depth,
-                      f.passed_depth_test ? "passed" : "failed the depth test");
-  }
-}
-
 void ViewApp::draw_explain() {
   ImGui::TextWrapped(
       "A from the notes' rules to GL's, one rule at a time, against B with GL's rules, in this "
-      "view (as pipediff explain).");
+      "view (as pipediff explain). Choose a row to see its A against B.");
   ImGui::BeginDisabled(explain_running_);
   if (ImGui::Button("explain this view (E)")) request_explain();
   ImGui::EndDisabled();
+  ImGui::SameLine();
+  std::array<std::string_view, all_measures.size()> measures;
+  for (std::size_t m = 0; m < measures.size(); ++m) measures[m] = measure_name(all_measures[m]);
+  ImGui::SetNextItemWidth(combo_width(measures, drawn_width, widget_style(ImGui::GetFont())));
+  if (ImGui::BeginCombo("rank by", measure_name(explain_measure_).data())) {
+    for (const Measure m : all_measures) {
+      if (ImGui::Selectable(measure_name(m).data(), m == explain_measure_)) explain_measure_ = m;
+    }
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "what a share counts: pixels (how many differ), abs (the summed absolute "
+        "difference: how much, pipediff explain's default) or max");
+  }
   if (explain_running_) {
     const WorkerProgress p = worker_->progress();
     ImGui::ProgressBar(p.total ? float(p.done) / float(p.total) : 0.0f, {-1, 0}, p.what.c_str());
@@ -485,50 +423,72 @@ void ViewApp::draw_explain() {
   if (!explain_ || !explain_->result) return;
   const ExplainResult& r = *explain_->result;
   if (ImGui::Selectable("live view", explain_step_ == 0)) show_step(0);
-  if (ImGui::BeginTable("steps", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg)) {
-    ImGui::TableSetupColumn("step");
-    ImGui::TableSetupColumn("changed");
-    ImGui::TableSetupColumn("differing");
-    ImGui::TableSetupColumn("alone");
-    ImGui::TableHeadersRow();
-    ImGui::TableNextRow();
-    ImGui::TableNextColumn();
-    ImGui::TextUnformatted("start: notes");
-    ImGui::TableNextColumn();
-    ImGui::TableNextColumn();
-    ImGui::Text("%zu", r.start.pixels_differing);
-    ImGui::TableNextColumn();
-    for (int k = 0; k < int(r.steps.size()); ++k) {
-      const ExplainStep& s = r.steps[k];
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      if (s.skipped) {
-        ImGui::TextDisabled("%s", s.setting.c_str());
-        ImGui::TableNextColumn();
-        ImGui::TextDisabled("%s", s.skip_reason.c_str());
-        ImGui::TableNextColumn();
-        ImGui::TableNextColumn();
-        continue;
-      }
-      if (ImGui::Selectable(s.setting.c_str(), explain_step_ == k + 1,
-                            ImGuiSelectableFlags_SpanAllColumns)) {
-        show_step(k + 1);
-      }
-      ImGui::TableNextColumn();
-      ImGui::Text("%zu", s.change.pixels_differing);
-      ImGui::TableNextColumn();
-      ImGui::Text("%zu (%+lld)", s.after.pixels_differing, s.change_in.pixels);
-      ImGui::TableNextColumn();
-      for (const ExplainSolo& solo : r.solo) {
-        if (solo.rule == s.rule) ImGui::Text("%+lld", solo.change_in.pixels);
-      }
-    }
-    ImGui::EndTable();
-  }
-  ImGui::Text("final %zu: %s", r.final_result.pixels_differing,
-              r.telescopes ? "the steps telescope" : "the steps do not telescope");
+  draw_explain_table(r);
+  ImGui::TextWrapped(
+      "share: the rule's order-free share of the %s (Shapley value); pixels, abs, max: what its "
+      "step (#, in explain's order) changed, on top of the steps before it (hover a rule: its "
+      "effect alone). Negative brings A closer to B.",
+      std::string(measure_meaning(explain_measure_)).c_str());
+  ImGui::Text("%s", r.telescopes ? "the steps telescope" : "the steps do not telescope");
   ImGui::TextWrapped("notes view: B on the notes' rules where it can: %zu pixels differ",
                      r.notes_view.result.pixels_differing);
+}
+
+// explain's rules ranked by their share under the chosen measure, between the baseline and the
+// final comparison; each column as wide as its longest text, figures aligned on their last digit.
+void ViewApp::draw_explain_table(const ExplainResult& r) {
+  const std::vector<ExplainRow> ranked = explain_rows(r, explain_measure_);
+  std::vector<ExplainCells> rows = {explain_headings(explain_measure_),
+                                    comparison_cells("start", notes_against_gl, r.start)};
+  std::vector<int> steps = {0, start_step};  // what choosing each row shows (the headings: none)
+  for (const ExplainRow& rule : ranked) {
+    rows.push_back(explain_cells(rule));
+    steps.push_back(rule.step);
+  }
+  rows.push_back(comparison_cells("final", "gl", r.final_result));
+  steps.push_back(0);
+  const auto widths = explain_column_widths(rows, drawn_width, widget_style(ImGui::GetFont()));
+  const ImGuiTableFlags flags =
+      ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
+  if (!ImGui::BeginTable("explain", int(explain_column_count), flags)) return;
+  for (std::size_t c = 0; c < explain_column_count; ++c) {
+    const float inner = widths[c] - 2 * ImGui::GetStyle().CellPadding.x;
+    ImGui::TableSetupColumn(rows[0][c].c_str(), ImGuiTableColumnFlags_WidthFixed, inner);
+  }
+  ImGui::TableHeadersRow();
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const bool last = k + 1 == rows.size();
+    ImGui::TableNextRow();
+    for (std::size_t c = 0; c < explain_column_count; ++c) {
+      ImGui::TableNextColumn();
+      const std::string& cell = rows[k][c];
+      if (c == 0 && !last) {  // the row chooses what the pictures show
+        const std::string id = cell + "##" + std::to_string(k);
+        if (ImGui::Selectable(id.c_str(), explain_step_ == steps[k],
+                              ImGuiSelectableFlags_SpanAllColumns)) {
+          show_step(steps[k]);
+        }
+        const std::size_t rule = k - 2;  // rows after the start's are the ranked rules
+        if (ImGui::IsItemHovered() && k >= 2 && rule < ranked.size()) {
+          ImGui::SetTooltip("%s", alone_text(ranked[rule], explain_measure_).c_str());
+        }
+        continue;
+      }
+      if (c >= 2) {
+        ImGui::SetCursorPosX(ImGui::GetCursorPosX() + ImGui::GetContentRegionAvail().x -
+                             drawn_width(cell));
+      }
+      ImGui::TextUnformatted(cell.c_str());
+    }
+  }
+  for (const ExplainStep& step : r.steps) {
+    if (!step.skipped) continue;
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TableNextColumn();
+    ImGui::TextDisabled("%s skipped: %s", step.setting.c_str(), step.skip_reason.c_str());
+  }
+  ImGui::EndTable();
 }
 
 void ViewApp::draw_save() {
@@ -580,63 +540,39 @@ void ViewApp::draw_status_bar() {
     ImGui::TextDisabled("ready");
   }
   ImGui::SameLine(380);
-  ImGui::TextDisabled("frames %d drawn, %d dropped as stale   %s", worker_->frames_drawn(),
-                      worker_->frames_dropped(),
-                      "drag: orbit  right-drag: pan  wheel: zoom  ctrl-wheel: dolly  "
-                      "S A B D M K W: views");
+  // The last message (a save, a refusal, what predict asks) where it is seen, else the hints.
+  if (!message_.empty()) {
+    ImGui::TextColored({1, 0.8f, 0.3f, 1}, "%s", message_.c_str());
+  } else {
+    ImGui::TextDisabled("frames %d drawn, %d dropped as stale   %s", worker_->frames_drawn(),
+                        worker_->frames_dropped(),
+                        "drag: orbit  right-drag: pan  wheel: zoom  ctrl-wheel: dolly  "
+                        "S A B D M K W: views");
+  }
   ImGui::End();
 }
 
-std::string ViewApp::inspector_json() const {
-  if (!inspected_ || !frame_) return "{}\n";
-  const int x = inspected_->x, y = inspected_->y;
-  const Frame* frames[2] = {&frame_->a, &frame_->b};
-  const std::size_t i = frame_->a.index(x, y);
-  nlohmann::json sides = nlohmann::json::array();
-  for (int s = 0; s < 2; ++s) {
-    const std::uint32_t id = frames[s]->primitive[i];
-    const auto origin = describe_primitive(scene_, id);
-    sides.push_back(
-        {{"pipeline", sides_[s].pipeline},
-         {"rgba", rgba_json(frames[s]->colour[i])},
-         {"depth", frames[s]->depth[i]},
-         {"primitive", id == Frame::no_primitive ? nlohmann::json(nullptr) : nlohmann::json(id)},
-         {"primitive_label", origin ? primitive_label(scene_, *origin) : "background"}});
-  }
-  const Rgba8 ca = frame_->a.colour[i], cb = frame_->b.colour[i];
-  const Cause cause =
-      frame_->figures.cause_map.empty() ? Cause::none : frame_->figures.cause_map[i];
-  nlohmann::json j = {{"x", x},
-                      {"y", y},
-                      {"pinned", pinned_},
-                      {"a", sides[0]},
-                      {"b", sides[1]},
-                      {"difference",
-                       {std::abs(ca.r - cb.r), std::abs(ca.g - cb.g), std::abs(ca.b - cb.b),
-                        std::abs(ca.a - cb.a)}},
-                      {"cause", cause_names[int(cause)]}};
-  if (trace_ && trace_->x == x && trace_->y == y && trace_->trace) {
-    j["trace"] = trace_json(*trace_->trace);
-  }
-  return j.dump(2) + "\n";
-}
-
 std::string ViewApp::figures_json() const {
-  if (!frame_) return "{}\n";
-  const bool step = explain_step_ > 0;
-  const CompareResult& r =
-      step ? explain_->result->steps[explain_step_ - 1].after : frame_->figures;
+  const ShownView view = shown();
+  if (!view.a) return "{}\n";
+  const CompareResult& r = *view.figures;
+  nlohmann::json titles;
+  static const char* contents[] = {"a", "b", "difference", "causes", "wipe"};
+  for (const PanelContent c : {PanelContent::a, PanelContent::b, PanelContent::difference,
+                               PanelContent::causes, PanelContent::wipe}) {
+    titles[contents[int(c)]] = panel_title(c, view);
+  }
   nlohmann::json j = {
-      {"shown", step ? "explain step " + std::to_string(explain_step_) + ": " +
-                           explain_->result->steps[explain_step_ - 1].setting
-                     : std::string("live")},
+      {"shown", view.name},
       {"max_abs", r.max_abs_overall},
       {"mean_abs", r.mean_abs},
       {"rmse", r.rmse},
       {"pixels_differing", r.pixels_differing},
       {"pass", r.pass},
-      {"a", {{"pipeline", sides_[0].pipeline}, {"rules", describe_rules(sides_[0].rules)}}},
-      {"b", {{"pipeline", sides_[1].pipeline}, {"rules", describe_rules(sides_[1].rules)}}},
+      {"a", {{"pipeline", sides_[0].pipeline}, {"rules", describe_rules(view.a_rules)}}},
+      {"b", {{"pipeline", sides_[1].pipeline}, {"rules", describe_rules(view.b_rules)}}},
+      {"titles", titles},
+      {"message", message_},
       {"size", {width_, height_}},
       {"view", view_mode_names[int(mode_)]},
       {"camera",

@@ -1,15 +1,18 @@
 // The window's parts that need no window: the orbit camera, the panels' layout, the script's
-// reader, the rules as a --rules specification, the view as a scene file, primitive ids.
+// reader, the rules as a --rules specification, the view as a scene file, primitive ids, the
+// panels' titles and the controls' widths, explain's table, and predict mode's model.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <random>
+#include <set>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "base/error.h"
+#include "pipeline/capabilities.h"
 #include "pipeline/primitive_ids.h"
 #include "pipeline/rules.h"
 #include "registry/registry.h"
@@ -17,9 +20,12 @@
 #include "scene/scene_file.h"
 #include "session/view_scene.h"
 #include "temp_dir.h"
+#include "view/explain_table.h"
 #include "view/orbit_camera.h"
 #include "view/panel_layout.h"
+#include "view/predict.h"
 #include "view/script.h"
+#include "view/view_labels.h"
 
 namespace pipediff {
 namespace {
@@ -231,6 +237,226 @@ TEST(PrimitiveIds, TrianglesOfEveryInstanceFirstThenEachMeshsLinesAndPoints) {
   EXPECT_FALSE(describe_primitive(scene, Frame::no_primitive));
   EXPECT_NE(primitive_label(scene, *describe_primitive(scene, 1)).find("material red"),
             std::string::npos);
+}
+
+TEST(ViewLabels, PanelsAreTitledBySidePipelineAndRulesAndTheDifferenceByItsComparison) {
+  EXPECT_EQ(side_title(0, "cpu-raster", "notes"), "A: cpu-raster, notes");
+  EXPECT_EQ(side_title(1, "gl-shader", "gl,coverage=rakes"), "B: gl-shader, gl, coverage=rakes");
+  EXPECT_EQ(difference_title("notes", "gl"), "difference: the notes against GL");
+  EXPECT_EQ(difference_title("notes", "notes"), "difference: both on the notes' rules");
+  EXPECT_EQ(mask_title("gl", "gl"), "cause mask: both on GL's rules");
+  EXPECT_EQ(difference_title("notes,near=clip", "gl"),
+            "difference: A on notes, near=clip, B on gl");
+  EXPECT_EQ(blink_title(0, "cpu-raster", "notes"), "showing A: cpu-raster, notes");
+  EXPECT_EQ(blink_title(1, "gl-shader", "gl"), "showing B: gl-shader, gl");
+}
+
+TEST(ViewLabels, EachSidesDepthReadsInItsOwnUnits) {
+  EXPECT_EQ(depth_text(DepthRule::inverse_z, 0.271f, true), "1/|z| = 0.271");
+  EXPECT_EQ(depth_units(DepthRule::inverse_z), "1/|z|");
+  // GL's float is the 24-bit integer over 2^24 - 1: the integer comes back exactly.
+  const float z = float(13625344.0 / 16777215.0);
+  EXPECT_EQ(depth_text(DepthRule::window_z24, z, true), "window z = 0.8121 (24-bit: 13625344)");
+  EXPECT_EQ(depth_units(DepthRule::window_z24), "window z");
+  EXPECT_NE(depth_text(DepthRule::window_z24, 0.0f, false).find("cleared"), std::string::npos);
+}
+
+// A font of the window's kind (monospaced), and one whose letters differ in width, as a
+// proportional font's do: the widths must follow either.
+float mono_width(std::string_view text) { return 7.0f * float(text.size()); }
+float uneven_width(std::string_view text) {
+  float w = 0;
+  for (const char c : text) w += c == 'm' || c == 'w' ? 11.0f : c == 'i' || c == 'l' ? 3.0f : 7.0f;
+  return w;
+}
+
+TEST(ControlWidths, EveryRuleValueFitsItsDropDownWholeWithPaddingAndArrow) {
+  std::vector<std::string_view> names;
+  for (const PipelineCapabilities* p : pipelines()) names.push_back(p->pipeline);
+  const WidgetStyle style;
+  for (const TextWidth& text : {TextWidth(mono_width), TextWidth(uneven_width)}) {
+    const ControlWidths w = control_widths(names, text, style, 430.0f, 160 * 120);
+    for (const RuleDescriptor& rule : rule_descriptors()) {
+      EXPECT_GE(w.rule_name, text(rule.name)) << rule.name;
+      for (const std::string_view label : rule.values()) {
+        EXPECT_GE(w.rule_value_combo, text(label) + 2 * style.frame_padding_x + style.frame_height)
+            << label;
+      }
+    }
+    for (const std::string_view name : names) {
+      EXPECT_GE(w.pipeline_combo, text(name) + 2 * style.frame_padding_x + style.frame_height);
+    }
+    EXPECT_GE(w.side_panel, w.rules_table + 2 * style.window_padding_x);
+    EXPECT_GE(w.side_panel, w.explain_table + 2 * style.window_padding_x);
+    EXPECT_GE(w.side_panel, 430.0f);
+  }
+  // The longest value, by hand: "provoking-vertex" is 16 letters of 7 pixels; and twice the
+  // font, twice the drop-down's text: never a fixed width.
+  EXPECT_EQ(control_widths(names, mono_width, style, 0, 1).rule_value_combo,
+            16 * 7 + 2 * style.frame_padding_x + style.frame_height);
+  const auto wide = [](std::string_view t) { return 14.0f * float(t.size()); };
+  EXPECT_EQ(control_widths(names, wide, style, 0, 1).rule_value_combo,
+            16 * 14 + 2 * style.frame_padding_x + style.frame_height);
+}
+
+// An explain result built by hand: three steps on a 4 x 1 picture, the second skipped.
+ExplainResult hand_explained() {
+  ExplainResult r;
+  auto comparison = [](std::vector<std::uint8_t> error, std::vector<Cause> causes) {
+    CompareResult c;
+    c.width = 4;
+    c.height = 1;
+    c.error = std::move(error);
+    c.cause_map = std::move(causes);
+    for (const std::uint8_t e : c.error) c.pixels_differing += e != 0;
+    return c;
+  };
+  using C = Cause;
+  r.start = comparison({0, 9, 4, 7}, {C::none, C::shading, C::coverage, C::visibility});
+  r.a_start_frame = Frame(4, 1, Rgba8{10, 10, 10, 255}, 0.0f);
+  r.b_frame = Frame(4, 1, Rgba8{10, 10, 10, 255}, 0.0f);
+  r.a_start_frame.colour[1] = {200, 10, 10, 255};
+  r.b_frame.colour[1] = {100, 10, 10, 255};
+  r.b_frame.colour[2] = {30, 30, 30, 255};
+  r.a_start_frame.colour[3] = {5, 5, 5, 255};
+  r.b_frame.colour[3] = {15, 0, 0, 255};
+  ExplainStep coverage, near, falloff;
+  coverage.rule = RuleId::coverage;
+  coverage.setting = "coverage=pixel-centre";
+  coverage.after = comparison({0, 9, 0, 7}, {});
+  coverage.change_in = {-1, -4, 0};
+  near.rule = RuleId::near_plane;
+  near.setting = "near=clip";
+  near.skipped = true;
+  near.skip_reason = "cannot follow it";
+  falloff.rule = RuleId::falloff;
+  falloff.setting = "falloff=gl";
+  falloff.after = comparison({0, 0, 0, 7}, {});
+  falloff.change_in = {-1, -9, -2};
+  r.steps = {coverage, near, falloff};
+  ExplainSolo solo;
+  solo.rule = RuleId::falloff;
+  solo.change_in = {-1, -9, -2};
+  r.solo = {solo};
+  ExplainShare coverage_share, falloff_share;
+  coverage_share.rule = RuleId::coverage;
+  coverage_share.change = {-1.5, -3.0, 0.0};
+  falloff_share.rule = RuleId::falloff;
+  falloff_share.change = {-0.5, -10.0, -2.0};
+  r.shares.rules = {coverage_share, falloff_share};
+  return r;
+}
+
+TEST(ExplainTable, RulesRankByTheirShareOfTheChosenMeasureAsTheCommandLineRanksThem) {
+  const ExplainResult r = hand_explained();
+  const std::vector<ExplainRow> by_abs = explain_rows(r, Measure::abs);
+  ASSERT_EQ(by_abs.size(), 2u) << "the skipped step has no row";
+  EXPECT_EQ(by_abs[0].setting, "falloff=gl");  // |-10| > |-3|
+  EXPECT_EQ(by_abs[0].step, 3);
+  EXPECT_EQ(by_abs[1].setting, "coverage=pixel-centre");
+  EXPECT_EQ(explain_rows(r, Measure::pixels)[0].setting, "coverage=pixel-centre");  // 1.5 > 0.5
+  EXPECT_EQ(by_abs[0].alone, -9);
+  EXPECT_FALSE(by_abs[1].alone) << "coverage has no solo row here";
+  EXPECT_EQ(explain_cells(by_abs[0]), (ExplainCells{"3", "falloff=gl", "-10", "-1", "-9", "-2"}));
+  EXPECT_EQ(explain_headings(Measure::abs)[2], "share abs");
+  EXPECT_EQ(comparison_cells("start", notes_against_gl, r.start)[1], "the notes against GL");
+  EXPECT_EQ(comparison_cells("start", notes_against_gl, r.start)[3], "3");
+  // Without shares, the step's own change ranks them.
+  ExplainResult unshared = r;
+  unshared.shares.rules.clear();
+  EXPECT_EQ(explain_rows(unshared, Measure::max)[0].setting, "falloff=gl");
+  EXPECT_EQ(explain_cells(explain_rows(unshared, Measure::max)[0])[2], "-");
+  // The columns hold their longest texts.
+  const std::vector<ExplainCells> rows = {explain_headings(Measure::abs), explain_cells(by_abs[1])};
+  const auto widths = explain_column_widths(rows, mono_width, WidgetStyle{});
+  EXPECT_EQ(widths[1], mono_width("coverage=pixel-centre") + 2 * WidgetStyle{}.cell_padding_x);
+}
+
+TEST(Predict, ThePixelAndItsAnswersAreExplainsOwnFigures) {
+  const ExplainResult r = hand_explained();
+  // Pixels 1 and 2 match B after a step; pixel 3 never does; pixel 0 never differed.
+  std::set<int> seen;
+  for (int round = 0; round < 40; ++round) {
+    const std::optional<PredictTruth> t = predict_truth(r, round);
+    ASSERT_TRUE(t);
+    EXPECT_EQ(t->pixel, predict_truth(r, round)->pixel) << "the same every time";
+    seen.insert(t->pixel.x);
+  }
+  EXPECT_EQ(seen, (std::set<int>{1, 2})) << "only pixels some step makes match";
+  for (int round = 0;; ++round) {
+    const PredictTruth t = *predict_truth(r, round);
+    if (t.pixel.x != 1) continue;
+    EXPECT_EQ(t.brighter, Brighter::a);  // 220 against 120
+    EXPECT_EQ(t.cause, Cause::shading);
+    EXPECT_EQ(t.rule, "falloff");  // matches after step 3; the skipped step 2 counts for nothing
+    EXPECT_EQ(t.setting, "falloff=gl");
+    EXPECT_EQ(t.step, 3);
+    break;
+  }
+  for (int round = 0;; ++round) {
+    const PredictTruth t = *predict_truth(r, round);
+    if (t.pixel.x != 2) continue;
+    EXPECT_EQ(t.brighter, Brighter::b);
+    EXPECT_EQ(t.cause, Cause::coverage);
+    EXPECT_EQ(t.rule, "coverage");
+    break;
+  }
+  // With no step that makes a pixel match, every differing pixel may be asked; rule "none".
+  ExplainResult stubborn = r;
+  for (ExplainStep& step : stubborn.steps) step.after.error = {0, 1, 1, 1};
+  const PredictTruth t = *predict_truth(stubborn, 0);
+  EXPECT_NE(t.pixel.x, 0);
+  EXPECT_EQ(t.rule, "none");
+  EXPECT_EQ(t.step, 0);
+  // Nothing differs: nothing to ask.
+  ExplainResult same = r;
+  same.start.error = {0, 0, 0, 0};
+  EXPECT_FALSE(predict_truth(same, 0));
+  EXPECT_EQ(brighter_side({1, 2, 3, 255}, {3, 2, 1, 0}), Brighter::same);
+}
+
+TEST(Predict, AnswersAreCheckedAtTheRevealAndScored) {
+  PredictGame game;
+  EXPECT_THROW(game.answer_brighter("a"), InputError) << "no round yet";
+  PredictTruth truth;
+  truth.pixel = {5, 6};
+  truth.a = {200, 0, 0, 255};
+  truth.b = {100, 0, 0, 255};
+  truth.brighter = Brighter::a;
+  truth.cause = Cause::shading;
+  truth.rule = "falloff";
+  truth.setting = "falloff=gl";
+  truth.step = 3;
+  game.start(truth);
+  EXPECT_TRUE(game.open());
+  EXPECT_FALSE(game.json().contains("correct")) << "the answers stay hidden until the reveal";
+  EXPECT_FALSE(game.json().contains("b_rgba"));
+  EXPECT_THROW(game.answer_brighter("left"), InputError);
+  EXPECT_THROW(game.answer_cause("colour"), InputError);
+  EXPECT_THROW(game.answer_rule("lighting"), InputError);
+  game.answer_brighter("b");
+  game.answer_cause("shading");
+  game.answer_rule("falloff=inverse-square");  // a setting names its rule
+  EXPECT_EQ(game.json()["answers"]["rule"], "falloff");
+  game.reveal();
+  EXPECT_FALSE(game.open());
+  EXPECT_EQ(game.score(), 2);
+  EXPECT_EQ(game.asked(), 3);
+  const nlohmann::json j = game.json();
+  EXPECT_EQ(j["revealed"], true);
+  EXPECT_EQ(j["correct"]["brighter"], "a");
+  EXPECT_EQ(j["correct"]["cause"], "shading");
+  EXPECT_EQ(j["correct"]["rule"], "falloff");
+  EXPECT_EQ(j["right"]["brighter"], false);
+  EXPECT_EQ(j["pixel"], nlohmann::json({5, 6}));
+  EXPECT_THROW(game.answer_cause("coverage"), InputError) << "revealed: the next round first";
+  EXPECT_THROW(game.reveal(), InputError);
+  // The next round: unanswered questions count as wrong.
+  game.start(truth);
+  game.reveal();
+  EXPECT_EQ(game.score(), 2);
+  EXPECT_EQ(game.asked(), 6);
+  EXPECT_EQ(game.rounds(), 2);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compare/compare.h"
+#include "image/colour_map.h"
 #include "image/image.h"
 #include "pipeline/capabilities.h"
 #include "registry/registry.h"
@@ -46,10 +47,13 @@ std::string read_text(const std::string& path) {
 json read_json(const std::string& path) { return json::parse(read_text(path)); }
 
 // The window under its own X server, with the script; the view's options after the script.
-int run_view(const TempDir& dir, const std::string& script, int expected = 0) {
+// `window`: its size, or empty for the window's default (1600x900).
+int run_view(const TempDir& dir, const std::string& script, int expected = 0,
+             const std::string& window = "1280x720") {
   std::ofstream(dir.file("script.txt")) << script;
   const std::string command = "xvfb-run -a -s '-screen 0 1600x900x24' " + view_binary +
-                              " --scene cornell --size " + view_size + " --window 1280x720 --out " +
+                              " --scene cornell --size " + view_size +
+                              (window.empty() ? "" : " --window " + window) + " --out " +
                               dir.file("out") + " --script " + dir.file("script.txt");
   const int status = run(command, dir.file("view.log"));
   if (status != expected) ADD_FAILURE() << command << "\n" << read_text(dir.file("view.log"));
@@ -86,6 +90,36 @@ Image cli_render(const TempDir& dir, const std::string& scene, const std::string
                               " --pipeline " + pipeline + " --rules " + rules + " -o " + out;
   EXPECT_EQ(run(command, dir.file(name + ".log")), 0) << read_text(dir.file(name + ".log"));
   return load_image(out);
+}
+
+// The Cornell box at the window's size through the registry, as the window's renderers draw it,
+// with `rules` fitted to the pipeline as a preset is.
+Frame draw_cornell(const std::string& pipeline, const PipelineRules& rules) {
+  Scene scene = load_scene("cornell");
+  RenderRequest request = request_from_scene(scene);
+  request.width = 160;
+  request.height = 120;
+  request.rules = rules;
+  auto renderer = create_renderer(pipeline);
+  renderer->load(scene);
+  return renderer->render(request);
+}
+
+Frame draw_cornell(const std::string& pipeline, const std::string& preset) {
+  return draw_cornell(pipeline, fit_rules(preset, find_pipeline(pipeline)).rules);
+}
+
+// explain's A after each of its steps: every rule whose notes and gl values differ, in the rule
+// table's order, switched to GL's on top of those before it (cpu-raster follows every value).
+std::vector<PipelineRules> explain_step_rules() {
+  std::vector<PipelineRules> steps;
+  PipelineRules rules = notes_rules();
+  for (const RuleDescriptor& rule : rule_descriptors()) {
+    if (rule.notes_value == rule.gl_value) continue;
+    rule.set(rules, rule.gl_value);
+    steps.push_back(rules);
+  }
+  return steps;
 }
 
 TEST(ViewWindow, PanelsShowWhatRenderDrawsBeforeAndAfterAnOrbit) {
@@ -210,19 +244,8 @@ TEST(ViewWindow, TheInspectorShowsTheFramesValues) {
   }
   ASSERT_EQ(run_view(dir, script), 0);
   // The frames, drawn here through the registry as the window's renderers draw them.
-  Scene scene = load_scene("cornell");
-  RenderRequest request = request_from_scene(scene);
-  request.width = 160;
-  request.height = 120;
-  Frame frames[2];
   const char* names[2] = {"cpu-raster", "gl-shader"};
-  for (int s = 0; s < 2; ++s) {
-    auto renderer = create_renderer(names[s]);
-    renderer->load(scene);
-    RenderRequest side = request;
-    side.rules = fit_rules("notes", find_pipeline(names[s])).rules;
-    frames[s] = renderer->render(side);
-  }
+  const Frame frames[2] = {draw_cornell(names[0], "notes"), draw_cornell(names[1], "notes")};
   for (const auto& p : pixels) {
     const json j = read_json(dir.file(std::to_string(p[0]) + "_" + std::to_string(p[1]) + ".json"));
     EXPECT_EQ(j["x"], p[0]);
@@ -233,6 +256,20 @@ TEST(ViewWindow, TheInspectorShowsTheFramesValues) {
       const Rgba8 c = frames[s].colour[i];
       EXPECT_EQ(side["rgba"], json({c.r, c.g, c.b, c.a})) << names[s] << " " << p[0] << "," << p[1];
       EXPECT_EQ(side["depth"].get<float>(), frames[s].depth[i]);
+      // Each side's depth in its own units: the notes' 1/|z|, GL's 24-bit window z.
+      const bool covered = frames[s].primitive[i] != Frame::no_primitive;
+      if (s == 0) {
+        EXPECT_EQ(side["depth_units"], "1/|z|");
+      } else {
+        EXPECT_EQ(side["depth_units"], "window z");
+        const long long z24 = std::llround(double(frames[s].depth[i]) * 16777215.0);
+        if (covered) {
+          EXPECT_NE(
+              side["depth_text"].get<std::string>().find("(24-bit: " + std::to_string(z24) + ")"),
+              std::string::npos)
+              << side["depth_text"];
+        }
+      }
       if (frames[s].primitive[i] == Frame::no_primitive) {
         EXPECT_TRUE(side["primitive"].is_null());
       } else {
@@ -411,6 +448,206 @@ TEST(ViewWindow, ABadScriptIsRefusedBeforeTheWindowOpens) {
   EXPECT_NE(read_text(dir.file("log")).find("bad.txt:2: 'orbit' takes 2 to 3 arguments, not 1"),
             std::string::npos)
       << read_text(dir.file("log"));
+}
+
+// The light text of a title: some pixel of the band above a panel is near white.
+bool has_text(const Image& shot, int x0, int y0, int x1, int y1) {
+  for (int y = std::max(0, y0); y < y1; ++y) {
+    for (int x = std::max(0, x0); x < x1; ++x) {
+      const Rgba8 c = shot.at(x, y);
+      if (c.r > 200 && c.g > 200 && c.b > 200) return true;
+    }
+  }
+  return false;
+}
+
+bool near(Rgba8 a, Rgba8 b) {
+  return std::abs(a.r - b.r) <= 3 && std::abs(a.g - b.g) <= 3 && std::abs(a.b - b.b) <= 3;
+}
+
+json panel_place(const json& layout, const std::string& content) {
+  for (const json& p : layout["panels"]) {
+    if (p["content"] == content) return p;
+  }
+  ADD_FAILURE() << "no panel " << content;
+  return json::object();
+}
+
+// The student's three tabs at the window's default size: every drop-down at least as wide as
+// its longest label as Dear ImGui draws it, the side panel as wide as its tables, each panel
+// titled, the difference's key under it, and B hidden while predict asks.
+TEST(ViewWindow, TheControlsExplainAndPredictTabsReadWholeAtTheDefaultSize) {
+  TempDir dir;
+  ASSERT_EQ(run_view(dir,
+                     "tab controls\nscreenshot " + dir.file("controls.png") + "\nfigures " +
+                         dir.file("live.json") + "\nexplain\ntab explain\nscreenshot " +
+                         dir.file("explain.png") + "\npredict\nscreenshot " +
+                         dir.file("predict.png") + "\nfigures " + dir.file("predict.json") + "\n",
+                     0, ""),
+            0);
+  const Image shot = load_image(dir.file("controls.png"));
+  EXPECT_EQ(shot.width, 1600);
+  EXPECT_EQ(shot.height, 900);
+  const json layout = read_json(dir.file("controls.png.json"));
+  const json& controls = layout["controls"];
+  const float padding = controls["frame_padding_x"], arrow = controls["arrow_width"];
+  ASSERT_EQ(controls["rule_combos"].size(), rule_count);
+  for (const json& rule : controls["rule_combos"]) {
+    for (const json& label : rule["labels"]) {
+      EXPECT_GE(rule["combo_width"].get<float>(),
+                label["text_width"].get<float>() + 2 * padding + arrow)
+          << rule["rule"] << "=" << label["label"];
+    }
+  }
+  const float side = controls["side_panel_width"];
+  EXPECT_GE(side, controls["rules_table_width"].get<float>());
+  EXPECT_GE(side, controls["explain_table_width"].get<float>());
+  EXPECT_LE(side, 800.0f) << "the pictures keep half the window";
+  // Each panel titled in the band above it; the difference's key (viridis, 0 to its largest
+  // error) in the band below.
+  for (const char* content : {"a", "b", "difference"}) {
+    const json p = panel_place(layout, content);
+    const int x = p["x"], y = p["y"], w = p["width"];
+    EXPECT_TRUE(has_text(shot, x, y - 16, x + w, y)) << content << " has no title";
+  }
+  const json diff = panel_place(layout, "difference");
+  const int key_y = diff["y"].get<int>() + diff["height"].get<int>() + 8;
+  const int key_x = diff["x"], key_w = std::max(120, std::min(diff["width"].get<int>(), 360));
+  EXPECT_TRUE(near(shot.at(key_x + 1, key_y), viridis(0.0f))) << "the key starts at 0";
+  EXPECT_TRUE(near(shot.at(key_x + key_w - 2, key_y), viridis(1.0f))) << "and ends at its top";
+  const json live = read_json(dir.file("live.json"));
+  EXPECT_EQ(live["titles"]["a"], "A: cpu-raster, notes");
+  EXPECT_EQ(live["titles"]["b"], "B: gl-shader, notes (where it can)");
+  EXPECT_EQ(live["titles"]["difference"], "difference: both on the notes' rules");
+  // Predict shows explain's start, named as explain names it, with B covered.
+  const json predict = read_json(dir.file("predict.json"));
+  EXPECT_EQ(predict["titles"]["b"], "B: gl-shader, gl");
+  EXPECT_EQ(predict["titles"]["difference"], "difference: the notes against GL");
+  const Image b = panel_of(dir.file("predict.png"), "b");
+  EXPECT_TRUE(near(b.at(b.width / 2, b.height / 4), {44, 44, 52, 255})) << "B is hidden";
+  EXPECT_GT(pixels_differing(b, draw_cornell("gl-shader", "gl").image()), 10000u);
+}
+
+TEST(ViewWindow, PredictModeAsksAboutAPixelAndRevealsTheComparersAnswers) {
+  TempDir dir;
+  ASSERT_EQ(run_view(dir, "predict\ninspect " + dir.file("open.json") +
+                              "\nanswer brighter a\nanswer cause shading\nanswer rule falloff\n"
+                              "reveal\ninspect " +
+                              dir.file("revealed.json") + "\npredict\ninspect " +
+                              dir.file("next.json") + "\n"),
+            0);
+  const json open = read_json(dir.file("open.json"));
+  EXPECT_EQ(open["predict"]["revealed"], false);
+  EXPECT_FALSE(open["predict"].contains("correct")) << "the answers wait for the reveal";
+  EXPECT_EQ(open["b"], "hidden until reveal");
+  EXPECT_EQ(open["cause"], "hidden until reveal");
+  EXPECT_FALSE(open.contains("trace"));
+  EXPECT_EQ(open["shown"], "explain start: the notes against GL");
+  const json revealed = read_json(dir.file("revealed.json"));
+  const json& p = revealed["predict"];
+  ASSERT_EQ(p["revealed"], true);
+  const int x = p["pixel"][0], y = p["pixel"][1];
+  EXPECT_EQ(revealed["x"], x) << "the inspector is pinned at the round's pixel";
+  EXPECT_EQ(revealed["y"], y);
+  // explain's start drawn here: A on the notes' rules against B on GL's, and the comparer's
+  // own figures at the pixel.
+  const Frame a = draw_cornell("cpu-raster", "notes"), b = draw_cornell("gl-shader", "gl");
+  const CompareResult start = compare(a, b, ComparePolicy{});
+  const std::size_t i = a.index(x, y);
+  EXPECT_GT(start.error[i], 0) << "the pixel differs";
+  const Rgba8 ca = a.colour[i], cb = b.colour[i];
+  EXPECT_EQ(p["a_rgba"], json({ca.r, ca.g, ca.b, ca.a}));
+  EXPECT_EQ(p["b_rgba"], json({cb.r, cb.g, cb.b, cb.a}));
+  EXPECT_EQ(revealed["b"]["rgba"], p["b_rgba"]);
+  const int sa = ca.r + ca.g + ca.b, sb = cb.r + cb.g + cb.b;
+  EXPECT_EQ(p["correct"]["brighter"], sa > sb ? "a" : sb > sa ? "b" : "same");
+  static const char* causes[] = {"same", "coverage", "visibility", "shading"};
+  EXPECT_EQ(p["correct"]["cause"], causes[int(start.cause_map[i])]);
+  EXPECT_EQ(revealed["cause"], p["correct"]["cause"]);
+  // The rule: its step is the first after which A's pixel matches B's.
+  const int step = p["correct"]["step"];
+  const std::vector<PipelineRules> steps = explain_step_rules();
+  ASSERT_GE(step, 1) << "on the Cornell box every differing pixel matches by the end";
+  for (int k = 1; k <= step; ++k) {
+    const Frame after = draw_cornell("cpu-raster", steps[std::size_t(k) - 1]);
+    EXPECT_EQ(compare(after, b, ComparePolicy{}).error[i] == 0, k == step) << "step " << k;
+  }
+  EXPECT_EQ(p["correct"]["setting"].get<std::string>().rfind(
+                p["correct"]["rule"].get<std::string>() + "=", 0),
+            0u);
+  // The score: one point for each answer that was right.
+  int right = 0;
+  right += p["correct"]["brighter"] == "a";
+  right += p["correct"]["cause"] == "shading";
+  right += p["correct"]["rule"] == "falloff";
+  EXPECT_EQ(p["score"], right);
+  EXPECT_EQ(p["asked"], 3);
+  EXPECT_TRUE(revealed.contains("trace")) << "the reveal shows the trace";
+  const json next = read_json(dir.file("next.json"));
+  EXPECT_EQ(next["predict"]["round"], 2);
+  EXPECT_EQ(next["predict"]["revealed"], false);
+  EXPECT_EQ(next["predict"]["score"], right);
+}
+
+TEST(ViewWindow, AnExplainStepsInspectorAndTraceFollowThatStepsRules) {
+  TempDir dir;
+  // falloff=gl's step, and the step before it: depth=window-z24 comes earlier in the table.
+  const std::vector<PipelineRules> steps = explain_step_rules();
+  int falloff = 0;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    if (steps[k].falloff == Falloff::gl_attenuation && !falloff) falloff = int(k) + 1;
+  }
+  ASSERT_GT(falloff, 0);
+  ASSERT_EQ(run_view(dir, "explain\nstep " + std::to_string(falloff) + "\nclick 80 60\ninspect " +
+                              dir.file("step.json") + "\nstep 0\ninspect " + dir.file("live.json") +
+                              "\n"),
+            0);
+  const json at_step = read_json(dir.file("step.json")), live = read_json(dir.file("live.json"));
+  EXPECT_NE(at_step["shown"].get<std::string>().find("falloff=gl"), std::string::npos);
+  const Frame a = draw_cornell("cpu-raster", steps[std::size_t(falloff) - 1]);
+  const Rgba8 c = a.colour[a.index(80, 60)];
+  EXPECT_EQ(at_step["a"]["rgba"], json({c.r, c.g, c.b, c.a})) << "the step's A frame";
+  EXPECT_EQ(at_step["a"]["rules"], describe_rules(steps[std::size_t(falloff) - 1]));
+  EXPECT_EQ(at_step["a"]["depth_units"], "window z") << "depth=window-z24 is an earlier step";
+  ASSERT_TRUE(at_step.contains("trace"));
+  EXPECT_EQ(at_step["trace"]["rgba"], at_step["a"]["rgba"]) << "traced with the step's rules";
+  const auto& acted = at_step["trace"]["rules"];
+  EXPECT_NE(std::find(acted.begin(), acted.end(), "falloff=gl"), acted.end()) << acted;
+  // Back on the live view, the trace is the live rules' again.
+  ASSERT_TRUE(live.contains("trace"));
+  EXPECT_EQ(live["trace"]["rgba"], live["a"]["rgba"]);
+  EXPECT_EQ(live["a"]["depth_units"], "1/|z|");
+  const auto& live_acted = live["trace"]["rules"];
+  EXPECT_NE(std::find(live_acted.begin(), live_acted.end(), "falloff=inverse-square"),
+            live_acted.end())
+      << live_acted;
+}
+
+// A change the window would have to make to follow a request is refused, as the command line
+// refuses it: fixed-function GL has no per-pixel Phong, and the Cornell box asks for Phong.
+TEST(ViewWindow, APipelineThatCannotDrawTheShadingIsRefusedWithTheCommandLinesReason) {
+  TempDir dir;
+  ASSERT_EQ(run(cli_binary +
+                    " render --scene cornell --size 160x120 --pipeline gl-fixed "
+                    "--shading phong -o " +
+                    dir.file("x.png"),
+                dir.file("cli.log")),
+            2);
+  std::string reason = read_text(dir.file("cli.log"));
+  ASSERT_EQ(reason.rfind("pipediff: ", 0), 0u) << reason;
+  reason = reason.substr(10, reason.find('\n') - 10);
+  EXPECT_NE(reason.find("fixed-function GL lights vertices"), std::string::npos) << reason;
+  ASSERT_EQ(run_view(dir, "set a gl-fixed\nquit\n", 2), 2);
+  const std::string log = read_text(dir.file("view.log"));
+  EXPECT_NE(log.find("script.txt:1: " + reason), std::string::npos) << log;
+  // Asked for what it can draw, it does; Phong then is refused in the same words.
+  ASSERT_EQ(run_view(dir,
+                     "set shading gouraud\nset a gl-fixed\nfigures " + dir.file("f.json") +
+                         "\nset shading phong\n",
+                     2),
+            2);
+  EXPECT_EQ(read_json(dir.file("f.json"))["a"]["pipeline"], "gl-fixed");
+  EXPECT_NE(read_text(dir.file("view.log")).find("script.txt:4: " + reason), std::string::npos);
 }
 
 }  // namespace
