@@ -396,7 +396,11 @@ TEST(ViewWindow, RealMouseAndKeysReachTheSameHandlersAsTheScript) {
       << "wid=$(xdotool search --sync --name '^pipediff-view$' | head -1)\n"
       << "read ax ay < <(python3 -c \"import json; p = json.load(open('"
       << dir.file("first.png.json") << "'))['panels'][0]; print(int(p['x']), int(p['y']))\")\n"
-      << "xdotool mousemove --window $wid $((ax + 50)) $((ay + 40)) click 1\n"
+      // The window must draw a frame at the new position before the click, or the click lands
+      // where the pointer was: on a loaded machine a frame takes a while.
+      << "xdotool mousemove --window $wid $((ax + 50)) $((ay + 40))\n"
+      << "sleep 0.5\n"
+      << "xdotool click 1\n"
       << "sleep 0.3\n"
       << "xdotool mousemove --window $wid $((ax + 80)) $((ay + 60)) mousedown 1 mousemove --window "
          "$wid $((ax + 100)) $((ay + 60)) mousemove --window $wid $((ax + 140)) $((ay + 60)) "
