@@ -116,6 +116,9 @@ add_test(NAME layout.includes
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_includes.py ${PROJECT_SOURCE_DIR})
 add_test(NAME layout.links
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_links.py ${PROJECT_SOURCE_DIR})
+# docs/architecture.md, the contributor's map, names only files and folders that exist.
+add_test(NAME layout.architecture
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_architecture.py ${PROJECT_SOURCE_DIR})
 
 # The window (pipediff-view): its model without a window, then the real window under Xvfb.
 pipediff_test_binary(pipediff_view_tests

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "gl_scene.h"
 #include "image/colour.h"
@@ -33,25 +34,44 @@ std::string program_defines(const RenderRequest& request, bool unlit) {
          define("UNLIT", unlit) + lighting_defines(rules);
 }
 
-// The attribute layout of GlVertex in the vertex array (locations as Program binds them).
+// GlVertex's attributes, in location order: the vertex array describes them and the program
+// binds their names to the same locations, both from this one table.
+struct VertexAttribute {
+  const char* name;  // raster.vert's `in`
+  GLint size;
+  std::size_t offset;
+  bool integer = false;  // read as an integer (glVertexAttribIPointer), not a float
+};
+constexpr VertexAttribute vertex_attributes[] = {
+    {"position", 3, offsetof(GlVertex, position)},
+    {"normal", 3, offsetof(GlVertex, normal)},
+    {"face_normal", 3, offsetof(GlVertex, face_normal)},
+    {"face_centre", 3, offsetof(GlVertex, centroid)},
+    {"texcoord", 2, offsetof(GlVertex, uv)},
+    {"base", 3, offsetof(GlVertex, base)},
+    {"face_base", 3, offsetof(GlVertex, face_base)},
+    {"primitive_id", 1, offsetof(GlVertex, primitive), true},
+};
+
+std::vector<const char*> vertex_attribute_names() {
+  std::vector<const char*> names;
+  for (const VertexAttribute& attribute : vertex_attributes) names.push_back(attribute.name);
+  return names;
+}
+
 void describe_vertices(const GlFunctions& gl) {
-  struct Attribute {
-    GLint size;
-    std::size_t offset;
-  };
-  const Attribute attributes[] = {
-      {3, offsetof(GlVertex, position)},    {3, offsetof(GlVertex, normal)},
-      {3, offsetof(GlVertex, face_normal)}, {3, offsetof(GlVertex, centroid)},
-      {2, offsetof(GlVertex, uv)},          {3, offsetof(GlVertex, base)},
-      {3, offsetof(GlVertex, face_base)}};
-  for (GLuint i = 0; i < 7; ++i) {
-    gl.EnableVertexAttribArray(i);
-    gl.VertexAttribPointer(i, attributes[i].size, GL_FLOAT, GL_FALSE, sizeof(GlVertex),
-                           reinterpret_cast<const void*>(attributes[i].offset));
+  GLuint location = 0;
+  for (const VertexAttribute& attribute : vertex_attributes) {
+    const void* offset = reinterpret_cast<const void*>(attribute.offset);
+    gl.EnableVertexAttribArray(location);
+    if (attribute.integer) {
+      gl.VertexAttribIPointer(location, attribute.size, GL_UNSIGNED_INT, sizeof(GlVertex), offset);
+    } else {
+      gl.VertexAttribPointer(location, attribute.size, GL_FLOAT, GL_FALSE, sizeof(GlVertex),
+                             offset);
+    }
+    ++location;
   }
-  gl.EnableVertexAttribArray(7);
-  gl.VertexAttribIPointer(7, 1, GL_UNSIGNED_INT, sizeof(GlVertex),
-                          reinterpret_cast<const void*>(offsetof(GlVertex, primitive)));
   check_gl(gl, "glVertexAttribPointer");
 }
 
@@ -80,10 +100,9 @@ class GlShaderRenderer final : public Renderer {
     auto [it, added] = programs_.try_emplace(defines);
     if (added) {
       try {
-        it->second = std::make_unique<Program>(
-            scene_.gl(), shader_sources::raster_vert, shader_sources::raster_frag, defines,
-            std::vector<const char*>{"position", "normal", "face_normal", "face_centre", "texcoord",
-                                     "base", "face_base", "primitive_id"});
+        it->second = std::make_unique<Program>(scene_.gl(), shader_sources::raster_vert,
+                                               shader_sources::raster_frag, defines,
+                                               vertex_attribute_names());
       } catch (...) {
         programs_.erase(it);
         throw;
