@@ -2,6 +2,7 @@
 #include "scene/scene_file.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -348,14 +349,53 @@ void add_default_light(Scene& scene) {
   scene.lights.push_back(light);
 }
 
+namespace {
+
+std::string size_out_of_range(const std::string& size) {
+  return "image size " + size + " is out of range: each side 1 to " +
+         std::to_string(max_image_side) + ", at most 64 Mi pixels";
+}
+
+bool size_in_range(long long width, long long height) {
+  return width >= 1 && height >= 1 && width <= max_image_side && height <= max_image_side &&
+         width * height <= max_image_pixels;
+}
+
+}  // namespace
+
 void check_image_size(long long width, long long height, const std::string& where) {
-  if (width < 1 || height < 1 || width > max_image_side || height > max_image_side ||
-      width * height > max_image_pixels) {
+  if (!size_in_range(width, height)) {
     throw InputError(where, 0,
-                     "image size " + std::to_string(width) + "x" + std::to_string(height) +
-                         " is out of range: each side 1 to " + std::to_string(max_image_side) +
-                         ", at most 64 Mi pixels");
+                     size_out_of_range(std::to_string(width) + "x" + std::to_string(height)));
   }
+}
+
+std::string image_size_problem(std::string_view text, ImageSize& size) {
+  const auto x = text.find('x');
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  long long w = 0, h = 0;
+  const auto [w_end, w_error] =
+      std::from_chars(begin, x == std::string_view::npos ? end : begin + x, w);
+  const auto [h_end, h_error] = x == std::string_view::npos
+                                    ? std::from_chars_result{}
+                                    : std::from_chars(begin + x + 1, end, h);
+  // "64x", "x64" and "64x64junk": not a size; a side too large to read: a size out of range.
+  if (x == std::string_view::npos || w_end != begin + x || h_end != end ||
+      w_error == std::errc::invalid_argument || h_error == std::errc::invalid_argument) {
+    return "'" + std::string(text) + "' is not WIDTHxHEIGHT, for example 640x480";
+  }
+  if (w_error != std::errc() || h_error != std::errc() || !size_in_range(w, h))
+    return size_out_of_range(std::string(text));
+  size = {int(w), int(h)};
+  return "";
+}
+
+ImageSize parse_image_size(std::string_view text, const std::string& where) {
+  ImageSize size;
+  if (const std::string problem = image_size_problem(text, size); !problem.empty())
+    throw InputError(where, 0, problem);
+  return size;
 }
 
 const std::vector<SceneFileKeys>& scene_file_keys() {

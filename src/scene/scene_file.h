@@ -49,4 +49,13 @@ void add_default_light(Scene& scene);
 inline constexpr long long max_image_pixels = 64ll << 20;
 void check_image_size(long long width, long long height, const std::string& where);
 
+// An image size as every option, manifest key and script command writes it: "WIDTHxHEIGHT",
+// digits, an x, digits and nothing else, within the limits above. The one parser of sizes
+// (ImageSize is image.h's).
+// Why `text` is not such a size ("'64x' is not WIDTHxHEIGHT, for example 640x480"), or "" and
+// the size in `size`.
+std::string image_size_problem(std::string_view text, ImageSize& size);
+// Throws InputError naming `where` (the flag, key or command the text came from).
+ImageSize parse_image_size(std::string_view text, const std::string& where);
+
 }  // namespace pipediff

@@ -27,25 +27,9 @@ Shading parse_shading(const std::string& name) {
 }
 
 void parse_size(const std::string& text, int& width, int& height) {
-  const auto x = text.find('x');
-  const char* end = text.data() + text.size();
-  long long w = 0, h = 0;
-  const auto [w_end, w_error] = std::from_chars(text.data(), text.data() + x, w);
-  const auto [h_end, h_error] = x == std::string::npos
-                                    ? std::from_chars_result{}
-                                    : std::from_chars(text.data() + x + 1, end, h);
-  // "64x" and "x64": a side missing is no number, not a number out of range.
-  if (x == std::string::npos || w_end != text.data() + x || h_end != end ||
-      w_error == std::errc::invalid_argument || h_error == std::errc::invalid_argument) {
-    throw InputError("--size: '" + text + "' is not WIDTHxHEIGHT, for example 640x480");
-  }
-  if (w_error != std::errc() || h_error != std::errc()) {
-    throw InputError("--size: '" + text + "' is out of range: each side 1 to " +
-                     std::to_string(max_image_side) + ", at most 64 Mi pixels");
-  }
-  check_image_size(w, h, "--size");
-  width = int(w);
-  height = int(h);
+  const ImageSize size = parse_image_size(text, "--size");
+  width = size.width;
+  height = size.height;
 }
 
 std::string rules_help() {

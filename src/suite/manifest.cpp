@@ -235,14 +235,9 @@ void check_shading(const Reader& r, const std::string& shading, const std::strin
 }
 
 void check_size(const Reader& r, const std::string& size, const std::string& where) {
-  const auto x = size.find('x');
-  int w = 0, h = 0;
-  const char* end = size.data() + size.size();
-  const bool ok = x != std::string::npos &&
-                  std::from_chars(size.data(), size.data() + x, w).ptr == size.data() + x &&
-                  std::from_chars(size.data() + x + 1, end, h).ptr == end && w >= 1 && h >= 1 &&
-                  w <= 16384 && h <= 16384;
-  if (!ok) r.fail(where, "'" + size + "' is not WIDTHxHEIGHT (1 to 16384 a side)");
+  ImageSize parsed;
+  if (const std::string problem = image_size_problem(size, parsed); !problem.empty())
+    r.fail(where, problem);
 }
 
 // What a group (and a case within it) sets for its cases.

@@ -71,13 +71,13 @@ Shading shading_named(const std::string& name, const std::string& where) {
 }
 
 void parse_window_size(const std::string& text, glm::ivec2& size) {
-  int w = 0, h = 0;
-  char x = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 320 || h < 240 ||
-      w > 8192 || h > 8192) {
+  // A window's size is written as an image's, with bounds of its own.
+  ImageSize window;
+  if (!image_size_problem(text, window).empty() || window.width < 320 || window.height < 240 ||
+      window.width > 8192 || window.height > 8192) {
     throw InputError("--window: '" + text + "' is not WIDTHxHEIGHT from 320x240 to 8192x8192");
   }
-  size = {w, h};
+  size = {window.width, window.height};
 }
 
 // The q-quantile by the nearest rank: the smallest value with at least q of them at or below.
@@ -808,12 +808,8 @@ void ViewApp::run_script_command(const ScriptCommand& c) {
     } else if (what == "measure") {
       explain_measure_ = parse_measure(value);
     } else if (what == "size") {
-      int w = 0, h = 0;
-      char x = 0;
-      if (std::sscanf(value.c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x') {
-        throw InputError("size: '" + value + "' is not WIDTHxHEIGHT");
-      }
-      set_size(w, h);
+      const ImageSize size = parse_image_size(value, "size");
+      set_size(size.width, size.height);
     } else if (value.empty()) {
       // RULE=VALUE, a.RULE=VALUE or b.RULE=VALUE.
       int side = -1;

@@ -254,3 +254,36 @@ TEST(SceneFile, AFittedCameraSeesAFlatModelFaceOn) {
   const glm::vec3 front = glm::normalize(glm::vec3(0.4f, 0.3f, 1.0f));
   EXPECT_NEAR(glm::dot(cube, front), 1.0f, 1e-5f);
 }
+
+// One parser of sizes for every option, manifest key and script command: digits, an x, digits,
+// nothing else, within the render limits (each side 1 to 16384, at most 64 Mi pixels).
+TEST(ImageSizes, OneParserOneLimit) {
+  struct Case {
+    const char* text;
+    int width, height;  // 0, 0: refused
+  };
+  for (const Case& c :
+       {Case{"640x480", 640, 480}, Case{"1x1", 1, 1}, Case{"16384x4096", 16384, 4096},
+        Case{"8192x8192", 8192, 8192}, Case{"64x", 0, 0}, Case{"x64", 0, 0}, Case{"64", 0, 0},
+        Case{"64x64junk", 0, 0}, Case{" 64x64", 0, 0}, Case{"+64x64", 0, 0}, Case{"-1x64", 0, 0},
+        Case{"0x64", 0, 0}, Case{"16385x1", 0, 0}, Case{"16384x4097", 0, 0},
+        Case{"99999999999999999999x1", 0, 0}, Case{"64X64", 0, 0}, Case{"", 0, 0}}) {
+    ImageSize size;
+    const std::string problem = image_size_problem(c.text, size);
+    if (c.width == 0) {
+      EXPECT_FALSE(problem.empty()) << c.text;
+      EXPECT_THROW(parse_image_size(c.text, "--size"), InputError) << c.text;
+    } else {
+      EXPECT_EQ(problem, "") << c.text;
+      EXPECT_EQ(size.width, c.width) << c.text;
+      EXPECT_EQ(size.height, c.height) << c.text;
+    }
+  }
+  try {
+    parse_image_size("64x64junk", "groups[2].sizes");
+    FAIL() << "accepted trailing junk";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "groups[2].sizes: '64x64junk' is not WIDTHxHEIGHT, for example 640x480");
+  }
+}
