@@ -140,19 +140,20 @@ const RuleDescriptor& describe(RuleId id) { return descriptors[std::size_t(id)];
 PipelineRules notes_rules() { return preset(false); }
 PipelineRules gl_rules() { return preset(true); }
 
-RuleSpec parse_rules(std::string_view spec) {
+RuleSpec parse_rules(std::string_view spec, std::string_view where) {
+  const std::string at = std::string(where) + ": ";
   RuleSpec out{notes_rules(), {}};
   const auto parts = split(spec.empty() ? std::string_view("notes") : spec, ',');
   for (std::size_t p = 0; p < parts.size(); ++p) {
     const std::string_view part = parts[p];
     if (part == "notes" || part == "gl") {
-      if (p != 0) throw InputError("--rules: a preset (" + std::string(part) + ") must come first");
+      if (p != 0) throw InputError(at + "a preset (" + std::string(part) + ") must come first");
       out.rules = preset(part == "gl");
       continue;
     }
     const auto eq = part.find('=');
     if (eq == std::string_view::npos) {
-      throw InputError("--rules: '" + std::string(part) +
+      throw InputError(at + "'" + std::string(part) +
                        "' is neither a preset (notes, gl) nor RULE=VALUE");
     }
     const std::string_view name = part.substr(0, eq), value = part.substr(eq + 1);
@@ -163,13 +164,12 @@ RuleSpec parse_rules(std::string_view spec) {
     if (!rule) {
       std::vector<std::string_view> names;
       for (const RuleDescriptor& info : descriptors) names.push_back(info.name);
-      throw InputError("--rules: unknown rule '" + std::string(name) + "'; rules are " +
-                       join(names));
+      throw InputError(at + "unknown rule '" + std::string(name) + "'; rules are " + join(names));
     }
     int index = 0;
     while (index < rule->value_count && rule->labels[index] != value) ++index;
     if (index == rule->value_count) {
-      throw InputError("--rules: " + std::string(name) + " has no value '" + std::string(value) +
+      throw InputError(at + "" + std::string(name) + " has no value '" + std::string(value) +
                        "'; values are " + join(rule->values()));
     }
     rule->set(out.rules, index);

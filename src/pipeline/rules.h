@@ -138,7 +138,8 @@ struct RuleSpec {
 
 // Throws InputError naming the part that is not a preset, a rule or one of its values (with the
 // valid ones listed).
-RuleSpec parse_rules(std::string_view spec);
+// `where` names what the spec came from in messages: "--rules", "set a.coverage=rakes".
+RuleSpec parse_rules(std::string_view spec, std::string_view where = "--rules");
 
 // "coverage=rakes,interpolation=affine,..." in table order.
 std::string describe_rules(const PipelineRules& rules);

@@ -818,7 +818,7 @@ void ViewApp::run_script_command(const ScriptCommand& c) {
         side = setting[0] == 'a' ? 0 : 1;
         setting = setting.substr(2);
       }
-      const RuleSpec spec = parse_rules(setting);
+      const RuleSpec spec = parse_rules(setting, "set " + what);
       for (const RuleDescriptor& rule : rule_descriptors()) {
         if (spec.named.test(bit(rule.id))) set_rule(side, rule.id, rule.get(spec.rules));
       }

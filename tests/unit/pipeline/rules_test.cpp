@@ -104,3 +104,17 @@ TEST(PipelineRules, DescribeNamesEveryRuleInTableOrder) {
     EXPECT_EQ(parse_rules(describe_rules(parse_rules(spec).rules)).rules, parse_rules(spec).rules);
   }
 }
+
+// A spec's errors name where it came from, not always the command line's flag.
+TEST(Rules, ErrorsNameWhereTheSpecCameFrom) {
+  for (const auto& [where, spec] :
+       {std::pair{"--rules", "coverage=rake"}, std::pair{"set a.coverage=rake", "coverage=rake"},
+        std::pair{"groups[2].rules", "gl,notes"}}) {
+    try {
+      parse_rules(spec, where);
+      FAIL() << spec;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(std::string(where) + ": ", 0), 0u) << e.what();
+    }
+  }
+}
