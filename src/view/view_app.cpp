@@ -762,13 +762,54 @@ void ViewApp::script_tick() {
   }
 }
 
-void ViewApp::run_script_command(const ScriptCommand& c) {
-  const std::string& file = options_.script;
-  auto number = [&](std::size_t i) { return script_number(file, c, i); };
+// `set WHAT [VALUE]`: a pipeline, context, preset, shading, switch, size or rule of a side.
+void ViewApp::run_set_command(const ScriptCommand& c) {
   auto on_off = [&](const std::string& word) {
     if (word != "on" && word != "off") throw InputError("'" + word + "': use on or off");
     return word == "on";
   };
+  const std::string& what = c.args[0];
+  const std::string value = c.args.size() > 1 ? c.args[1] : "";
+  if ((what == "a" || what == "b") && !value.empty()) {
+    set_pipeline(what == "a" ? 0 : 1, value);
+  } else if (what == "context-a" || what == "context-b") {
+    set_context(what == "context-a" ? 0 : 1, value);
+  } else if (what == "preset") {
+    if (value != "notes" && value != "gl") throw InputError("preset: use notes or gl");
+    apply_preset(value);
+  } else if (what == "shading") {
+    set_shading(shading_named(value, "shading"));
+  } else if (what == "wireframe") {
+    wireframe_ = on_off(value);
+    request_frame();
+  } else if (what == "shadows") {
+    shadows_.enabled = on_off(value);
+    request_frame();
+  } else if (what == "measure") {
+    explain_measure_ = parse_measure(value);
+  } else if (what == "size") {
+    const ImageSize size = parse_image_size(value, "size");
+    set_size(size.width, size.height);
+  } else if (value.empty()) {
+    // RULE=VALUE, a.RULE=VALUE or b.RULE=VALUE.
+    int side = -1;
+    std::string setting = what;
+    if (setting.rfind("a.", 0) == 0 || setting.rfind("b.", 0) == 0) {
+      side = setting[0] == 'a' ? 0 : 1;
+      setting = setting.substr(2);
+    }
+    const RuleSpec spec = parse_rules(setting, "set " + what);
+    for (const RuleDescriptor& rule : rule_descriptors()) {
+      if (spec.named.test(bit(rule.id))) set_rule(side, rule.id, rule.get(spec.rules));
+    }
+  } else {
+    throw InputError("set: unknown setting '" + what + "'");
+  }
+}
+
+void ViewApp::run_script_command(const ScriptCommand& c) {
+  const std::string& file = options_.script;
+  auto number = [&](std::size_t i) { return script_number(file, c, i); };
   if (c.name == "orbit") {
     const int steps = c.args.size() > 2 ? std::max(1, int(number(2))) : 1;
     const Rect area = picture_area();
@@ -788,43 +829,7 @@ void ViewApp::run_script_command(const ScriptCommand& c) {
   } else if (c.name == "reset") {
     on_key(GLFW_KEY_HOME, true, 0);
   } else if (c.name == "set") {
-    const std::string& what = c.args[0];
-    const std::string value = c.args.size() > 1 ? c.args[1] : "";
-    if ((what == "a" || what == "b") && !value.empty()) {
-      set_pipeline(what == "a" ? 0 : 1, value);
-    } else if (what == "context-a" || what == "context-b") {
-      set_context(what == "context-a" ? 0 : 1, value);
-    } else if (what == "preset") {
-      if (value != "notes" && value != "gl") throw InputError("preset: use notes or gl");
-      apply_preset(value);
-    } else if (what == "shading") {
-      set_shading(shading_named(value, "shading"));
-    } else if (what == "wireframe") {
-      wireframe_ = on_off(value);
-      request_frame();
-    } else if (what == "shadows") {
-      shadows_.enabled = on_off(value);
-      request_frame();
-    } else if (what == "measure") {
-      explain_measure_ = parse_measure(value);
-    } else if (what == "size") {
-      const ImageSize size = parse_image_size(value, "size");
-      set_size(size.width, size.height);
-    } else if (value.empty()) {
-      // RULE=VALUE, a.RULE=VALUE or b.RULE=VALUE.
-      int side = -1;
-      std::string setting = what;
-      if (setting.rfind("a.", 0) == 0 || setting.rfind("b.", 0) == 0) {
-        side = setting[0] == 'a' ? 0 : 1;
-        setting = setting.substr(2);
-      }
-      const RuleSpec spec = parse_rules(setting, "set " + what);
-      for (const RuleDescriptor& rule : rule_descriptors()) {
-        if (spec.named.test(bit(rule.id))) set_rule(side, rule.id, rule.get(spec.rules));
-      }
-    } else {
-      throw InputError("set: unknown setting '" + what + "'");
-    }
+    run_set_command(c);
   } else if (c.name == "view") {
     for (int m = 0; m < int(std::size(view_mode_names)); ++m) {
       if (c.args[0] == view_mode_names[m]) {

@@ -162,6 +162,7 @@ class ViewApp {
   void script_tick();
   bool settled() const;
   void run_script_command(const ScriptCommand& command);
+  void run_set_command(const ScriptCommand& command);
   void run_predict_command(const ScriptCommand& command);  // predict, answer, reveal
   // A round on explain's start, explaining the view first if need be; why it cannot, or empty.
   std::string start_predict();
