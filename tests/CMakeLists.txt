@@ -87,6 +87,7 @@ pipediff_test_binary(pipediff_pipeline_tests
     unit/session/explain_test.cpp
     unit/session/lesson_test.cpp
     unit/session/shapley_test.cpp
+    unit/gl/vertex_layout_test.cpp
   LIBRARIES pipediff_registry pipediff_reference pipediff_gl pipediff_compare pipediff_sweep
     pipediff_session)
 

@@ -14,6 +14,7 @@
 #include "scene/camera.h"
 #include "shader/program.h"
 #include "shader/shader_sources.h"
+#include "shader/vertex_layout.h"
 
 namespace pipediff {
 namespace {
@@ -33,25 +34,6 @@ std::string program_defines(const RenderRequest& request, bool unlit) {
          define("COLOUR_RULE", int(rules.colour_out)) + define("TEXTURE_RULE", int(rules.texture)) +
          define("UNLIT", unlit) + lighting_defines(rules);
 }
-
-// GlVertex's attributes, in location order: the vertex array describes them and the program
-// binds their names to the same locations, both from this one table.
-struct VertexAttribute {
-  const char* name;  // raster.vert's `in`
-  GLint size;
-  std::size_t offset;
-  bool integer = false;  // read as an integer (glVertexAttribIPointer), not a float
-};
-constexpr VertexAttribute vertex_attributes[] = {
-    {"position", 3, offsetof(GlVertex, position)},
-    {"normal", 3, offsetof(GlVertex, normal)},
-    {"face_normal", 3, offsetof(GlVertex, face_normal)},
-    {"face_centre", 3, offsetof(GlVertex, centroid)},
-    {"texcoord", 2, offsetof(GlVertex, uv)},
-    {"base", 3, offsetof(GlVertex, base)},
-    {"face_base", 3, offsetof(GlVertex, face_base)},
-    {"primitive_id", 1, offsetof(GlVertex, primitive), true},
-};
 
 std::vector<const char*> vertex_attribute_names() {
   std::vector<const char*> names;
