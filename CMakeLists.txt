@@ -102,6 +102,7 @@ add_library(pipediff_pipeline STATIC
   src/pipeline/clip_space.cpp
   src/pipeline/depth_range.cpp
   src/pipeline/eye_space.cpp
+  src/pipeline/projection.cpp
   src/pipeline/near_cull.cpp
   src/pipeline/primitive_ids.cpp
   src/pipeline/renderer.cpp
@@ -128,7 +129,6 @@ add_library(pipediff_reference STATIC
   reference/raster/primitive_batches.cpp
   reference/raster/line.cpp
   reference/raster/llvmpipe/vertex_transform.cpp
-  reference/raster/projection.cpp
   reference/raster/screen_primitive.cpp
   reference/raster/vertex_stage.cpp
   reference/raytrace/bvh.cpp

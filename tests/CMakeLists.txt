@@ -41,6 +41,7 @@ pipediff_test_binary(pipediff_core_tests
     unit/pipeline/clip_space_test.cpp
     unit/pipeline/capabilities_test.cpp
     unit/pipeline/rules_test.cpp
+    unit/pipeline/projection_test.cpp
     unit/compare/compare_test.cpp
     unit/compare/diff_pictures_test.cpp
     unit/compare/fail_reason_test.cpp
@@ -51,7 +52,6 @@ pipediff_test_binary(pipediff_reference_tests
   SOURCES
     unit/reference/raster/interpolation_test.cpp
     unit/reference/raster/line_test.cpp
-    unit/reference/raster/projection_test.cpp
     unit/reference/raster/rakes_test.cpp
     unit/reference/raster/cpu_raster_test.cpp
     unit/reference/raster/golden_test.cpp

@@ -5,14 +5,9 @@
 // vertex's attributes.
 #pragma once
 
-#include <glm/vec2.hpp>
-#include <glm/vec3.hpp>
+#include "shading/lerp.h"
 
 namespace pipediff {
-
-inline float lerp(float x, float y, float t) { return x + t * (y - x); }
-inline glm::vec2 lerp(glm::vec2 x, glm::vec2 y, float t) { return x + t * (y - x); }
-inline glm::vec3 lerp(glm::vec3 x, glm::vec3 y, float t) { return x + t * (y - x); }
 
 // The fraction (i - 1) / (s - 1) of the way from x to y at step i (1-based).
 inline float interpolation_fraction(long long s, long long i) {

@@ -12,7 +12,7 @@
 
 #include "pipeline/depth_range.h"
 #include "pipeline/render_request.h"
-#include "raster/projection.h"
+#include "pipeline/projection.h"
 #include "raster/screen_primitive.h"
 #include "scene/camera.h"
 #include "shading/surface_shading.h"

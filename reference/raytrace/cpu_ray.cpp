@@ -20,7 +20,7 @@
 #include "base/error.h"
 #include "pipeline/depth_range.h"
 #include "pipeline/near_cull.h"
-#include "raster/projection.h"
+#include "pipeline/projection.h"
 #include "raytrace/bvh.h"
 #include "raytrace/ray_packet.h"
 #include "raytrace/ray_shadows.h"

@@ -9,7 +9,6 @@
 #include <glm/matrix.hpp>
 
 #include "pipeline/eye_space.h"
-#include "raster/interpolation.h"
 #include "scene/normals.h"
 
 namespace pipediff {

@@ -15,8 +15,8 @@
 #include "base/always_inline.h"
 #include "pipeline/eye_space.h"
 #include "pipeline/rules.h"
-#include "raster/interpolation.h"
 #include "scene/scene.h"
+#include "shading/lerp.h"
 #include "shading/lighting.h"
 #include "shading/texture_sampling.h"
 

@@ -3,7 +3,9 @@
 
 Each folder may include only from the folders listed for it: src/ by concept (base, image,
 scene, pipeline, compare) never reaches reference/ or gl/; only the registry and the app see
-both; reference/ never sees GL (nor its system headers), gl/ never sees reference/.
+both; reference/ never sees GL (nor its system headers), gl/ never sees reference/. Within
+reference/, raster/ and raytrace/ see shading/ and shading/ sees neither; within gl/, the
+platform is seen by all and sees none of the rest.
 Usage: check_includes.py ROOT. Prints one line per stray include and exits 1 if there is one.
 """
 import pathlib
@@ -19,14 +21,23 @@ allowed = {
     "src/scene": ["src/base", "src/image"],
     "src/pipeline": ["src/base", "src/image", "src/scene"],
     "src/compare": ["src/base", "src/image", "src/scene", "src/pipeline"],
-    "src/registry": core + ["reference", "gl"],
+    "src/registry": core + ["reference/shading", "reference/raster", "reference/raytrace", "gl",
+                            "gl/platform", "gl/shader", "gl/fixed"],
     "src/sweep": core + ["src/registry"],
     "src/session": core + ["src/registry"],
     "src/suite": core + ["src/registry", "src/sweep", "src/session"],
     "src/app": core + ["src/registry", "src/sweep", "src/session", "src/suite"],
     "src/view": core + ["src/registry", "src/sweep", "src/session"],
-    "reference": core[:4],
-    "gl": core[:4],
+    # reference/ by folder: shading (notes 5) under both the rasteriser and the ray caster.
+    "reference/shading": core[:4],
+    "reference/raster": core[:4] + ["reference/shading"],
+    "reference/raytrace": core[:4] + ["reference/shading"],
+    # gl/ by folder: the platform (contexts, functions, framebuffers) under the scene upload,
+    # both under the two pipelines.
+    "gl/platform": core[:4],
+    "gl": core[:4] + ["gl/platform"],
+    "gl/shader": core[:4] + ["gl", "gl/platform"],
+    "gl/fixed": core[:4] + ["gl", "gl/platform"],
 }
 include_roots = {"src/": root / "src", "reference": root / "reference", "gl": root / "gl"}
 gl_system = re.compile(r"#include\s*<(GL|EGL|GLES\d?|KHR)/")
@@ -53,7 +64,7 @@ for path in sorted(files):
     folder = folder_of(path)
     for number, line in enumerate(path.read_text().splitlines(), 1):
         where = f"{path.relative_to(root)}:{number}"
-        if folder == "reference" and gl_system.search(line):
+        if folder.startswith("reference") and gl_system.search(line):
             print(f"{where}: reference/ includes a GL header: {line.strip()}")
             strays += 1
         match = quoted.search(line)

@@ -1,7 +1,7 @@
 // The `gl` coverage rule: a triangle covers the pixels whose centres lie inside it, decided by
 // edge functions on vertices snapped to 1/256 pixel, with a tie rule for centres exactly on an edge
 // so that two triangles sharing that edge cover each such pixel once. In pipediff's pixel space
-// integer coordinates are pixel centres (see raster/projection.h); GL's window coordinates are
+// integer coordinates are pixel centres (see pipeline/projection.h); GL's window coordinates are
 // these plus one half, with y up. Attributes (V: glm::vec2 pixel plus lerp(V, V, float)) are
 // interpolated with the screen-space barycentric weights: affine, as the notes' rakes. (cpu-raster
 // interpolates as llvmpipe does instead under `transform=matrix`: planes.h.)

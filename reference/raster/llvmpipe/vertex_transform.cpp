@@ -8,7 +8,7 @@
 #include "pipeline/clip_space.h"
 #include "raster/llvmpipe/clipper.h"
 #include "raster/llvmpipe/coverage.h"
-#include "raster/projection.h"
+#include "pipeline/projection.h"
 #include "raster/vertex_stage.h"
 
 namespace pipediff {

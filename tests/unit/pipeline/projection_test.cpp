@@ -1,7 +1,7 @@
 // notes 3.4, 3.4.1, 3.5: projection of known points, depth and culling, by hand.
 #include <gtest/gtest.h>
 
-#include "raster/projection.h"
+#include "pipeline/projection.h"
 
 using namespace pipediff;
 

@@ -1,5 +1,5 @@
 // notes 3.4, 3.4.1 and 3.5.
-#include "raster/projection.h"
+#include "pipeline/projection.h"
 
 #include <cmath>
 
