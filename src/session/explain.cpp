@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <utility>
 
@@ -61,6 +62,70 @@ const CompareResult& last_comparison(const ExplainResult& result) {
 ExplainResult stopped(ExplainResult result) {
   result.cancelled = true;
   return result;
+}
+
+// Each step's rule whatever the order: its Shapley value, from the worth of sets of the rules
+// (`players`, a bit each, in table order). The start, the end, each step's rules so far and each
+// rule alone are drawn already; `draw_set` draws the others the plan needs. False when cancelled.
+bool share_the_change(ExplainResult& result, const std::vector<const RuleDescriptor*>& players,
+                      int sampled_orders, int exact_limit, RenderCounter& renders,
+                      const std::function<Magnitudes(PlayerSet)>& draw_set) {
+  const int followed = int(players.size());
+  std::map<PlayerSet, Magnitudes> worth;
+  const PlayerSet everyone = followed == 0 ? 0u : (1u << followed) - 1u;
+  worth[0] = magnitudes(result.start);
+  worth[everyone] = magnitudes(result.final_result);
+  PlayerSet so_far = 0, changers = 0;
+  int bit = 0;
+  for (const ExplainStep& step : result.steps) {
+    if (step.skipped) continue;
+    so_far |= 1u << bit;
+    worth[so_far] = magnitudes(step.after);
+    if (step.change.pixels_differing > 0 || result.solo[bit].changes_a) changers |= 1u << bit;
+    ++bit;
+  }
+  for (int k = 0; k < followed; ++k) worth[1u << k] = result.solo[k].against_b;
+  // Draws the sets not drawn yet; false when cancelled.
+  auto draw_sets = [&](const std::vector<PlayerSet>& sets) {
+    std::vector<PlayerSet> missing;
+    for (const PlayerSet set : sets) {
+      if (!worth.contains(set)) missing.push_back(set);
+    }
+    renders.add(int(missing.size()));
+    for (const PlayerSet set : missing) {
+      if (!renders.next("share: " + std::to_string(std::popcount(set)) + " of " +
+                        std::to_string(followed) + " rules at GL's value")) {
+        return false;
+      }
+      worth[set] = draw_set(set);
+      ++result.shares.renders;
+    }
+    return true;
+  };
+  // The rules that changed A's picture play, the rest taken to change nothing: confirmed when the
+  // players alone draw the final figure, else every rule plays.
+  PlayerSet playing = changers;
+  ShapleyPlan plan;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    plan = plan_shapley(playing, exact_limit, sampled_orders);
+    if (!draw_sets(plan.sets())) return false;  // `playing` among them
+    if (worth.at(playing) == worth.at(everyone)) break;
+    playing = everyone;
+  }
+  ExplainShares& shares = result.shares;
+  shares.exact = plan.exact();
+  shares.orders = plan.order_count();
+  for (int k = 0; k < followed; ++k) {
+    const std::string setting = players[k]->setting(players[k]->gl_value);
+    shares.rules.push_back({players[k]->id, setting, {}});
+    if (playing >> k & 1u) shares.players.push_back(setting);
+  }
+  for (const Measure measure : all_measures) {
+    const std::vector<double> share =
+        shapley_values(plan, [&](PlayerSet set) { return worth.at(set).of(measure); });
+    for (int k = 0; k < followed; ++k) shares.rules[k].change[std::size_t(measure)] = share[k];
+  }
+  return true;
 }
 
 }  // namespace
@@ -150,67 +215,16 @@ ExplainResult explain_rules(const Scene& scene, Renderers& renderers, const Prep
 
   // sampled_orders 0: no shares (explain --share-orders 0, for a scene whose renders are slow).
   if (sampled_orders > 0) {
-    // Each step's rule whatever the order: its Shapley value, from the worth of sets of the rules
-    // (a bit each, in table order). The start, the end, each step's rules so far and each rule
-    // alone are drawn already.
-    std::map<PlayerSet, Magnitudes> worth;
-    const PlayerSet everyone = followed == 0 ? 0u : (1u << followed) - 1u;
-    worth[0] = magnitudes(result.start);
-    worth[everyone] = magnitudes(result.final_result);
-    PlayerSet so_far = 0, changers = 0;
-    int bit = 0;
-    for (const ExplainStep& step : result.steps) {
-      if (step.skipped) continue;
-      so_far |= 1u << bit;
-      worth[so_far] = magnitudes(step.after);
-      if (step.change.pixels_differing > 0 || result.solo[bit].changes_a) changers |= 1u << bit;
-      ++bit;
-    }
-    for (int k = 0; k < followed; ++k) worth[1u << k] = result.solo[k].against_b;
-    // Draws the sets not drawn yet; false when cancelled.
-    auto draw_sets = [&](const std::vector<PlayerSet>& sets) {
-      std::vector<PlayerSet> missing;
-      for (const PlayerSet set : sets) {
-        if (!worth.contains(set)) missing.push_back(set);
+    // A with a set of the rules at GL's values and the rest at the notes', against B.
+    auto draw_set = [&](PlayerSet set) {
+      PipelineRules rules = notes_rules();
+      for (int k = 0; k < followed; ++k) {
+        if (set >> k & 1u) players[k]->set(rules, players[k]->gl_value);
       }
-      renders.add(int(missing.size()));
-      for (const PlayerSet set : missing) {
-        if (!renders.next("share: " + std::to_string(std::popcount(set)) + " of " +
-                          std::to_string(followed) + " rules at GL's value")) {
-          return false;
-        }
-        PipelineRules rules = notes_rules();
-        for (int k = 0; k < followed; ++k) {
-          if (set >> k & 1u) players[k]->set(rules, players[k]->gl_value);
-        }
-        worth[set] = magnitudes(compare(render_a(fitted_for_a(rules)), result.b_frame, exact));
-        ++result.shares.renders;
-      }
-      return true;
+      return magnitudes(compare(render_a(fitted_for_a(rules)), result.b_frame, exact));
     };
-    // The rules that changed A's picture play, the rest taken to change nothing: confirmed when the
-    // players alone draw the final figure, else every rule plays.
-    PlayerSet playing = changers;
-    ShapleyPlan plan;
-    for (int attempt = 0; attempt < 2; ++attempt) {
-      plan = plan_shapley(playing, exact_limit, sampled_orders);
-      if (!draw_sets(plan.sets())) return stopped(std::move(result));  // `playing` among them
-      if (worth.at(playing) == worth.at(everyone)) break;
-      playing = everyone;
-    }
-    ExplainShares& shares = result.shares;
-    shares.exact = plan.exact();
-    shares.orders = plan.order_count();
-    for (int k = 0; k < followed; ++k) {
-      const std::string setting = players[k]->setting(players[k]->gl_value);
-      shares.rules.push_back({players[k]->id, setting, {}});
-      if (playing >> k & 1u) shares.players.push_back(setting);
-    }
-    for (const Measure measure : all_measures) {
-      const std::vector<double> share =
-          shapley_values(plan, [&](PlayerSet set) { return worth.at(set).of(measure); });
-      for (int k = 0; k < followed; ++k) shares.rules[k].change[std::size_t(measure)] = share[k];
-    }
+    if (!share_the_change(result, players, sampled_orders, exact_limit, renders, draw_set))
+      return stopped(std::move(result));
   }
 
   // The second view: both sides on the notes' values wherever B can follow. A's picture is the
