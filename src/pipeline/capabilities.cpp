@@ -108,13 +108,4 @@ void check_request(const PipelineCapabilities& pipeline, const RenderRequest& re
   if (!reasons.empty()) throw InputError(reasons.front());
 }
 
-const char* shading_name(Shading shading) {
-  switch (shading) {
-    case Shading::flat: return "flat";
-    case Shading::gouraud: return "gouraud";
-    case Shading::phong: return "phong";
-  }
-  return "?";
-}
-
 }  // namespace pipediff

@@ -87,6 +87,4 @@ std::vector<std::string> refusals(const PipelineCapabilities& pipeline,
 // Throws InputError with the first of refusals(), if any.
 void check_request(const PipelineCapabilities& pipeline, const RenderRequest& request);
 
-const char* shading_name(Shading shading);
-
 }  // namespace pipediff

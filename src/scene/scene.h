@@ -5,6 +5,7 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/mat3x3.hpp>
@@ -86,6 +87,26 @@ struct Camera {
 };
 
 enum class Shading { flat, gouraud, phong };
+// Each shading by the one name every option, scene key, manifest key, window control and report
+// uses, in the enum's order.
+inline constexpr std::array<std::string_view, 3> shading_names{"flat", "gouraud", "phong"};
+inline const char* shading_name(Shading shading) {
+  return shading_names[std::size_t(shading)].data();  // the literals end in a null
+}
+// The shading `name` names; false when it names none.
+inline bool shading_named(std::string_view name, Shading& shading) {
+  for (std::size_t k = 0; k < shading_names.size(); ++k) {
+    if (name == shading_names[k]) {
+      shading = Shading(k);
+      return true;
+    }
+  }
+  return false;
+}
+// What a message says of a name that is none: "unknown shading 'x'; use flat, gouraud or phong".
+inline std::string unknown_shading(std::string_view name) {
+  return "unknown shading '" + std::string(name) + "'; use flat, gouraud or phong";
+}
 
 inline constexpr int max_point_size = 64;  // pixels; GlScene also checks the context's range
 

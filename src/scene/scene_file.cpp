@@ -168,10 +168,9 @@ void read_lights(const json& j, Scene& scene, const Reader& read) {
 }
 
 Shading parse_shading(const std::string& name, const Reader& read) {
-  if (name == "flat") return Shading::flat;
-  if (name == "gouraud") return Shading::gouraud;
-  if (name == "phong") return Shading::phong;
-  read.fail("unknown shading '" + name + "'; use flat, gouraud or phong");
+  Shading shading;
+  if (!shading_named(name, shading)) read.fail(unknown_shading(name));
+  return shading;
 }
 
 }  // namespace

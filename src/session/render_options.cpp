@@ -20,10 +20,9 @@ namespace pipediff {
 namespace {
 
 Shading parse_shading(const std::string& name) {
-  if (name == "flat") return Shading::flat;
-  if (name == "gouraud") return Shading::gouraud;
-  if (name == "phong") return Shading::phong;
-  throw InputError("--shading: unknown mode '" + name + "'; use flat, gouraud or phong");
+  Shading shading;
+  if (!shading_named(name, shading)) throw InputError("--shading: " + unknown_shading(name));
+  return shading;
 }
 
 void parse_size(const std::string& text, int& width, int& height) {

@@ -229,9 +229,8 @@ std::vector<SuiteSide> parse_sides(const Reader& r, const json& value, const std
 }
 
 void check_shading(const Reader& r, const std::string& shading, const std::string& where) {
-  if (shading != "flat" && shading != "gouraud" && shading != "phong") {
-    r.fail(where, "unknown shading '" + shading + "'; use flat, gouraud or phong");
-  }
+  Shading named;
+  if (!shading_named(shading, named)) r.fail(where, unknown_shading(shading));
 }
 
 void check_size(const Reader& r, const std::string& size, const std::string& where) {

@@ -67,8 +67,7 @@ std::string case_scene_json(const std::string& model_spec, const SweepCase& c,
                                {"colour", vec3(light.colour)},
                                {"strength", light.strength}});
   }
-  const char* shadings[] = {"flat", "gouraud", "phong"};
-  scene["shading"] = shadings[int(c.shading)];
+  scene["shading"] = shading_name(c.shading);
   scene["ambient"] = c.ambient;
   scene["width"] = c.width;
   scene["height"] = c.height;

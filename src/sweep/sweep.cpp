@@ -15,8 +15,6 @@
 namespace pipediff {
 namespace {
 
-constexpr const char* shading_names[] = {"flat", "gouraud", "phong"};
-
 Failure failure_of(const CompareResult& r) {
   if (r.causes && r.causes->coverage) return Failure::coverage;
   if (r.causes && r.causes->visibility) return Failure::visibility;
@@ -33,7 +31,7 @@ bool worse(const CaseOutcome& a, const CaseOutcome& b) {
 
 std::string describe_case(const SweepResult& result, const CaseOutcome& c) {
   return "case " + std::to_string(c.view.index) + " (" + result.models[c.model].name + ", " +
-         c.view.pipeline + ", " + shading_names[int(c.view.shading)] +
+         c.view.pipeline + ", " + shading_name(c.view.shading) +
          (c.view.faces == Faces::cull_back ? ", cull-back" : "") + ")";
 }
 
@@ -217,7 +215,7 @@ std::string sweep_json(const SweepResult& result) {
     json j = {{"index", c.view.index},
               {"model", result.models[c.model].name},
               {"pipeline", c.view.pipeline},
-              {"shading", shading_names[int(c.view.shading)]},
+              {"shading", shading_name(c.view.shading)},
               {"rules", case_rules(c.view)},
               {"width", c.view.width},
               {"height", c.view.height},

@@ -64,10 +64,10 @@ void key_callback(GLFWwindow* window, int key, int, int action, int mods) {
 }
 
 Shading shading_named(const std::string& name, const std::string& where) {
-  for (Shading s : {Shading::flat, Shading::gouraud, Shading::phong}) {
-    if (name == shading_name(s)) return s;
-  }
-  throw InputError(where + ": unknown shading '" + name + "'; use flat, gouraud or phong");
+  Shading shading;
+  if (!pipediff::shading_named(name, shading))
+    throw InputError(where + ": " + unknown_shading(name));
+  return shading;
 }
 
 void parse_window_size(const std::string& text, glm::ivec2& size) {
