@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "image/colour.h"
@@ -19,6 +21,26 @@ enum class PolicyKind {
   threshold,          // pass: fraction over tolerance <= max_fraction, max difference < hard_fail
   position_tolerant,  // pass: every pixel has a match within radius both ways, and hard_fail
 };
+// Each kind by the one name --policy, the manifest and the reports use, in the enum's order.
+inline constexpr std::array<std::string_view, 3> policy_kind_names{"exact", "threshold",
+                                                                   "position-tolerant"};
+inline const char* policy_kind_name(PolicyKind kind) {
+  return policy_kind_names[std::size_t(kind)].data();  // the literals end in a null
+}
+// The kind `name` names; false when it names none.
+inline bool policy_kind_named(std::string_view name, PolicyKind& kind) {
+  for (std::size_t k = 0; k < policy_kind_names.size(); ++k) {
+    if (name == policy_kind_names[k]) {
+      kind = PolicyKind(k);
+      return true;
+    }
+  }
+  return false;
+}
+// "unknown policy 'x'; use exact, threshold or position-tolerant"
+inline std::string unknown_policy(std::string_view name) {
+  return "unknown policy '" + std::string(name) + "'; use exact, threshold or position-tolerant";
+}
 
 // Defaults: threshold with tolerance 0, max_fraction 0 and hard_fail off, so the default
 // passes only when no compared channel differs at all; radius 1 for position_tolerant.

@@ -86,8 +86,7 @@ std::string fail_reason(const CompareResult& result, const ComparePolicy& policy
   }
   // A result decided under another policy than the one given: say so rather than nothing.
   if (text.empty()) {
-    const char* kinds[] = {"exact", "threshold", "position-tolerant"};
-    text = std::string("fails the ") + kinds[int(policy.kind)] + " policy";
+    text = std::string("fails the ") + policy_kind_name(policy.kind) + " policy";
   }
   return text;
 }

@@ -63,9 +63,8 @@ nlohmann::json metrics_json(const CompareResult& r, const ComparePolicy& policy)
 }
 
 nlohmann::json policy_json(const ComparePolicy& p) {
-  const char* kinds[] = {"exact", "threshold", "position-tolerant"};
   nlohmann::json j = {
-      {"kind", kinds[int(p.kind)]},
+      {"kind", policy_kind_name(p.kind)},
       {"tolerance", p.tolerance},
       {"max_fraction", p.max_fraction},
       {"hard_fail", p.hard_fail > 255 ? nlohmann::json(nullptr) : nlohmann::json(p.hard_fail)},

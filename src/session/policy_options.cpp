@@ -32,16 +32,8 @@ void add_policy_options(CLI::App& command, PolicyOptions& options) {
 
 ComparePolicy make_policy(const PolicyOptions& options) {
   ComparePolicy policy = options.policy;
-  if (options.kind == "exact") {
-    policy.kind = PolicyKind::exact;
-  } else if (options.kind == "threshold") {
-    policy.kind = PolicyKind::threshold;
-  } else if (options.kind == "position-tolerant") {
-    policy.kind = PolicyKind::position_tolerant;
-  } else {
-    throw InputError("--policy: unknown policy '" + options.kind +
-                     "'; use exact, threshold or position-tolerant");
-  }
+  if (!policy_kind_named(options.kind, policy.kind))
+    throw InputError("--policy: " + unknown_policy(options.kind));
   if (policy.tolerance < 0 || policy.tolerance > 255)
     throw InputError("--tolerance must be 0 to 255");
   if (!(policy.max_fraction >= 0.0 && policy.max_fraction <= 1.0)) {

@@ -112,16 +112,7 @@ SuitePolicy parse_policy(const Reader& r, const json& p, const std::string& wher
   ComparePolicy& c = policy.compare;
   if (p.contains("kind")) {
     const std::string kind = r.string(p["kind"], where + ".kind");
-    if (kind == "exact") {
-      c.kind = PolicyKind::exact;
-    } else if (kind == "threshold") {
-      c.kind = PolicyKind::threshold;
-    } else if (kind == "position-tolerant") {
-      c.kind = PolicyKind::position_tolerant;
-    } else {
-      r.fail(where + ".kind",
-             "unknown policy '" + kind + "'; use exact, threshold or position-tolerant");
-    }
+    if (!policy_kind_named(kind, c.kind)) r.fail(where + ".kind", unknown_policy(kind));
   }
   if (p.contains("tolerance"))
     c.tolerance = r.integer(p["tolerance"], where + ".tolerance", 0, 255);
