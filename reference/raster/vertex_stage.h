@@ -11,8 +11,8 @@
 #include <glm/vec3.hpp>
 
 #include "pipeline/depth_range.h"
-#include "pipeline/render_request.h"
 #include "pipeline/projection.h"
+#include "pipeline/render_request.h"
 #include "raster/screen_primitive.h"
 #include "scene/camera.h"
 #include "shading/surface_shading.h"

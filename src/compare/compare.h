@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/named_values.h"
 #include "image/colour.h"
 #include "image/image.h"
 #include "pipeline/frame.h"
@@ -29,17 +30,11 @@ inline const char* policy_kind_name(PolicyKind kind) {
 }
 // The kind `name` names; false when it names none.
 inline bool policy_kind_named(std::string_view name, PolicyKind& kind) {
-  for (std::size_t k = 0; k < policy_kind_names.size(); ++k) {
-    if (name == policy_kind_names[k]) {
-      kind = PolicyKind(k);
-      return true;
-    }
-  }
-  return false;
+  return value_named(policy_kind_names, name, kind);
 }
 // "unknown policy 'x'; use exact, threshold or position-tolerant"
 inline std::string unknown_policy(std::string_view name) {
-  return "unknown policy '" + std::string(name) + "'; use exact, threshold or position-tolerant";
+  return "unknown policy " + not_one_of(policy_kind_names, name);
 }
 
 // Defaults: threshold with tolerance 0, max_fraction 0 and hard_fail off, so the default

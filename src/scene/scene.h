@@ -13,6 +13,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "base/named_values.h"
 #include "image/image.h"
 
 namespace pipediff {
@@ -95,17 +96,11 @@ inline const char* shading_name(Shading shading) {
 }
 // The shading `name` names; false when it names none.
 inline bool shading_named(std::string_view name, Shading& shading) {
-  for (std::size_t k = 0; k < shading_names.size(); ++k) {
-    if (name == shading_names[k]) {
-      shading = Shading(k);
-      return true;
-    }
-  }
-  return false;
+  return value_named(shading_names, name, shading);
 }
 // What a message says of a name that is none: "unknown shading 'x'; use flat, gouraud or phong".
 inline std::string unknown_shading(std::string_view name) {
-  return "unknown shading '" + std::string(name) + "'; use flat, gouraud or phong";
+  return "unknown shading " + not_one_of(shading_names, name);
 }
 
 inline constexpr int max_point_size = 64;  // pixels; GlScene also checks the context's range

@@ -395,7 +395,8 @@ TEST(ViewWindow, RealMouseAndKeysReachTheSameHandlersAsTheScript) {
       << " ] && break; sleep 0.1; done\n"
       << "wid=$(xdotool search --sync --name '^pipediff-view$' | head -1)\n"
       << "read ax ay < <(python3 -c \"import json; p = json.load(open('"
-      << dir.file("first.png.json") << "'))['panels'][0]; print(int(p['x']), int(p['y']))\")\n"
+      << dir.file("first.png.json")
+      << "'))['panels'][0]; print(int(p['x']), int(p['y']))\")\n"
       // The window must draw a frame at the new position before the click, or the click lands
       // where the pointer was: on a loaded machine a frame takes a while.
       << "xdotool mousemove --window $wid $((ax + 50)) $((ay + 40))\n"

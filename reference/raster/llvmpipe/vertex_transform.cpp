@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "pipeline/clip_space.h"
+#include "pipeline/projection.h"
 #include "raster/llvmpipe/clipper.h"
 #include "raster/llvmpipe/coverage.h"
-#include "pipeline/projection.h"
 #include "raster/vertex_stage.h"
 
 namespace pipediff {
